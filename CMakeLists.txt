@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(tsd VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 warns falsely on std::string concatenation at -O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
+
+option(TSD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSD_BUILD_BENCH "Build tsdbench (Google Benchmark)" ON)
+
+# Third-party libraries, all from Debian packages (scripts/install-deps).
+find_package(CGAL REQUIRED)
+find_package(GEOS 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TSD_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TSD_GIT_COMMIT)
+  set(TSD_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(planning)
+add_subdirectory(apps)
+
+if(TSD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

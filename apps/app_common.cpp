@@ -1,0 +1,62 @@
+#include "app_common.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "tsd/core/error.hpp"
+#include "tsd/core/version.hpp"
+
+namespace tsd::apps {
+
+void print_error(const std::string& program, const std::string& subject, const std::string& message) {
+  std::cerr << format_error_line(program, subject, message) << '\n';
+}
+
+void add_version_flag(CLI::App& app, const std::string& program) {
+  app.set_version_flag("--version", program + " " + version() + " (" + git_commit() + ")");
+}
+
+Vec2 parse_point(const std::string& text, const std::string& flag) {
+  const auto comma = text.find(',');
+  auto number = [&](const std::string& s) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
+      throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text + "'");
+    }
+    return v;
+  };
+  if (comma == std::string::npos) throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text + "'");
+  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+int run_main(const std::string& program, CLI::App& app, int argc, char** argv,
+             const std::function<int()>& body) {
+  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << app.help();
+      return 0;
+    } catch (const CLI::CallForVersion&) {
+      std::cout << app.version() << '\n';
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      print_error(program, "", std::string(e.what()) + " (see --help)");
+      return static_cast<int>(ErrorKind::kUsage);
+    }
+    return body();
+  } catch (const Error& e) {
+    print_error(program, e.subject(), e.what());
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    print_error(program, "", "internal error: out of memory");
+    return static_cast<int>(ErrorKind::kInternal);
+  } catch (const std::exception& e) {
+    print_error(program, "", std::string("internal error: ") + e.what());
+    return static_cast<int>(ErrorKind::kInternal);
+  }
+}
+
+}  // namespace tsd::apps

@@ -1,0 +1,63 @@
+// tsdplan: a floor plan in, the task-space-decomposition sub-goal route out (CONTRACTS.md).
+
+#include <iostream>
+
+#include "app_common.hpp"
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/geometry/map_io.hpp"
+#include "tsd/planning/planner.hpp"
+#include "tsd/planning/writers.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tsd;
+  const std::string program = "tsdplan";
+  CLI::App app{"Plans the sub-goal route a pushing robot follows through a polygon map."};
+  tsd::apps::add_version_flag(app, program);
+
+  std::string map_path;
+  planning::PlannerConfig config;
+  std::string start_text;
+  std::string goal_text;
+  std::string geojson_path;
+  std::string svg_path;
+  std::string nav2_path;
+  bool json = false;
+  app.add_option("MAP", map_path, "map file (WKT, metres)")->required();
+  app.add_option("--lmax", config.lmax_m, "L_max^w: longest leg between sub-goals, m")->default_val(config.lmax_m);
+  app.add_option("--clearance", config.clearance_m, "object centre to walls, m (default: pallet half-diagonal + 0.1)")
+      ->default_val(config.clearance_m);
+  app.add_option("--method", config.method, "paper: Algorithms 2-4; auto: shortest path with clearance")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, planning::Method>{{"paper", planning::Method::kPaper}, {"auto", planning::Method::kAuto}}))
+      ->default_str("auto");
+  app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
+  app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
+  app.add_option("--geojson", geojson_path, "write the GeoJSON here ('-' for stdout)");
+  app.add_option("--svg", svg_path, "write the SVG drawing here");
+  app.add_option("--nav2-graph", nav2_path, "write a nav2 route-server graph here");
+  app.add_flag("--json", json, "print one summary line instead of the GeoJSON");
+  bool quiet = false;
+  app.add_flag("--quiet", quiet, "no progress output (tsdplan prints none)");
+
+  return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    planning::Endpoints ends;
+    if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
+    if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
+    const geometry::Map map = geometry::read_map_file(map_path);
+    const planning::PlanResult result = planning::plan_route(map, config, ends);
+    if (!result.ok) {
+      tsd::apps::print_error(program, map_path, result.message);
+      return 1;
+    }
+    const planning::Route& route = result.route;
+    if (!geojson_path.empty()) write_file_atomic(geojson_path, planning::route_to_geojson(route));
+    if (!svg_path.empty()) write_file_atomic(svg_path, planning::route_to_svg(route));
+    if (!nav2_path.empty()) write_file_atomic(nav2_path, planning::route_to_nav2_graph(route));
+    if (json) {
+      std::cout << planning::route_summary_json(route, result.plan_ms) << '\n';
+    } else if (geojson_path.empty() && svg_path.empty() && nav2_path.empty()) {
+      std::cout << planning::route_to_geojson(route);
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,42 @@
+#pragma once
+// Seeded map generators for tests, benchmarks and experiments: mazes, corridors along a
+// polyline (spirals, zigzags, random walks) and rooms with pillars. Same arguments, same map.
+
+#include <cstdint>
+#include <vector>
+
+#include "tsd/geometry/map.hpp"
+
+namespace tsd::geometry {
+
+/// A perfect maze on a grid (a random spanning tree of the cells, depth-first).
+struct MazeSpec {
+  int rows = 10;            ///< cells (≥ 1)
+  int cols = 10;            ///< cells (≥ 1)
+  double cell_m = 4.0;      ///< m, grid pitch
+  double wall_m = 1.0;      ///< m, wall thickness; corridors are cell_m − wall_m wide
+  std::uint64_t seed = 1;   ///< the spanning tree's random choices
+};
+
+/// The maze's free space, start at the centre of cell (0, 0), goal at cell (rows−1, cols−1).
+Map make_maze(const MazeSpec& spec);
+
+/// A corridor of `width_m` along `centreline` (mitred bends), start and goal at its ends.
+/// Precondition: at least two distinct points.
+Map make_corridor(const std::vector<Vec2>& centreline, double width_m);
+
+/// A square spiral corridor with `turns` quarter-turns, legs growing by `pitch_m`.
+Map make_spiral(int turns, double pitch_m, double width_m);
+
+/// A zigzag corridor: `legs` legs of `leg_m`, alternating by `bend_deg` (sharp when large).
+Map make_zigzag(int legs, double leg_m, double bend_deg, double width_m);
+
+/// A `w_m` × `h_m` room with a grid of square pillars (holes) of side `pillar_m`, spaced
+/// `spacing_m`; start and goal in opposite corners.
+Map make_pillared_room(double w_m, double h_m, double pillar_m, double spacing_m);
+
+/// A random corridor: a seeded random walk of `legs` legs (3–7 m, turns up to ±110°),
+/// `width_m` wide; start and goal at its ends. May have holes where the walk crosses itself.
+Map make_random_corridor(std::uint64_t seed, int legs, double width_m);
+
+}  // namespace tsd::geometry

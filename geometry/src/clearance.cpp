@@ -1,0 +1,105 @@
+#include "tsd/geometry/clearance.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "geos_context.hpp"
+#include "geos_convert.hpp"
+#include "tsd/core/error.hpp"
+
+namespace tsd::geometry {
+
+using detail::GeomPtr;
+using detail::PreparedPtr;
+
+struct ClearanceMap::Impl {
+  detail::GeosContext ctx;
+  GeomPtr polygon{nullptr, {nullptr}};
+  GeomPtr walls{nullptr, {nullptr}};
+  PreparedPtr prepared_polygon{nullptr, {nullptr}};
+  PreparedPtr prepared_walls{nullptr, {nullptr}};
+  std::vector<GeomPtr> component_geoms;
+  std::vector<PreparedPtr> prepared_components;
+};
+
+ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int quadrant_segments,
+                           CornerStyle corners)
+    : clearance_m_(clearance_m), impl_(std::make_unique<Impl>()) {
+  GEOSContextHandle_t ctx = impl_->ctx.get();
+  impl_->polygon = detail::make_geos_polygon(ctx, polygon);
+  impl_->walls = GeomPtr(GEOSBoundary_r(ctx, impl_->polygon.get()), {ctx});
+  impl_->prepared_polygon = PreparedPtr(GEOSPrepare_r(ctx, impl_->polygon.get()), {ctx});
+  impl_->prepared_walls = PreparedPtr(GEOSPrepare_r(ctx, impl_->walls.get()), {ctx});
+
+  // Round joins are drawn as chords, which lie nearer the wall corner than the true arc: the
+  // region is larger than the exact erosion by at most tolerance(), never smaller, so every
+  // point that keeps the clearance exactly is inside it.
+  tolerance_m_ = corners == CornerStyle::kMitre
+                     ? 0.0
+                     : clearance_m * (1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments)));
+  GEOSBufferParams* params = GEOSBufferParams_create_r(ctx);
+  GEOSBufferParams_setQuadrantSegments_r(ctx, params, quadrant_segments);
+  if (corners == CornerStyle::kMitre) {
+    // A bevel sits mitre_limit × clearance from the corner, so it keeps the clearance too.
+    GEOSBufferParams_setJoinStyle_r(ctx, params, GEOSBUF_JOIN_MITRE);
+    GEOSBufferParams_setMitreLimit_r(ctx, params, 2.0);
+  } else {
+    GEOSBufferParams_setJoinStyle_r(ctx, params, GEOSBUF_JOIN_ROUND);
+  }
+  GeomPtr eroded(GEOSBufferWithParams_r(ctx, impl_->polygon.get(), params, -clearance_m),
+                 {ctx});
+  GEOSBufferParams_destroy_r(ctx, params);
+  if (!eroded) {
+    throw Error(ErrorKind::kInternal, "", "GEOS buffer failed: " + impl_->ctx.take_error());
+  }
+  components_ = detail::read_geos_polygons(ctx, eroded.get());
+  for (const PolygonData& c : components_) {
+    impl_->component_geoms.push_back(detail::make_geos_polygon(ctx, c));
+    impl_->prepared_components.emplace_back(GEOSPrepare_r(ctx, impl_->component_geoms.back().get()),
+                                            detail::PreparedDeleter{ctx});
+  }
+}
+
+ClearanceMap::~ClearanceMap() = default;
+
+double ClearanceMap::wall_distance(Vec2 p) const {
+  GEOSContextHandle_t ctx = impl_->ctx.get();
+  const GeomPtr g = detail::make_geos_point(ctx, p);
+  double d = 0.0;
+  GEOSPreparedDistance_r(ctx, impl_->prepared_walls.get(), g.get(), &d);
+  return d;
+}
+
+double ClearanceMap::wall_distance(Vec2 a, Vec2 b) const {
+  if (a == b) return wall_distance(a);
+  GEOSContextHandle_t ctx = impl_->ctx.get();
+  const GeomPtr g = detail::make_geos_segment(ctx, a, b);
+  double d = 0.0;
+  GEOSPreparedDistance_r(ctx, impl_->prepared_walls.get(), g.get(), &d);
+  return d;
+}
+
+bool ClearanceMap::inside(Vec2 p) const {
+  GEOSContextHandle_t ctx = impl_->ctx.get();
+  const GeomPtr g = detail::make_geos_point(ctx, p);
+  return GEOSPreparedContainsProperly_r(ctx, impl_->prepared_polygon.get(), g.get()) == 1;
+}
+
+bool ClearanceMap::segment_clear(Vec2 a, Vec2 b) const {
+  // A segment that stays a positive distance from every wall cannot cross one, so one endpoint
+  // inside is enough.
+  return inside(a) && wall_distance(a, b) >= clearance_m_ - tolerance_m_ - 1e-9;
+}
+
+int ClearanceMap::component_of(Vec2 p) const {
+  GEOSContextHandle_t ctx = impl_->ctx.get();
+  const GeomPtr g = detail::make_geos_point(ctx, p);
+  for (std::size_t i = 0; i < impl_->prepared_components.size(); ++i) {
+    if (GEOSPreparedCovers_r(ctx, impl_->prepared_components[i].get(), g.get()) == 1) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+}  // namespace tsd::geometry

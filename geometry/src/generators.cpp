@@ -1,0 +1,162 @@
+#include "tsd/geometry/generators.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "geos_context.hpp"
+#include "geos_convert.hpp"
+#include "tsd/core/error.hpp"
+
+namespace tsd::geometry {
+namespace {
+
+using detail::GeomPtr;
+using detail::GeosContext;
+
+GEOSGeometry* rectangle(GEOSContextHandle_t ctx, double x0, double y0, double x1, double y1) {
+  PolygonData r{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
+  return detail::make_geos_polygon(ctx, r).release();
+}
+
+/// The largest polygon of `g` (unions of touching pieces are one polygon; this is defensive).
+PolygonData largest(GEOSContextHandle_t ctx, const GEOSGeometry* g) {
+  auto polys = detail::read_geos_polygons(ctx, g);
+  if (polys.empty()) throw Error(ErrorKind::kInternal, "", "generator produced an empty map");
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < polys.size(); ++i) {
+    if (signed_area(polys[i].outer) > signed_area(polys[best].outer)) best = i;
+  }
+  return polys[best];
+}
+
+/// Uniform integer in [0, n) from the generator's raw output, the same on every platform.
+std::size_t pick(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+
+}  // namespace
+
+Map make_maze(const MazeSpec& spec) {
+  const int rows = spec.rows;
+  const int cols = spec.cols;
+  std::mt19937_64 rng(spec.seed);
+  std::vector<char> seen(static_cast<std::size_t>(rows * cols), 0);
+  std::vector<std::pair<int, int>> links;  // (cell, neighbour) pairs with the wall removed
+  std::vector<int> stack{0};
+  seen[0] = 1;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    const int r = c / cols;
+    const int k = c % cols;
+    std::vector<int> next;
+    if (r > 0 && !seen[static_cast<std::size_t>(c - cols)]) next.push_back(c - cols);
+    if (r + 1 < rows && !seen[static_cast<std::size_t>(c + cols)]) next.push_back(c + cols);
+    if (k > 0 && !seen[static_cast<std::size_t>(c - 1)]) next.push_back(c - 1);
+    if (k + 1 < cols && !seen[static_cast<std::size_t>(c + 1)]) next.push_back(c + 1);
+    if (next.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const int n = next[pick(rng, next.size())];
+    seen[static_cast<std::size_t>(n)] = 1;
+    links.emplace_back(c, n);
+    stack.push_back(n);
+  }
+
+  GeosContext ctx;
+  const double h = spec.wall_m / 2;
+  const double s = spec.cell_m;
+  std::vector<GEOSGeometry*> pieces;
+  for (int c = 0; c < rows * cols; ++c) {
+    const double x = (c % cols) * s;
+    const double y = (c / cols) * s;
+    pieces.push_back(rectangle(ctx.get(), x + h, y + h, x + s - h, y + s - h));
+  }
+  for (auto [a, b] : links) {
+    const double x = (std::min(a, b) % cols) * s;
+    const double y = (std::min(a, b) / cols) * s;
+    const bool horizontal = std::abs(a - b) == 1;
+    pieces.push_back(horizontal ? rectangle(ctx.get(), x + h, y + h, x + 2 * s - h, y + s - h)
+                                : rectangle(ctx.get(), x + h, y + h, x + s - h, y + 2 * s - h));
+  }
+  GeomPtr all(GEOSGeom_createCollection_r(ctx.get(), GEOS_MULTIPOLYGON, pieces.data(),
+                                          static_cast<unsigned>(pieces.size())),
+              {ctx.get()});
+  GeomPtr merged(GEOSUnaryUnion_r(ctx.get(), all.get()), {ctx.get()});
+  Map map;
+  map.parts.push_back(largest(ctx.get(), merged.get()));
+  map.start = Vec2{s / 2, s / 2};
+  map.goal = Vec2{(cols - 0.5) * s, (rows - 0.5) * s};
+  return map;
+}
+
+Map make_corridor(const std::vector<Vec2>& centreline, double width_m) {
+  GeosContext ctx;
+  GEOSCoordSequence* seq = GEOSCoordSeq_create_r(ctx.get(), static_cast<unsigned>(centreline.size()), 2);
+  for (std::size_t i = 0; i < centreline.size(); ++i) {
+    GEOSCoordSeq_setXY_r(ctx.get(), seq, static_cast<unsigned>(i), centreline[i].x, centreline[i].y);
+  }
+  GeomPtr line(GEOSGeom_createLineString_r(ctx.get(), seq), {ctx.get()});
+  GEOSBufferParams* params = GEOSBufferParams_create_r(ctx.get());
+  GEOSBufferParams_setEndCapStyle_r(ctx.get(), params, GEOSBUF_CAP_SQUARE);
+  GEOSBufferParams_setJoinStyle_r(ctx.get(), params, GEOSBUF_JOIN_MITRE);
+  GEOSBufferParams_setMitreLimit_r(ctx.get(), params, 2.0);
+  GeomPtr corridor(GEOSBufferWithParams_r(ctx.get(), line.get(), params, width_m / 2), {ctx.get()});
+  GEOSBufferParams_destroy_r(ctx.get(), params);
+  Map map;
+  map.parts.push_back(largest(ctx.get(), corridor.get()));
+  map.start = centreline.front();
+  map.goal = centreline.back();
+  return map;
+}
+
+Map make_spiral(int turns, double pitch_m, double width_m) {
+  std::vector<Vec2> pts{{0, 0}};
+  const Vec2 dirs[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  for (int i = 0; i < turns; ++i) {
+    const double len = pitch_m * (1 + i / 2);
+    pts.push_back(pts.back() + len * dirs[i % 4]);
+  }
+  return make_corridor(pts, width_m);
+}
+
+Map make_zigzag(int legs, double leg_m, double bend_deg, double width_m) {
+  std::vector<Vec2> pts{{0, 0}};
+  const double half = bend_deg * std::numbers::pi / 360.0;
+  for (int i = 0; i < legs; ++i) {
+    // Legs alternate ±(180° − bend)/2 from the x axis, so consecutive legs meet at `bend`.
+    const double a = (i % 2 == 0 ? 1 : -1) * (std::numbers::pi / 2 - half);
+    pts.push_back(pts.back() + leg_m * Vec2{std::cos(a), std::sin(a)});
+  }
+  return make_corridor(pts, width_m);
+}
+
+Map make_pillared_room(double w_m, double h_m, double pillar_m, double spacing_m) {
+  Map map;
+  PolygonData room{{{0, 0}, {w_m, 0}, {w_m, h_m}, {0, h_m}}, {}};
+  for (double y = spacing_m; y + pillar_m / 2 < h_m - spacing_m / 2; y += spacing_m) {
+    for (double x = spacing_m; x + pillar_m / 2 < w_m - spacing_m / 2; x += spacing_m) {
+      const double p = pillar_m / 2;
+      room.holes.push_back({{x - p, y - p}, {x - p, y + p}, {x + p, y + p}, {x + p, y - p}});
+    }
+  }
+  map.parts.push_back(std::move(room));
+  map.start = Vec2{1.5, 1.5};
+  map.goal = Vec2{w_m - 1.5, h_m - 1.5};
+  return map;
+}
+
+Map make_random_corridor(std::uint64_t seed, int legs, double width_m) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  std::vector<Vec2> pts{{0, 0}};
+  double heading = uniform(-std::numbers::pi, std::numbers::pi);
+  for (int i = 0; i < legs; ++i) {
+    if (i > 0) heading += uniform(-110.0, 110.0) * std::numbers::pi / 180.0;
+    pts.push_back(pts.back() + uniform(3.0, 7.0) * Vec2{std::cos(heading), std::sin(heading)});
+  }
+  return make_corridor(pts, width_m);
+}
+
+}  // namespace tsd::geometry

@@ -1,0 +1,198 @@
+#include "tsd/geometry/map_io.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "geos_context.hpp"
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
+
+namespace tsd::geometry {
+namespace {
+
+using detail::GeomPtr;
+using detail::GeosContext;
+
+[[noreturn]] void fail(const std::string& source, const std::string& why) {
+  throw Error(ErrorKind::kInvalidData, source, "invalid map: " + why);
+}
+
+/// Reads a GEOS ring into a Ring: closing vertex and repeated consecutive vertices dropped.
+Ring read_ring(GeosContext& ctx, const GEOSGeometry* ring, const std::string& source,
+               const std::string& where) {
+  const GEOSCoordSequence* seq = GEOSGeom_getCoordSeq_r(ctx.get(), ring);
+  unsigned int n = 0;
+  GEOSCoordSeq_getSize_r(ctx.get(), seq, &n);
+  Ring out;
+  out.reserve(n);
+  for (unsigned int i = 0; i < n; ++i) {
+    double x = 0.0;
+    double y = 0.0;
+    GEOSCoordSeq_getXY_r(ctx.get(), seq, i, &x, &y);
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      fail(source, fmt::format("non-finite coordinate ({} {}) at vertex {} of {}", x, y, i, where));
+    }
+    const Vec2 p{x, y};
+    if (out.empty() || !(out.back() == p)) out.push_back(p);
+  }
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+PolygonData read_polygon(GeosContext& ctx, const GEOSGeometry* poly, const std::string& source,
+                         std::size_t part) {
+  PolygonData data;
+  const std::string where = fmt::format("polygon {}", part);
+  data.outer = read_ring(ctx, GEOSGetExteriorRing_r(ctx.get(), poly), source, where + " shell");
+  if (signed_area(data.outer) < 0) std::reverse(data.outer.begin(), data.outer.end());
+  const int holes = GEOSGetNumInteriorRings_r(ctx.get(), poly);
+  for (int h = 0; h < holes; ++h) {
+    Ring ring = read_ring(ctx, GEOSGetInteriorRingN_r(ctx.get(), poly, h), source,
+                          fmt::format("{} hole {}", where, h + 1));
+    if (signed_area(ring) > 0) std::reverse(ring.begin(), ring.end());
+    data.holes.push_back(std::move(ring));
+  }
+  return data;
+}
+
+/// GEOS's own validity reason and location, as shapely's explain_validity prints them.
+void check_valid(GeosContext& ctx, const GEOSGeometry* g, const std::string& source) {
+  char* reason = nullptr;
+  GEOSGeometry* location = nullptr;
+  const char valid = GEOSisValidDetail_r(ctx.get(), g, 0, &reason, &location);
+  if (valid == 1) return;
+  std::string why = reason != nullptr ? reason : ctx.take_error();
+  if (location != nullptr) {
+    double x = 0.0;
+    double y = 0.0;
+    GEOSGeomGetX_r(ctx.get(), location, &x);
+    GEOSGeomGetY_r(ctx.get(), location, &y);
+    why += fmt::format(" at ({} {})", x, y);
+    GEOSGeom_destroy_r(ctx.get(), location);
+  }
+  if (reason != nullptr) GEOSFree_r(ctx.get(), reason);
+  fail(source, why.empty() ? "invalid geometry" : why);
+}
+
+void add_polygons(GeosContext& ctx, const GEOSGeometry* g, const std::string& source, Map& map) {
+  const int type = GEOSGeomTypeId_r(ctx.get(), g);
+  if (type == GEOS_POLYGON) {
+    if (GEOSisEmpty_r(ctx.get(), g) == 1) fail(source, "the polygon is empty");
+    map.parts.push_back(read_polygon(ctx, g, source, map.parts.size()));
+  } else if (type == GEOS_MULTIPOLYGON) {
+    for (int i = 0, n = GEOSGetNumGeometries_r(ctx.get(), g); i < n; ++i) {
+      add_polygons(ctx, GEOSGetGeometryN_r(ctx.get(), g, i), source, map);
+    }
+  } else {
+    char* name = GEOSGeomType_r(ctx.get(), g);
+    const std::string type_name = name != nullptr ? name : "geometry";
+    GEOSFree_r(ctx.get(), name);
+    fail(source, type_name +
+                     " is not a polygon: a map is a POLYGON, a MULTIPOLYGON, or a "
+                     "GEOMETRYCOLLECTION of polygons with a start and a goal POINT");
+  }
+}
+
+Vec2 read_point(GeosContext& ctx, const GEOSGeometry* g, const std::string& source) {
+  if (GEOSisEmpty_r(ctx.get(), g) == 1) fail(source, "POINT EMPTY cannot be a start or goal");
+  double x = 0.0;
+  double y = 0.0;
+  GEOSGeomGetX_r(ctx.get(), g, &x);
+  GEOSGeomGetY_r(ctx.get(), g, &y);
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    fail(source, fmt::format("non-finite coordinate ({} {}) in a POINT", x, y));
+  }
+  return {x, y};
+}
+
+}  // namespace
+
+Map parse_map_wkt(std::string_view wkt, const std::string& source) {
+  if (wkt.find_first_not_of(" \t\r\n") == std::string_view::npos) fail(source, "the file is empty");
+  if (wkt.find('\0') != std::string_view::npos) fail(source, "the file is not text (NUL byte)");
+  GeosContext ctx;
+  GEOSWKTReader* reader = GEOSWKTReader_create_r(ctx.get());
+  const std::string text(wkt);
+  GeomPtr geom(GEOSWKTReader_read_r(ctx.get(), reader, text.c_str()), {ctx.get()});
+  GEOSWKTReader_destroy_r(ctx.get(), reader);
+  if (!geom) {
+    const std::string e = ctx.take_error();
+    fail(source, e.empty() ? "not WKT" : e);
+  }
+
+  Map map;
+  std::vector<const GEOSGeometry*> points;
+  if (GEOSGeomTypeId_r(ctx.get(), geom.get()) == GEOS_GEOMETRYCOLLECTION) {
+    for (int i = 0, n = GEOSGetNumGeometries_r(ctx.get(), geom.get()); i < n; ++i) {
+      const GEOSGeometry* member = GEOSGetGeometryN_r(ctx.get(), geom.get(), i);
+      if (GEOSGeomTypeId_r(ctx.get(), member) == GEOS_POINT) {
+        points.push_back(member);
+      } else {
+        add_polygons(ctx, member, source, map);
+        check_valid(ctx, member, source);
+      }
+    }
+    if (points.size() != 0 && points.size() != 2) {
+      fail(source, fmt::format("GEOMETRYCOLLECTION has {} POINT(s); expected 2 (start, then goal) "
+                               "or none",
+                               points.size()));
+    }
+  } else {
+    add_polygons(ctx, geom.get(), source, map);
+    check_valid(ctx, geom.get(), source);
+  }
+  if (map.parts.empty()) fail(source, "no polygon in the map");
+  if (points.size() == 2) {
+    map.start = read_point(ctx, points[0], source);
+    map.goal = read_point(ctx, points[1], source);
+  }
+  return map;
+}
+
+Map read_map_file(const std::string& path) { return parse_map_wkt(read_file(path), path); }
+
+namespace {
+
+void append_ring(std::string& out, const Ring& r) {
+  out += '(';
+  for (std::size_t i = 0; i <= r.size(); ++i) {
+    const Vec2 p = r[i % r.size()];
+    out += fmt::format("{}{} {}", i == 0 ? "" : ", ", p.x, p.y);
+  }
+  out += ')';
+}
+
+void append_polygon(std::string& out, const PolygonData& poly) {
+  out += '(';
+  append_ring(out, poly.outer);
+  for (const Ring& h : poly.holes) {
+    out += ", ";
+    append_ring(out, h);
+  }
+  out += ')';
+}
+
+}  // namespace
+
+std::string to_wkt(const Map& map) {
+  std::string body;
+  if (map.parts.size() == 1) {
+    body = "POLYGON ";
+    append_polygon(body, map.parts[0]);
+  } else {
+    body = "MULTIPOLYGON (";
+    for (std::size_t i = 0; i < map.parts.size(); ++i) {
+      if (i > 0) body += ", ";
+      append_polygon(body, map.parts[i]);
+    }
+    body += ')';
+  }
+  if (!map.start || !map.goal) return body;
+  return fmt::format("GEOMETRYCOLLECTION ({}, POINT ({} {}), POINT ({} {}))", body, map.start->x,
+                     map.start->y, map.goal->x, map.goal->y);
+}
+
+}  // namespace tsd::geometry

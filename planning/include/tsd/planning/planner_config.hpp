@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+namespace tsd::planning {
+
+/// Which route builder runs.
+enum class Method {
+  kPaper,  ///< Algorithms 2–4: midpoints ordered by a shortest path, legs split by Algorithm 3
+  kAuto,   ///< shortest path that keeps the clearance, legs split evenly (our default)
+};
+
+/// "paper" / "auto".
+const char* method_name(Method m);
+
+/// The pallet's half-diagonal, m: sqrt(0.6² + 0.4²), the radius it sweeps turning in place.
+inline constexpr double kPalletHalfDiagonal = 0.7211102550927979;
+/// Added to the half-diagonal for the default clearance, m. Equal to the paper's ε_margin.
+inline constexpr double kClearanceMargin = 0.1;
+
+/// Everything the planner needs besides the map.
+struct PlannerConfig {
+  double lmax_m = 4.0;  ///< m, L_max^w: longest leg between sub-goals (> 0)
+  double clearance_m = kPalletHalfDiagonal + kClearanceMargin;  ///< m, object centre to walls (≥ 0)
+  Method method = Method::kAuto;
+  int arc_segments = 16;  ///< chords per quarter circle when eroding the free space (≥ 2)
+
+  /// Throws Error(kUsage) naming the field, its value and the rule.
+  void validate() const;
+};
+
+}  // namespace tsd::planning

@@ -1,0 +1,135 @@
+#include "tsd/planning/planner.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "route_steps.hpp"
+#include "shortest_path.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/geometry/clearance.hpp"
+#include "tsd/geometry/navmesh.hpp"
+#include "tsd/geometry/workspace.hpp"
+
+namespace tsd::planning {
+namespace {
+
+std::string where(Vec2 p) { return fmt::format("({:.2f} {:.2f})", p.x, p.y); }
+
+/// The part holding `p`, or throws naming where `p` is instead.
+std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, const char* name,
+                         bool from_flag) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].contains(p)) return i;
+  }
+  std::string why = "outside the free space";
+  for (const auto& ws : parts) {
+    if (const std::size_t h = ws.hole_containing(p); h > 0) why = fmt::format("inside hole {} (an obstacle)", h);
+  }
+  throw Error(from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData, from_flag ? std::string("--") + name : "",
+              fmt::format("{} {} is {}", name, where(p), why));
+}
+
+PlanResult no_route(std::string message) {
+  PlanResult r;
+  r.ok = false;
+  r.message = std::move(message);
+  return r;
+}
+
+}  // namespace
+
+PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, const Endpoints& overrides) {
+  const auto t0 = std::chrono::steady_clock::now();
+  config.validate();
+  const std::optional<Vec2> start = overrides.start ? overrides.start : map.start;
+  const std::optional<Vec2> goal = overrides.goal ? overrides.goal : map.goal;
+  if (!start || !goal) {
+    throw Error(ErrorKind::kUsage, "", "the map has no start and goal points: give --start X,Y and --goal X,Y");
+  }
+
+  std::vector<geometry::Workspace> parts;
+  for (const auto& p : map.parts) parts.emplace_back(p);
+  const std::size_t part = part_holding(parts, *start, "start", overrides.start.has_value());
+  const std::size_t goal_part = part_holding(parts, *goal, "goal", overrides.goal.has_value());
+  if (part != goal_part) {
+    return no_route(fmt::format("no feasible route: start {} and goal {} lie in different parts of the map "
+                                "(polygons {} and {}), which no passage connects",
+                                where(*start), where(*goal), part, goal_part));
+  }
+  const geometry::Workspace& ws = parts[part];
+  const double c = config.clearance_m;
+  const geometry::ClearanceMap clearance(ws.polygon(), c, config.arc_segments);
+  for (const auto& [p, name] : {std::pair{*start, "start"}, std::pair{*goal, "goal"}}) {
+    const double d = clearance.wall_distance(p);
+    if (d < c - clearance.tolerance() || clearance.component_of(p) < 0) {
+      return no_route(fmt::format("no feasible route: {} {} is {:.2f} m from the nearest wall, nearer than "
+                                  "the {:.2f} m clearance the pallet needs",
+                                  name, where(p), d, c));
+    }
+  }
+  if (clearance.component_of(*start) != clearance.component_of(*goal)) {
+    const Bottleneck b = find_bottleneck(ws.polygon(), *start, *goal, c, config.arc_segments);
+    return no_route(fmt::format("no feasible route: passage of {:.2f} m near {} is narrower than the {:.2f} m "
+                                "the pallet needs",
+                                b.width_m, where(b.where), 2 * c));
+  }
+
+  Route route;
+  route.start = *start;
+  route.goal = *goal;
+  route.method = config.method;
+  route.lmax_m = config.lmax_m;
+  route.clearance_m = c;
+  route.workspace = ws.polygon();
+  for (const auto& v : ws.classify_vertices()) {
+    if (v.kind != geometry::VertexKind::kFlat) route.vertices.push_back(v);
+  }
+  // Only pairs whose midpoint the pallet can occupy: across the corridor, not along a wall
+  // (docs/paper-mapping.md, Algorithm 2).
+  const int free_component = clearance.component_of(*start);
+  route.midpoints = geometry::generate_midpoints(
+      ws, [&clearance, free_component](Vec2 m) { return clearance.component_of(m) == free_component; });
+
+  std::vector<Vec2> waypoints;
+  if (config.method == Method::kPaper) {
+    auto ordered = order_midpoints(clearance, *start, *goal, route.midpoints);
+    if (!ordered) {
+      return no_route("no feasible route: the paper's midpoint graph does not connect start and goal "
+                      "with the clearance; --method auto plans without it");
+    }
+    waypoints = std::move(*ordered);
+  } else {
+    // Plan in the mitred erosion (one turn per corner) when it connects start and goal; it is a
+    // little smaller than the exact one, so fall back to that for passages only it admits.
+    const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments, geometry::CornerStyle::kMitre);
+    const bool use_mitred = mitred.component_of(*start) >= 0 && mitred.component_of(*start) == mitred.component_of(*goal);
+    const geometry::ClearanceMap& space = use_mitred ? mitred : clearance;
+    const geometry::NavMesh mesh(space.components()[static_cast<std::size_t>(space.component_of(*start))]);
+    auto path = shortest_path(mesh, *start, *goal);
+    if (!path) throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
+    waypoints = std::move(*path);
+  }
+  const auto rule = config.method == Method::kPaper ? geometry::SplitRule::kPaper : geometry::SplitRule::kEven;
+  route.subgoals = subgoals_along(waypoints, config.lmax_m, rule);
+  if (route.subgoals.empty()) route.subgoals.push_back(*goal);  // start == goal
+  route.length_m = polyline_length(route.polyline());
+
+  // The contract, checked rather than assumed: every leg keeps the clearance.
+  const auto line = route.polyline();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (!(line[i - 1] == line[i]) && !clearance.segment_clear(line[i - 1], line[i])) {
+      throw Error(ErrorKind::kInternal, "",
+                  fmt::format("leg {} from {} to {} comes within {:.4f} m of a wall (clearance {:.4f} m)", i,
+                              where(line[i - 1]), where(line[i]), clearance.wall_distance(line[i - 1], line[i]), c));
+    }
+  }
+
+  PlanResult result;
+  result.ok = true;
+  result.route = std::move(route);
+  result.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tsd::planning

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(TSD_MAPS_DIR ${CMAKE_SOURCE_DIR}/maps)
+
+add_executable(geometry_tests
+  geometry/test_map_io.cpp
+  geometry/test_workspace.cpp
+  geometry/test_midpoints.cpp
+  geometry/test_split.cpp
+  geometry/test_clearance.cpp)
+# Tests of the geometry module may look inside it (exact EPECK points of split_segment).
+target_include_directories(geometry_tests PRIVATE ${CMAKE_SOURCE_DIR}/geometry/src)
+target_link_libraries(geometry_tests PRIVATE tsd::geometry CGAL::CGAL GTest::gtest_main)
+target_compile_definitions(geometry_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
+
+add_executable(planning_tests
+  planning/test_funnel.cpp
+  planning/test_planner.cpp
+  planning/test_properties.cpp
+  planning/test_writers.cpp)
+target_include_directories(planning_tests PRIVATE ${CMAKE_SOURCE_DIR}/planning/src)
+target_link_libraries(planning_tests PRIVATE tsd::planning nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(planning_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
+
+gtest_discover_tests(geometry_tests PROPERTIES TIMEOUT 120)
+gtest_discover_tests(planning_tests PROPERTIES TIMEOUT 300)
+
+# The command-line contract: exit codes, error lines, output files (tests/apps/cli_tests.sh).
+add_test(NAME cli.tsdplan
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdplan_cli.sh $<TARGET_FILE:tsdplan> ${TSD_MAPS_DIR})
+set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT 300)
