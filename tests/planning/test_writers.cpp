@@ -246,6 +246,21 @@ TEST(SvgWriter, MapYAxisPointsUp) {
   EXPECT_NEAR(start_cy - goal_y, 600.0, 0.01);
 }
 
+// Found on maze.wkt: forty sub-goals a few px apart round a corner drew their numbers on top of
+// each other.
+TEST(SvgWriter, CrowdedSubgoalsKeepNumbersApart) {
+  Route r = l_shaped_route();
+  r.subgoals.clear();
+  for (int i = 0; i < 40; ++i) r.subgoals.push_back({5.0 + 0.01 * i, 3.0});
+  r.subgoals.push_back(r.goal);
+  const std::string svg = route_to_svg(r);
+  EXPECT_NE(svg.find(">40</text>"), std::string::npos) << "the goal's number always shows";
+  EXPECT_NE(svg.find(">0</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">1</text>"), std::string::npos) << "0.01 m = 1 px from sub-goal 0";
+  EXPECT_NE(svg.find("too crowded to number"), std::string::npos);
+  EXPECT_EQ(route_to_svg(l_shaped_route()).find("too crowded"), std::string::npos);
+}
+
 TEST(Nav2Writer, GraphOfForwardLegs) {
   const Route r = l_shaped_route();
   const json g = json::parse(route_to_nav2_graph(r));
