@@ -31,12 +31,13 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   impl_->prepared_polygon = PreparedPtr(GEOSPrepare_r(ctx, impl_->polygon.get()), {ctx});
   impl_->prepared_walls = PreparedPtr(GEOSPrepare_r(ctx, impl_->walls.get()), {ctx});
 
-  // Round joins are drawn as chords, which lie nearer the wall corner than the true arc: the
-  // region is larger than the exact erosion by at most tolerance(), never smaller, so every
-  // point that keeps the clearance exactly is inside it.
+  // Round joins are drawn as chords, which lie nearer the wall corner than the true arc, and
+  // GEOS simplifies the input ring by up to 1% of the distance before offsetting it: the
+  // region may reach that much nearer the walls, never less near, so every point that keeps
+  // the clearance exactly is inside it.
   tolerance_m_ = corners == CornerStyle::kMitre
-                     ? 0.0
-                     : clearance_m * (1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments)));
+                     ? 0.01 * clearance_m
+                     : clearance_m * (0.01 + 1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments)));
   GEOSBufferParams* params = GEOSBufferParams_create_r(ctx);
   GEOSBufferParams_setQuadrantSegments_r(ctx, params, quadrant_segments);
   if (corners == CornerStyle::kMitre) {

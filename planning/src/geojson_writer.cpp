@@ -19,10 +19,10 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // Rounding to a micrometre makes the output byte-identical across runs and platforms that differ
-// only in the last bits, and keeps it short; nlohmann prints the shortest decimal that reads back
-// to the same double, so 2.5 is written "2.5".
-// Dividing by the exact integer `per_unit` (rather than multiplying by 1e-6, which is inexact)
-// gives the double nearest the rounded decimal, so it prints without a tail of 9s or 0s.
+// only in the last bits, and keeps it short: nlohmann prints the shortest decimal that reads back
+// to the same double, so 2.5 is written "2.5". Dividing by the exact integer `per_unit` (rather
+// than multiplying by the inexact 1e-6) gives the double nearest the rounded decimal, so no tail
+// of 9s appears.
 double round_to(double v, double per_unit) {
   const double r = std::round(v * per_unit) / per_unit;
   return r == 0.0 ? 0.0 : r;  // never "-0.0"
@@ -149,16 +149,16 @@ std::string route_to_geojson(const Route& route) {
   features.push_back(feature("start", point_geometry(route.start)));
   features.push_back(feature("goal", point_geometry(route.goal)));
 
-  Json tsd = Json::object();
-  tsd["version"] = tsd::version();
-  tsd["frame"] = "map";
-  tsd["units"] = "m";
-  tsd["lmax"] = metres(route.lmax_m);
-  tsd["method"] = method_name(route.method);
-  tsd["clearance_m"] = metres(route.clearance_m);
+  Json meta = Json::object();
+  meta["version"] = tsd::version();
+  meta["frame"] = "map";
+  meta["units"] = "m";
+  meta["lmax"] = metres(route.lmax_m);
+  meta["method"] = method_name(route.method);
+  meta["clearance_m"] = metres(route.clearance_m);
 
   // One feature per line: compact, yet a change to the route shows as a readable diff.
-  std::string out = "{\"type\":\"FeatureCollection\",\"tsd\":" + tsd.dump() + ",\"features\":[\n";
+  std::string out = "{\"type\":\"FeatureCollection\",\"tsd\":" + meta.dump() + ",\"features\":[\n";
   for (std::size_t i = 0; i < features.size(); ++i) {
     out += features[i].dump();
     out += i + 1 < features.size() ? ",\n" : "\n";

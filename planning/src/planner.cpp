@@ -30,6 +30,17 @@ std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, 
               fmt::format("{} {} is {}", name, where(p), why));
 }
 
+/// How much longer the mitred path may be than the exact one and still be preferred.
+constexpr double kMitreDetour = 1.05;
+
+/// The taut path from start to goal through `space`'s component holding both, if any.
+std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Vec2 start, Vec2 goal) {
+  const int comp = space.component_of(start);
+  if (comp < 0 || comp != space.component_of(goal)) return std::nullopt;
+  const geometry::NavMesh mesh(space.components()[static_cast<std::size_t>(comp)]);
+  return shortest_path(mesh, start, goal);
+}
+
 PlanResult no_route(std::string message) {
   PlanResult r;
   r.ok = false;
@@ -100,14 +111,16 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
     }
     waypoints = std::move(*ordered);
   } else {
-    // Plan in the mitred erosion (one turn per corner) when it connects start and goal; it is a
-    // little smaller than the exact one, so fall back to that for passages only it admits.
-    const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments, geometry::CornerStyle::kMitre);
-    const bool use_mitred = mitred.component_of(*start) >= 0 && mitred.component_of(*start) == mitred.component_of(*goal);
-    const geometry::ClearanceMap& space = use_mitred ? mitred : clearance;
-    const geometry::NavMesh mesh(space.components()[static_cast<std::size_t>(space.component_of(*start))]);
-    auto path = shortest_path(mesh, *start, *goal);
+    // Plan in the mitred erosion too (one turn per corner instead of one per chord) and take
+    // its path unless it is more than kMitreDetour longer: the mitred region is a little smaller
+    // than the exact one and can close a passage only the exact region admits.
+    auto path = path_in(clearance, *start, *goal);
     if (!path) throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
+    const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments, geometry::CornerStyle::kMitre);
+    if (auto sharp = path_in(mitred, *start, *goal);
+        sharp && polyline_length(*sharp) <= kMitreDetour * polyline_length(*path)) {
+      path = std::move(sharp);
+    }
     waypoints = std::move(*path);
   }
   const auto rule = config.method == Method::kPaper ? geometry::SplitRule::kPaper : geometry::SplitRule::kEven;

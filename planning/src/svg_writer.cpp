@@ -22,7 +22,7 @@ constexpr double kMargin = 30.0;     // around everything
 constexpr double kTitleH = 56.0;     // band above the map
 constexpr double kBelowH = 70.0;     // band below the map: scale bar and extent
 constexpr double kLegendGap = 30.0;  // map to legend
-constexpr double kLegendW = 250.0;
+constexpr double kLegendW = 270.0;
 constexpr double kLegendRow = 22.0;
 constexpr double kTitleCharPx = 8.6;      // rough advance of a 16 px DejaVu Sans character
 constexpr double kLabelSpacingPx = 22.0;  // between the centres of numbered sub-goals
@@ -151,6 +151,17 @@ class Svg {
   void start(double x, double y) {
     add(R"(<circle cx="{:.2f}" cy="{:.2f}" r="8" fill="{}" stroke="#ffffff" stroke-width="1.5"/>)",
         x, y, kStart);
+  }
+  // Legend samples, 22 px wide, centred on (x, y).
+  void swatch(double x, double y, const char* fill, const char* stroke, std::string_view extra) {
+    add(R"(<rect x="{:.2f}" y="{:.2f}" width="22" height="14" fill="{}" stroke="{}" )"
+        R"(stroke-width="1"{}/>)",
+        x - 11.0, y - 7.0, fill, stroke, extra);
+  }
+  void stroke_sample(double x, double y, const char* colour, double width) {
+    add(R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="{}" stroke-width="{}" )"
+        R"(stroke-linecap="round"/>)",
+        x - 11.0, y, x + 11.0, y, colour, width);
   }
   std::string& str() { return out_; }
 
@@ -319,41 +330,22 @@ struct LegendEntry {
 };
 
 const LegendEntry kLegend[] = {
-    {"free space",
-     [](Svg& s, double x, double y) {
-       s.add(R"(<rect x="{:.2f}" y="{:.2f}" width="22" height="14" fill="{}" stroke="{}" )"
-             R"(stroke-width="1"/>)",
-             x - 11, y - 7, kFree, kWall);
-     }},
-    {"wall",
-     [](Svg& s, double x, double y) {
-       s.add(R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="{}" )"
-             R"(stroke-width="2.5"/>)",
-             x - 11, y, x + 11, y, kWall);
-     }},
+    {"free space", [](Svg& s, double x, double y) { s.swatch(x, y, kFree, kWall, ""); }},
+    {"wall", [](Svg& s, double x, double y) { s.stroke_sample(x, y, kWall, 2.5); }},
     {"obstacle, outside the map",
-     [](Svg& s, double x, double y) {
-       s.add(R"(<rect x="{:.2f}" y="{:.2f}" width="22" height="14" fill="{}" stroke="{}" )"
-             R"(stroke-width="1"/>)",
-             x - 11, y - 7, kObstacle, kWall);
-     }},
+     [](Svg& s, double x, double y) { s.swatch(x, y, kObstacle, kWall, ""); }},
     {"inner vertex", [](Svg& s, double x, double y) { s.dot(x, y, 4.5, kInner); }},
     {"outer vertex", [](Svg& s, double x, double y) { s.dot(x, y, 4.5, kOuter); }},
     {"midpoint (Algorithm 2)", [](Svg& s, double x, double y) { s.diamond(x, y, 6.0); }},
     {"sub-task space (2 L_max)",
      [](Svg& s, double x, double y) {
-       s.add(R"(<rect x="{:.2f}" y="{:.2f}" width="22" height="14" fill="{}" fill-opacity="{}" )"
-             R"(stroke="{}" stroke-opacity="{}" stroke-width="1" stroke-dasharray="6 4"/>)",
-             x - 11, y - 7, kRoute, kSubtaskFillOpacity, kRoute, kSubtaskStrokeOpacity);
+       s.swatch(x, y, kRoute, kRoute,
+                fmt::format(R"( fill-opacity="{}" stroke-opacity="{}" stroke-dasharray="6 4")",
+                            kSubtaskFillOpacity, kSubtaskStrokeOpacity));
      }},
-    {"route",
-     [](Svg& s, double x, double y) {
-       s.add(R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="{}" )"
-             R"(stroke-width="3" stroke-linecap="round"/>)",
-             x - 11, y, x + 11, y, kRoute);
-     }},
+    {"route", [](Svg& s, double x, double y) { s.stroke_sample(x, y, kRoute, 3.0); }},
     {"sub-goal, in visiting order", [](Svg& s, double x, double y) { s.subgoal(x, y, "0"); }},
-    {"sub-goal, too crowded to number", [](Svg& s, double x, double y) { s.crowded_subgoal(x, y); },
+    {"sub-goal, unnumbered (crowded)", [](Svg& s, double x, double y) { s.crowded_subgoal(x, y); },
      true},
     {"start", [](Svg& s, double x, double y) { s.start(x, y); }},
     {"goal", [](Svg& s, double x, double y) { s.goal(x, y); }},

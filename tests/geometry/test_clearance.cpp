@@ -36,9 +36,8 @@ TEST(Clearance, MitredRegionIsInsideTheRoundOneAndKeepsTheClearance) {
   const PolygonData l{{{0, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 3}, {0, 3}}, {}};
   const ClearanceMap round(l, 0.8);
   const ClearanceMap mitre(l, 0.8, 16, CornerStyle::kMitre);
-  EXPECT_EQ(mitre.tolerance(), 0.0);
-  EXPECT_GT(round.tolerance(), 0.0);
-  EXPECT_LT(round.tolerance(), 0.002);
+  EXPECT_LT(mitre.tolerance(), round.tolerance());
+  EXPECT_LT(round.tolerance(), 0.01);
   ASSERT_EQ(mitre.components().size(), 1u);
   // Every vertex of the mitred region keeps the full clearance; the round one's within tolerance.
   for (Vec2 p : mitre.components()[0].outer) {

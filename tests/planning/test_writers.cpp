@@ -251,14 +251,16 @@ TEST(SvgWriter, MapYAxisPointsUp) {
 TEST(SvgWriter, CrowdedSubgoalsKeepNumbersApart) {
   Route r = l_shaped_route();
   r.subgoals.clear();
-  for (int i = 0; i < 40; ++i) r.subgoals.push_back({5.0 + 0.01 * i, 3.0});
+  for (int i = 0; i < 40; ++i) {
+    r.subgoals.push_back({5.0 + 0.01 * i, 3.0});
+  }
   r.subgoals.push_back(r.goal);
   const std::string svg = route_to_svg(r);
   EXPECT_NE(svg.find(">40</text>"), std::string::npos) << "the goal's number always shows";
   EXPECT_NE(svg.find(">0</text>"), std::string::npos);
   EXPECT_EQ(svg.find(">1</text>"), std::string::npos) << "0.01 m = 1 px from sub-goal 0";
-  EXPECT_NE(svg.find("too crowded to number"), std::string::npos);
-  EXPECT_EQ(route_to_svg(l_shaped_route()).find("too crowded"), std::string::npos);
+  EXPECT_NE(svg.find(">sub-goal, unnumbered"), std::string::npos);
+  EXPECT_EQ(route_to_svg(l_shaped_route()).find("unnumbered"), std::string::npos);
 }
 
 TEST(Nav2Writer, GraphOfForwardLegs) {

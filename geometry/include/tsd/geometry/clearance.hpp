@@ -24,9 +24,10 @@ enum class CornerStyle {
 class ClearanceMap {
  public:
   /// Erodes `polygon` by `clearance_m` (≥ 0). Arcs around wall corners are drawn with
-  /// `quadrant_segments` chords per quarter circle, so the region may reach tolerance() nearer
-  /// the walls than `clearance_m` (1 mm for the pallet at 16 chords), never less near.
-  /// With CornerStyle::kMitre the region is inside the exact one and tolerance() is 0.
+  /// `quadrant_segments` chords per quarter circle, and GEOS simplifies the input by up to 1% of
+  /// the distance, so the region may reach tolerance() nearer the walls than `clearance_m`
+  /// (9 mm for the pallet at 16 chords), never less near. With CornerStyle::kMitre only the
+  /// simplification remains.
   ClearanceMap(const PolygonData& polygon, double clearance_m, int quadrant_segments = 16,
                CornerStyle corners = CornerStyle::kRound);
   ~ClearanceMap();
@@ -35,7 +36,7 @@ class ClearanceMap {
 
   double clearance() const { return clearance_m_; }
   /// How much nearer the walls than clearance() the eroded region may reach, m:
-  /// clearance · (1 − cos(π / (4 · quadrant_segments))).
+  /// clearance · (0.01 + 1 − cos(π / (4 · quadrant_segments))) (round), clearance · 0.01 (mitre).
   double tolerance() const { return tolerance_m_; }
 
   /// Distance from `p` to the nearest wall (outer ring or hole), m.
