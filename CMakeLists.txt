@@ -25,6 +25,9 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ompl 1.5 REQUIRED)
+# Only libompl itself: it carries its own Boost runtime dependencies.
+find_library(OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TSD_GIT_COMMIT

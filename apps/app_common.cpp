@@ -22,12 +22,15 @@ Vec2 parse_point(const std::string& text, const std::string& flag) {
   auto number = [&](const std::string& s) {
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
-      throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text + "'");
+    // Floor plans are metres within 1000 km of their origin (as the map reader demands).
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) || std::abs(v) > 1e6) {
+      throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres (|X|, |Y| ≤ 1e6), got '" + text.substr(0, 40) + "'");
     }
     return v;
   };
-  if (comma == std::string::npos) throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text + "'");
+  if (comma == std::string::npos) {
+    throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text.substr(0, 40) + "'");
+  }
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }
 

@@ -4,6 +4,7 @@
 
 #include "app_common.hpp"
 #include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/planning/writers.hpp"
@@ -26,10 +27,10 @@ int main(int argc, char** argv) {
   app.add_option("--lmax", config.lmax_m, "L_max^w: longest leg between sub-goals, m")->default_val(config.lmax_m);
   app.add_option("--clearance", config.clearance_m, "object centre to walls, m (default: pallet half-diagonal + 0.1)")
       ->default_val(config.clearance_m);
-  app.add_option("--method", config.method, "paper: Algorithms 2-4; auto: shortest path with clearance")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, planning::Method>{{"paper", planning::Method::kPaper}, {"auto", planning::Method::kAuto}}))
-      ->default_str("auto");
+  std::string method = "auto";
+  app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
+      ->check(CLI::IsMember({"paper", "auto"}))
+      ->default_val(method);
   app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--geojson", geojson_path, "write the GeoJSON here ('-' for stdout)");
@@ -40,24 +41,35 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress output (tsdplan prints none)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    config.method = method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
     planning::Endpoints ends;
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
     const geometry::Map map = geometry::read_map_file(map_path);
-    const planning::PlanResult result = planning::plan_route(map, config, ends);
+    const planning::PlanResult result = [&] {
+      try {
+        return planning::plan_route(map, config, ends);
+      } catch (const Error& e) {
+        // A problem with the map's own data names the map.
+        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) throw Error(e.kind(), map_path, e.what());
+        throw;
+      }
+    }();
     if (!result.ok) {
       tsd::apps::print_error(program, map_path, result.message);
       return 1;
     }
     const planning::Route& route = result.route;
-    if (!geojson_path.empty()) write_file_atomic(geojson_path, planning::route_to_geojson(route));
-    if (!svg_path.empty()) write_file_atomic(svg_path, planning::route_to_svg(route));
-    if (!nav2_path.empty()) write_file_atomic(nav2_path, planning::route_to_nav2_graph(route));
+    std::vector<OutputFile> outputs;
+    if (!geojson_path.empty()) outputs.emplace_back(geojson_path, planning::route_to_geojson(route));
+    if (!svg_path.empty()) outputs.emplace_back(svg_path, planning::route_to_svg(route));
+    if (!nav2_path.empty()) outputs.emplace_back(nav2_path, planning::route_to_nav2_graph(route));
     if (json) {
-      std::cout << planning::route_summary_json(route, result.plan_ms) << '\n';
-    } else if (geojson_path.empty() && svg_path.empty() && nav2_path.empty()) {
-      std::cout << planning::route_to_geojson(route);
+      outputs.emplace_back("-", planning::route_summary_json(route, result.plan_ms) + "\n");
+    } else if (outputs.empty()) {
+      outputs.emplace_back("-", planning::route_to_geojson(route));
     }
+    write_files_atomic(outputs);
     return 0;
   });
 }

@@ -6,6 +6,7 @@
 #include "geos_context.hpp"
 #include "geos_convert.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/geometry/simplify.hpp"
 
 namespace tsd::geometry {
 
@@ -35,9 +36,13 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   // GEOS simplifies the input ring by up to 1% of the distance before offsetting it: the
   // region may reach that much nearer the walls, never less near, so every point that keeps
   // the clearance exactly is inside it.
-  tolerance_m_ = corners == CornerStyle::kMitre
-                     ? 0.01 * clearance_m
-                     : clearance_m * (0.01 + 1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments)));
+  // The region is eroded from the polygon simplified by kSimplify (distances are still measured
+  // to the real walls), which bounds GEOS's buffer time on noisy rings.
+  const double chord = corners == CornerStyle::kMitre
+                           ? 0.0
+                           : 1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments));
+  tolerance_m_ = kSimplify + clearance_m * (0.01 + chord);
+  const GeomPtr simplified = detail::make_geos_polygon(ctx, simplify_polygon(polygon, kSimplify));
   GEOSBufferParams* params = GEOSBufferParams_create_r(ctx);
   GEOSBufferParams_setQuadrantSegments_r(ctx, params, quadrant_segments);
   if (corners == CornerStyle::kMitre) {
@@ -47,7 +52,7 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   } else {
     GEOSBufferParams_setJoinStyle_r(ctx, params, GEOSBUF_JOIN_ROUND);
   }
-  GeomPtr eroded(GEOSBufferWithParams_r(ctx, impl_->polygon.get(), params, -clearance_m),
+  GeomPtr eroded(GEOSBufferWithParams_r(ctx, simplified.get(), params, -clearance_m),
                  {ctx});
   GEOSBufferParams_destroy_r(ctx, params);
   if (!eroded) {
@@ -89,7 +94,9 @@ bool ClearanceMap::inside(Vec2 p) const {
 bool ClearanceMap::segment_clear(Vec2 a, Vec2 b) const {
   // A segment that stays a positive distance from every wall cannot cross one, so one endpoint
   // inside is enough.
-  return inside(a) && wall_distance(a, b) >= clearance_m_ - tolerance_m_ - 1e-9;
+  if (!inside(a)) return false;
+  const double d = wall_distance(a, b);
+  return d > 0 && d >= clearance_m_ - tolerance_m_ - 1e-9;
 }
 
 int ClearanceMap::component_of(Vec2 p) const {

@@ -20,6 +20,41 @@ using detail::GeosContext;
   throw Error(ErrorKind::kInvalidData, source, "invalid map: " + why);
 }
 
+/// Deeper nesting than any map needs; GEOS's recursive reader would overflow the stack on
+/// tens of thousands of levels.
+constexpr int kMaxNesting = 32;
+/// Coordinates beyond this are not a floor plan in metres, and distances there lose precision.
+constexpr double kMaxCoordinate = 1e6;
+
+/// Checks what GEOS's reader does not: nesting depth, and text after the geometry.
+void check_structure(std::string_view wkt, const std::string& source) {
+  int depth = 0;
+  std::size_t end = std::string_view::npos;
+  for (std::size_t i = 0; i < wkt.size() && end == std::string_view::npos; ++i) {
+    if (wkt[i] == '(') {
+      if (++depth > kMaxNesting) fail(source, fmt::format("parentheses nested deeper than {} levels", kMaxNesting));
+    } else if (wkt[i] == ')') {
+      if (--depth == 0) end = i + 1;
+    }
+  }
+  if (end != std::string_view::npos) {
+    const std::size_t rest = wkt.find_first_not_of(" \t\r\n;", end);
+    if (rest != std::string_view::npos) {
+      fail(source, fmt::format("unexpected text after the geometry at character {}: '{}'", rest + 1,
+                               wkt.substr(rest, std::min<std::size_t>(20, wkt.size() - rest))));
+    }
+  }
+}
+
+void check_coordinate(double x, double y, const std::string& source, const std::string& where) {
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    fail(source, fmt::format("non-finite coordinate ({} {}) at {}", x, y, where));
+  }
+  if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate) {
+    fail(source, fmt::format("coordinate ({:.6g} {:.6g}) at {} is beyond {:g} m", x, y, where, kMaxCoordinate));
+  }
+}
+
 /// Reads a GEOS ring into a Ring: closing vertex and repeated consecutive vertices dropped.
 Ring read_ring(GeosContext& ctx, const GEOSGeometry* ring, const std::string& source,
                const std::string& where) {
@@ -32,9 +67,7 @@ Ring read_ring(GeosContext& ctx, const GEOSGeometry* ring, const std::string& so
     double x = 0.0;
     double y = 0.0;
     GEOSCoordSeq_getXY_r(ctx.get(), seq, i, &x, &y);
-    if (!std::isfinite(x) || !std::isfinite(y)) {
-      fail(source, fmt::format("non-finite coordinate ({} {}) at vertex {} of {}", x, y, i, where));
-    }
+    check_coordinate(x, y, source, fmt::format("vertex {} of {}", i, where));
     const Vec2 p{x, y};
     if (out.empty() || !(out.back() == p)) out.push_back(p);
   }
@@ -102,9 +135,7 @@ Vec2 read_point(GeosContext& ctx, const GEOSGeometry* g, const std::string& sour
   double y = 0.0;
   GEOSGeomGetX_r(ctx.get(), g, &x);
   GEOSGeomGetY_r(ctx.get(), g, &y);
-  if (!std::isfinite(x) || !std::isfinite(y)) {
-    fail(source, fmt::format("non-finite coordinate ({} {}) in a POINT", x, y));
-  }
+  check_coordinate(x, y, source, "a POINT");
   return {x, y};
 }
 
@@ -113,6 +144,7 @@ Vec2 read_point(GeosContext& ctx, const GEOSGeometry* g, const std::string& sour
 Map parse_map_wkt(std::string_view wkt, const std::string& source) {
   if (wkt.find_first_not_of(" \t\r\n") == std::string_view::npos) fail(source, "the file is empty");
   if (wkt.find('\0') != std::string_view::npos) fail(source, "the file is not text (NUL byte)");
+  check_structure(wkt, source);
   GeosContext ctx;
   GEOSWKTReader* reader = GEOSWKTReader_create_r(ctx.get());
   const std::string text(wkt);

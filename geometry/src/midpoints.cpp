@@ -33,7 +33,10 @@ using Tree = Search::Tree;
 
 /// Neighbours fetched per query. Ties among more than this many equidistant outer vertices are
 /// broken among the fetched ones only; real maps never have that many.
-constexpr unsigned kCandidates = 8;
+constexpr std::size_t kCandidates = 8;
+/// With a filter, the search widens ×4 up to this many candidates, so a map whose midpoints
+/// are all rejected (a comb of slots too narrow for the pallet) costs O(I · 128), not O(I · O).
+constexpr std::size_t kMaxCandidates = 128;
 
 }  // namespace
 
@@ -75,7 +78,7 @@ std::vector<Midpoint> generate_midpoints(const std::vector<Vec2>& inner,
           break;
         }
       }
-      if (done || !admissible || want == outer.size()) break;
+      if (done || !admissible || want == outer.size() || k >= kMaxCandidates) break;
     }
   }
   return mids;

@@ -9,10 +9,14 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/navmesh.hpp"
+#include "tsd/geometry/simplify.hpp"
 #include "tsd/geometry/workspace.hpp"
 
 namespace tsd::planning {
 namespace {
+
+/// More sub-goals than any robot will follow: a sign of an --lmax far too small for the map.
+constexpr double kMaxSubgoals = 1e6;
 
 std::string where(Vec2 p) { return fmt::format("({:.2f} {:.2f})", p.x, p.y); }
 
@@ -29,9 +33,6 @@ std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, 
   throw Error(from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData, from_flag ? std::string("--") + name : "",
               fmt::format("{} {} is {}", name, where(p), why));
 }
-
-/// How much longer the mitred path may be than the exact one and still be preferred.
-constexpr double kMitreDetour = 1.05;
 
 /// The taut path from start to goal through `space`'s component holding both, if any.
 std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Vec2 start, Vec2 goal) {
@@ -93,14 +94,17 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   route.lmax_m = config.lmax_m;
   route.clearance_m = c;
   route.workspace = ws.polygon();
-  for (const auto& v : ws.classify_vertices()) {
+  // Vertices are classified on the ring the clearance region was eroded from, so noise far
+  // below the pallet's size (sub-millimetre zig-zags, rounding) makes no inner vertices.
+  const geometry::Workspace plan_ws(geometry::simplify_polygon(ws.polygon(), geometry::ClearanceMap::kSimplify));
+  for (const auto& v : plan_ws.classify_vertices()) {
     if (v.kind != geometry::VertexKind::kFlat) route.vertices.push_back(v);
   }
   // Only pairs whose midpoint the pallet can occupy: across the corridor, not along a wall
   // (docs/paper-mapping.md, Algorithm 2).
   const int free_component = clearance.component_of(*start);
   route.midpoints = geometry::generate_midpoints(
-      ws, [&clearance, free_component](Vec2 m) { return clearance.component_of(m) == free_component; });
+      plan_ws, [&clearance, free_component](Vec2 m) { return clearance.component_of(m) == free_component; });
 
   std::vector<Vec2> waypoints;
   if (config.method == Method::kPaper) {
@@ -112,16 +116,22 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
     waypoints = std::move(*ordered);
   } else {
     // Plan in the mitred erosion too (one turn per corner instead of one per chord) and take
-    // its path unless it is more than kMitreDetour longer: the mitred region is a little smaller
-    // than the exact one and can close a passage only the exact region admits.
+    // its path unless it is more than config.mitre_detour times longer: the mitred region is a
+    // little smaller than the exact one and can close a passage only the exact region admits.
     auto path = path_in(clearance, *start, *goal);
     if (!path) throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
     const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments, geometry::CornerStyle::kMitre);
     if (auto sharp = path_in(mitred, *start, *goal);
-        sharp && polyline_length(*sharp) <= kMitreDetour * polyline_length(*path)) {
+        sharp && polyline_length(*sharp) <= config.mitre_detour * polyline_length(*path)) {
       path = std::move(sharp);
     }
     waypoints = std::move(*path);
+  }
+  const double pieces = polyline_length(waypoints) / config.lmax_m;
+  if (pieces > kMaxSubgoals) {
+    throw Error(ErrorKind::kUsage, "--lmax",
+                fmt::format("{:g} m would cut the {:.1f} m route into about {:.3g} legs, more than {:g}: raise it",
+                            config.lmax_m, polyline_length(waypoints), pieces, kMaxSubgoals));
   }
   const auto rule = config.method == Method::kPaper ? geometry::SplitRule::kPaper : geometry::SplitRule::kEven;
   route.subgoals = subgoals_along(waypoints, config.lmax_m, rule);

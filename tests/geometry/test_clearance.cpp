@@ -37,7 +37,7 @@ TEST(Clearance, MitredRegionIsInsideTheRoundOneAndKeepsTheClearance) {
   const ClearanceMap round(l, 0.8);
   const ClearanceMap mitre(l, 0.8, 16, CornerStyle::kMitre);
   EXPECT_LT(mitre.tolerance(), round.tolerance());
-  EXPECT_LT(round.tolerance(), 0.01);
+  EXPECT_LT(round.tolerance(), 0.015);
   ASSERT_EQ(mitre.components().size(), 1u);
   // Every vertex of the mitred region keeps the full clearance; the round one's within tolerance.
   for (Vec2 p : mitre.components()[0].outer) {

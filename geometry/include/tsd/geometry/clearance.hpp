@@ -23,11 +23,14 @@ enum class CornerStyle {
 /// Built once per plan; queries are O(log n) on average.
 class ClearanceMap {
  public:
+  /// m: the ring is simplified by this much before eroding (simplify_polygon).
+  static constexpr double kSimplify = 0.005;
+
   /// Erodes `polygon` by `clearance_m` (≥ 0). Arcs around wall corners are drawn with
-  /// `quadrant_segments` chords per quarter circle, and GEOS simplifies the input by up to 1% of
-  /// the distance, so the region may reach tolerance() nearer the walls than `clearance_m`
-  /// (9 mm for the pallet at 16 chords), never less near. With CornerStyle::kMitre only the
-  /// simplification remains.
+  /// `quadrant_segments` chords per quarter circle, the ring is first simplified by kSimplify,
+  /// and GEOS simplifies it again by up to 1% of the distance, so the region may reach
+  /// tolerance() nearer the walls than `clearance_m` (14 mm for the pallet at 16 chords), never
+  /// less near. With CornerStyle::kMitre only the simplifications remain.
   ClearanceMap(const PolygonData& polygon, double clearance_m, int quadrant_segments = 16,
                CornerStyle corners = CornerStyle::kRound);
   ~ClearanceMap();
@@ -36,7 +39,8 @@ class ClearanceMap {
 
   double clearance() const { return clearance_m_; }
   /// How much nearer the walls than clearance() the eroded region may reach, m:
-  /// clearance · (0.01 + 1 − cos(π / (4 · quadrant_segments))) (round), clearance · 0.01 (mitre).
+  /// kSimplify + clearance · (0.01 + 1 − cos(π / (4 · quadrant_segments))) (round), without
+  /// the cosine term for mitre.
   double tolerance() const { return tolerance_m_; }
 
   /// Distance from `p` to the nearest wall (outer ring or hole), m.
@@ -45,8 +49,8 @@ class ClearanceMap {
   double wall_distance(Vec2 a, Vec2 b) const;
   /// True when `p` is inside the polygon (not on a wall).
   bool inside(Vec2 p) const;
-  /// True when the whole segment ab lies inside the polygon at least clearance() − tolerance()
-  /// from every wall.
+  /// True when the whole segment ab lies inside the polygon, off every wall, and at least
+  /// clearance() − tolerance() from every wall.
   bool segment_clear(Vec2 a, Vec2 b) const;
 
   /// The eroded free space, one polygon per connected component, outer rings counter-clockwise.

@@ -22,10 +22,10 @@ using MidpointFilter = std::function<bool(Vec2 midpoint)>;
 /// nearest outer vertex (lines 6–8; ties go to the lowest outer index) and constructs the
 /// midpoint of the pair exactly in EPECK, rounding to double only for the result (lines 9–11).
 /// Returns P_mid in the order of `inner` (line 12). Empty when either list is empty.
-/// With `admissible`, the nearest outer vertex whose midpoint it accepts is taken instead, and
-/// inner vertices with no admissible partner give no midpoint (see docs/paper-mapping.md: the
-/// planner accepts only midpoints strictly inside the free space, so a pair along one wall,
-/// whose midpoint lies on that wall, does not break the corridor's spine).
+/// With `admissible`, the nearest outer vertex (of the 128 nearest) whose midpoint it accepts is
+/// taken instead, and inner vertices with no admissible partner give no midpoint. The planner
+/// accepts only midpoints the pallet can occupy, so a pair along one wall, whose midpoint lies
+/// on that wall, does not leave a gap in the corridor's spine (docs/paper-mapping.md).
 /// Complexity: O((I + O) log O) with a kd-tree instead of the paper's O(I·O) table; the
 /// chosen pairs are the same.
 std::vector<Midpoint> generate_midpoints(const std::vector<Vec2>& inner,

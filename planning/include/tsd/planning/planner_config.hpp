@@ -1,7 +1,5 @@
 #pragma once
 
-#include <string>
-
 namespace tsd::planning {
 
 /// Which route builder runs.
@@ -18,12 +16,20 @@ inline constexpr double kPalletHalfDiagonal = 0.7211102550927979;
 /// Added to the half-diagonal for the default clearance, m. Equal to the paper's ε_margin.
 inline constexpr double kClearanceMargin = 0.1;
 
+/// Shortest L_max^w accepted, m: legs shorter than this are far inside the 0.3 m success
+/// radius of a sub-goal, so the robot could not tell them apart.
+inline constexpr double kMinLmax = 0.1;
+
 /// Everything the planner needs besides the map.
 struct PlannerConfig {
-  double lmax_m = 4.0;  ///< m, L_max^w: longest leg between sub-goals (> 0)
+  double lmax_m = 4.0;  ///< m, L_max^w: longest leg between sub-goals (≥ kMinLmax)
   double clearance_m = kPalletHalfDiagonal + kClearanceMargin;  ///< m, object centre to walls (≥ 0)
   Method method = Method::kAuto;
   int arc_segments = 16;  ///< chords per quarter circle when eroding the free space (≥ 2)
+  /// auto: the route through the mitred erosion (one turn per wall corner, a little farther
+  /// from corners) is taken unless it is more than this factor longer than the exact shortest
+  /// path, whose turns are many short chords around each corner (≥ 1).
+  double mitre_detour = 1.10;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;

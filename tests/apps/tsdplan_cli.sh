@@ -1,0 +1,187 @@
+#!/usr/bin/env bash
+# CLI contract tests for tsdplan (/work/shared/CONTRACTS.md: "Every program", "Maps", `tsdplan`).
+# Usage: bash tsdplan_cli.sh PATH_TO_TSDPLAN MAPS_DIR
+# Every failing run must: exit with the contract's code, print exactly one stderr line
+# "tsdplan: ..." naming the reason (and, for map errors, "tsdplan: MAP: ..."), print nothing on
+# stdout, and leave no file (output or temp) in the output folder.
+set -u
+TSDPLAN=${1:?usage: tsdplan_cli.sh PATH_TO_TSDPLAN MAPS_DIR}
+MAPS=${2:?usage: tsdplan_cli.sh PATH_TO_TSDPLAN MAPS_DIR}
+case $TSDPLAN in /*) ;; *) TSDPLAN=$PWD/$TSDPLAN ;; esac
+case $MAPS in /*) ;; *) MAPS=$PWD/$MAPS ;; esac
+PY=/usr/bin/python3
+T=$(mktemp -d) || { echo "cannot make a temp dir" >&2; exit 70; }
+trap 'rm -rf "$T"' EXIT
+cd "$T" || exit 70
+OUT=$T/out
+OUTS=(--geojson "$OUT/r.geojson" --svg "$OUT/r.svg" --nav2-graph "$OUT/r.nav2.json")
+
+pass=0 fail=0 RC=0 LAST=
+check() { # check DESCRIPTION COMMAND... : records the result and continues
+  local what=$1; shift
+  if "$@"; then pass=$((pass + 1)); return 0; fi
+  fail=$((fail + 1))
+  echo "FAIL: $what" >&2
+  echo "  command: $LAST" >&2
+  echo "  exit $RC; stderr: $(head -c 400 "$T/stderr" 2>/dev/null)" >&2
+  return 1
+}
+run() { # run ARGS... : fresh empty output folder, tsdplan under a timeout
+  rm -rf "$OUT" && mkdir "$OUT"
+  LAST="tsdplan $*"
+  timeout 60 "$TSDPLAN" "$@" >"$T/stdout" 2>"$T/stderr"
+  RC=$?
+}
+is_rc() { [ "$RC" -eq "$1" ]; }
+lines() { awk 'END { print NR }' "$1"; }
+one_err_line() { # exactly one line, "tsdplan: " prefix, containing the fixed phrase
+  [ "$(lines "$T/stderr")" = 1 ] && grep -q '^tsdplan: ' "$T/stderr" && grep -qF -- "$1" "$T/stderr"
+}
+err_matches() { grep -qE -- "$1" "$T/stderr"; }
+out_empty() { [ -z "$(ls -A "$OUT")" ]; }
+no_stdout() { [ ! -s "$T/stdout" ]; }
+assert_fail() { # assert_fail NAME CODE PHRASE [MAP] : checks on the last run
+  local name=$1 code=$2 phrase=$3
+  check "$name: exit $code" is_rc "$code"
+  check "$name: one stderr line 'tsdplan: ...$phrase...'" one_err_line "$phrase"
+  [ $# -ge 4 ] && check "$name: the error names the map ('tsdplan: $4: ')" one_err_line "tsdplan: $4: "
+  check "$name: nothing on stdout" no_stdout
+  check "$name: no file left in the output folder" out_empty
+}
+fail_case() { # fail_case NAME CODE PHRASE ARGS... (the map is ARGS[0]; outputs go to $OUT)
+  local name=$1 code=$2 phrase=$3; shift 3
+  run "$@" "${OUTS[@]}"
+  case $code in 1 | 65 | 66) assert_fail "$name" "$code" "$phrase" "$1" ;; *) assert_fail "$name" "$code" "$phrase" ;; esac
+}
+
+# ---- inputs -------------------------------------------------------------------------------
+SQ='POLYGON((0 0, 20 0, 20 20, 0 20, 0 0),(8 8, 12 8, 12 12, 8 12, 8 8))' # 20x20 room, one hole
+: >empty.wkt
+echo 'this is not WKT' >text.wkt
+echo 'POLYGON((0 0, 10 0, 10' >trunc.wkt
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 10, 0 10)), POINT(2 2), POINT(8 8))' >unclosed.wkt
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 10 10, 10 0, 0 10, 0 0)), POINT(2 1), POINT(8 1))' >bowtie.wkt
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 nan, 0 10, 0 0)), POINT(2 2), POINT(8 8))' >nan.wkt
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, inf 10, 0 10, 0 0)), POINT(2 2), POINT(8 8))' >inf.wkt
+echo 'LINESTRING(0 0, 10 10)' >line.wkt
+echo 'POINT(5 5)' >point.wkt
+echo 'MULTIPOLYGON(((0 0, 10 0, 10 10, 0 10, 0 0)), ((20 0, 30 0, 30 10, 20 10, 20 0)))' >multi.wkt
+echo "GEOMETRYCOLLECTION(${SQ}, POINT(30 30), POINT(3 3))" >start_out.wkt
+echo "GEOMETRYCOLLECTION(${SQ}, POINT(10 10), POINT(3 3))" >start_hole.wkt
+echo "$SQ" >room.wkt
+# two 6x6 rooms joined by a 1 m wide, 4 m long corridor
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 2.5, 10 2.5, 10 0, 16 0, 16 6, 10 6, 10 3.5, 6 3.5, 6 6, 0 6, 0 0)), POINT(3 3), POINT(13 3))' >narrow.wkt
+mkdir adir
+# 200,000 vertices on one line: zero area, invalid
+awk 'BEGIN { n = 200000; printf "POLYGON(("; for (i = 0; i < n; i++) printf "%d 0, ", i; print "0 0))" }' >degenerate.wkt
+# 200,000-vertex valid rings: a convex circle, and a comb whose floor is a fine zig-zag
+awk 'BEGIN { n = 200000; pi = atan2(0, -1); printf "POLYGON((";
+  for (i = 0; i < n; i++) printf "%.12f %.12f, ", 10 * cos(2 * pi * i / n), 10 * sin(2 * pi * i / n); print "10 0))" }' >circle.wkt
+awk 'BEGIN { m = 199998; printf "POLYGON((";
+  for (i = 0; i < m; i++) printf "%.3f %.3f, ", i * 0.001, (i % 2) * 0.001; printf "%.3f 10, 0 10, 0 0))\n", (m - 1) * 0.001 }' >comb.wkt
+
+# ---- bad input data, bad usage, bad files -------------------------------------------------
+fail_case "empty file" 65 "empty" empty.wkt --start 1,1 --goal 8,8
+fail_case "not WKT" 65 "invalid map" text.wkt --start 1,1 --goal 8,8
+fail_case "truncated WKT" 65 "invalid map" trunc.wkt --start 1,1 --goal 8,8
+fail_case "unclosed ring" 65 "closed" unclosed.wkt
+fail_case "bow tie" 65 "Self-intersection" bowtie.wkt
+check "bow tie: the message gives the location 'at ('" one_err_line "at ("
+fail_case "NaN coordinate" 65 "non-finite" nan.wkt
+fail_case "infinite coordinate" 65 "non-finite" inf.wkt
+fail_case "LINESTRING map" 65 "not a polygon" line.wkt --start 1,1 --goal 8,8
+fail_case "POINT map" 65 "not a polygon" point.wkt --start 1,1 --goal 8,8
+fail_case "start and goal in different MULTIPOLYGON parts" 1 "different parts" multi.wkt --start 5,5 --goal 25,5
+fail_case "map start outside the free space" 65 "outside the free space" start_out.wkt
+fail_case "map start inside a hole" 65 "hole" start_hole.wkt
+fail_case "--start outside the free space" 64 "outside the free space" room.wkt --start 30,30 --goal 3,3
+fail_case "--start inside a hole" 64 "hole" room.wkt --start 10,10 --goal 3,3
+fail_case "corridor narrower than the pallet" 1 "is narrower than the 1.64 m the pallet needs" narrow.wkt
+check "narrow: 'passage of X m near (x y) is narrower than the 1.64 m the pallet needs'" \
+  err_matches 'passage of [0-9]+(\.[0-9]+)? m near \(-?[0-9.]+ -?[0-9.]+\) is narrower than the 1\.64 m the pallet needs'
+for v in 0 -1 abc nan; do
+  fail_case "--lmax $v" 64 "--lmax" room.wkt --start 3,3 --goal 17,17 --lmax "$v"
+done
+fail_case "unknown flag" 64 "--bogus" room.wkt --start 3,3 --goal 17,17 --bogus
+fail_case "--method bogus" 64 "--method" room.wkt --start 3,3 --goal 17,17 --method bogus
+fail_case "--start 1 (malformed)" 64 "--start" room.wkt --start 1 --goal 17,17
+fail_case "missing map file" 66 "cannot read" missing.wkt --start 3,3 --goal 17,17
+fail_case "directory as map" 66 "directory" adir --start 3,3 --goal 17,17
+fail_case "no start/goal in map nor flags" 64 "--start" room.wkt
+run room.wkt --start 3,3 --goal 17,17 --svg /nonexistent/dir/x.svg
+assert_fail "unwritable --svg" 73 "/nonexistent/dir/x.svg"
+# a writable output next to an unwritable one must not be left behind either
+run room.wkt --start 3,3 --goal 17,17 --geojson "$OUT/r.geojson" --svg /nonexistent/dir/x.svg
+assert_fail "unwritable --svg after a writable --geojson" 73 "/nonexistent/dir/x.svg"
+run room.wkt --start 3,3 --goal 17,17 --svg "$OUT/r.svg" --nav2-graph /nonexistent/dir/x.json
+assert_fail "unwritable --nav2-graph after a writable --svg" 73 "/nonexistent/dir/x.json"
+fail_case "200,000-vertex degenerate ring" 65 "invalid map" degenerate.wkt --start 1,0 --goal 5,0
+for spec in "circle -5,0 5,0" "comb 5,5 190,5"; do
+  set -- $spec
+  run $1.wkt --start "$2" --goal "$3" --json
+  check "200,000-vertex valid $1: exit 0 or 1 within 60 s (got $RC)" test "$RC" -eq 0 -o "$RC" -eq 1
+done
+
+# ---- success ------------------------------------------------------------------------------
+JSON_RE='^\{"subgoals":[0-9]+,"length_m":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"plan_ms":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"method":"auto"\}$'
+json_line() { [ "$(lines "$T/stdout")" = 1 ] && grep -qE "$JSON_RE" "$T/stdout"; }
+for m in corridor simple_polygon complex_polygon maze sle6 sle8 sle12; do
+  run "$MAPS/$m.wkt" --json
+  check "$m: exit 0" is_rc 0
+  check "$m --json: one line {\"subgoals\":N,\"length_m\":L,\"plan_ms\":T,\"method\":\"auto\"}" json_line
+done
+for m in corridor simple_polygon complex_polygon; do
+  run "$MAPS/$m.wkt" --method paper --json
+  check "$m --method paper: exit 0" is_rc 0
+  check "$m --method paper: summary says paper" grep -q '"method":"paper"' "$T/stdout"
+done
+
+parses() { "$PY" -c 'import json,sys; json.load(open(sys.argv[1]))' "$1" 2>/dev/null; }
+ogr_lists() { ogrinfo -ro -al -so "$1" >"$T/ogr" 2>&1 && grep -qE 'Feature Count: [1-9]' "$T/ogr"; }
+renders() { rsvg-convert "$1" -o "$T/x.png" 2>/dev/null && [ -s "$T/x.png" ]; }
+only_outputs() { [ "$(ls -A "$OUT" | tr '\n' ' ')" = "r.geojson r.nav2.json r.svg " ]; }
+subgoals_end_at_goal() { # FILE GX GY N: N subgoals indexed 0..N-1, the last one and the goal at (GX GY)
+  "$PY" - "$@" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1])); g = [float(sys.argv[2]), float(sys.argv[3])]
+kind = lambda k: [f for f in d["features"] if f["properties"]["kind"] == k]
+sg = sorted(kind("subgoal"), key=lambda f: f["properties"]["index"])
+ok = (d["type"] == "FeatureCollection" and len(sg) == int(sys.argv[4])
+      and [f["properties"]["index"] for f in sg] == list(range(len(sg)))
+      and sg[-1]["geometry"]["coordinates"] == g
+      and [f["geometry"]["coordinates"] for f in kind("goal")] == [g])
+sys.exit(0 if ok else 1)
+EOF
+}
+for spec in "corridor 21.5 2.5" "complex_polygon 28 15.5"; do
+  set -- $spec
+  run "$MAPS/$1.wkt" --json
+  n=$(sed -E 's/^\{"subgoals":([0-9]+),.*/\1/' "$T/stdout")
+  run "$MAPS/$1.wkt" "${OUTS[@]}"
+  check "$1 outputs: exit 0" is_rc 0
+  check "$1 outputs: exactly the three named files" only_outputs
+  check "$1 GeoJSON: python json parses" parses "$OUT/r.geojson"
+  check "$1 nav2 graph: python json parses" parses "$OUT/r.nav2.json"
+  check "$1 GeoJSON: ogrinfo lists features" ogr_lists "$OUT/r.geojson"
+  check "$1 nav2 graph: ogrinfo lists features" ogr_lists "$OUT/r.nav2.json"
+  check "$1 SVG: rsvg-convert renders a non-empty PNG" renders "$OUT/r.svg"
+  check "$1 GeoJSON: $n subgoals, the last one is the goal ($2 $3)" subgoals_end_at_goal "$OUT/r.geojson" "$2" "$3" "$n"
+  mkdir -p first && cp "$OUT"/* first/
+  run "$MAPS/$1.wkt" "${OUTS[@]}"
+  for f in r.geojson r.svg r.nav2.json; do
+    check "$1 determinism: $f byte-identical over two runs" cmp -s first/$f "$OUT/$f"
+  done
+  rm -rf first
+done
+run "$MAPS/corridor.wkt"
+check "no output flags: exit 0" is_rc 0
+check "no output flags: the GeoJSON on stdout parses" parses "$T/stdout"
+run --help
+check "--help: exit 0" is_rc 0
+check "--help: prints usage" grep -q 'Usage' "$T/stdout"
+run --version
+check "--version: exit 0" is_rc 0
+check "--version: prints the version" grep -q '^tsdplan ' "$T/stdout"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
