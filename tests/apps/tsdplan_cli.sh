@@ -77,6 +77,15 @@ awk 'BEGIN { n = 200000; printf "POLYGON(("; for (i = 0; i < n; i++) printf "%d 
 # 200,000-vertex valid rings: a convex circle, and a comb whose floor is a fine zig-zag
 awk 'BEGIN { n = 200000; pi = atan2(0, -1); printf "POLYGON((";
   for (i = 0; i < n; i++) printf "%.12f %.12f, ", 10 * cos(2 * pi * i / n), 10 * sin(2 * pi * i / n); print "10 0))" }' >circle.wkt
+# the same circle rounded to 6 decimals (rounding makes many tiny reflex vertices), a 20,000-vertex
+# comb whose floor zig-zags by 1 mm, and 30,000 nested collections (GEOS's reader recurses)
+awk 'BEGIN { n = 200000; pi = atan2(0, -1); printf "POLYGON((";
+  for (i = 0; i < n; i++) printf "%.6f %.6f, ", 10 * cos(2 * pi * i / n), 10 * sin(2 * pi * i / n); print "10 0))" }' >rounded.wkt
+awk 'BEGIN { m = 19998; printf "POLYGON((";
+  for (i = 0; i < m; i++) printf "%.3f %.3f, ", i * 0.001, (i % 2) * 0.001; printf "%.3f 10, 0 10, 0 0))\n", (m - 1) * 0.001 }' >comb20k.wkt
+awk 'BEGIN { for (i = 0; i < 30000; i++) printf "GEOMETRYCOLLECTION("; printf "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0))";
+  for (i = 0; i < 30000; i++) printf ")"; print "" }' >nested.wkt
+echo "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0)) garbage" >trailing.wkt
 awk 'BEGIN { m = 199998; printf "POLYGON((";
   for (i = 0; i < m; i++) printf "%.3f %.3f, ", i * 0.001, (i % 2) * 0.001; printf "%.3f 10, 0 10, 0 0))\n", (m - 1) * 0.001 }' >comb.wkt
 
@@ -121,6 +130,16 @@ for spec in "circle -5,0 5,0" "comb 5,5 190,5"; do
   run $1.wkt --start "$2" --goal "$3" --json
   check "200,000-vertex valid $1: exit 0 or 1 within 60 s (got $RC)" test "$RC" -eq 0 -o "$RC" -eq 1
 done
+fail_case "30,000 nested collections" 65 "nested deeper" nested.wkt --start 1,1 --goal 8,8
+fail_case "text after the geometry" 65 "unexpected text after the geometry" trailing.wkt --start 2,2 --goal 8,8
+fail_case "--lmax 1e-9 (far below the sub-goal tolerance)" 64 "--lmax" room.wkt --start 3,3 --goal 17,17 --lmax 1e-9
+fail_case "--start 1e308,1 (beyond any floor plan)" 64 "--start" room.wkt --start 1e308,1 --goal 17,17
+check "--start 1e308: the error line stays short" test "$(wc -c <"$T/stderr")" -lt 200
+fail_case "--method 0 (not a method name)" 64 "--method" room.wkt --start 3,3 --goal 17,17 --method 0
+run rounded.wkt --start -5,0 --goal 5,0 --json
+check "200,000-vertex rounded circle: exit 0 within 60 s (got $RC)" is_rc 0
+run comb20k.wkt --start 10,5 --goal 15,5 --json
+check "20,000-vertex comb: start 5 m from the walls is routed (got $RC)" is_rc 0
 
 # ---- success ------------------------------------------------------------------------------
 JSON_RE='^\{"subgoals":[0-9]+,"length_m":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"plan_ms":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"method":"auto"\}$'
