@@ -9,7 +9,8 @@
 
 namespace tsd::apps {
 
-void print_error(const std::string& program, const std::string& subject, const std::string& message) {
+void print_error(const std::string& program, const std::string& subject,
+                 const std::string& message) {
   std::cerr << format_error_line(program, subject, message) << '\n';
 }
 
@@ -24,12 +25,14 @@ Vec2 parse_point(const std::string& text, const std::string& flag) {
     const double v = std::strtod(s.c_str(), &end);
     // Floor plans are metres within 1000 km of their origin (as the map reader demands).
     if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) || std::abs(v) > 1e6) {
-      throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres (|X|, |Y| ≤ 1e6), got '" + text.substr(0, 40) + "'");
+      throw Error(ErrorKind::kUsage, flag,
+                  "expected X,Y in metres (|X|, |Y| ≤ 1e6), got '" + text.substr(0, 40) + "'");
     }
     return v;
   };
   if (comma == std::string::npos) {
-    throw Error(ErrorKind::kUsage, flag, "expected X,Y in metres, got '" + text.substr(0, 40) + "'");
+    throw Error(ErrorKind::kUsage, flag,
+                "expected X,Y in metres, got '" + text.substr(0, 40) + "'");
   }
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }

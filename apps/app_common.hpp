@@ -23,6 +23,7 @@ void add_version_flag(CLI::App& app, const std::string& program);
 Vec2 parse_point(const std::string& text, const std::string& flag);
 
 /// Prints one error line to stderr.
-void print_error(const std::string& program, const std::string& subject, const std::string& message);
+void print_error(const std::string& program, const std::string& subject,
+                 const std::string& message);
 
 }  // namespace tsd::apps

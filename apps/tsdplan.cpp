@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   std::string nav2_path;
   bool json = false;
   app.add_option("MAP", map_path, "map file (WKT, metres)")->required();
-  app.add_option("--lmax", config.lmax_m, "L_max^w: longest leg between sub-goals, m")->default_val(config.lmax_m);
-  app.add_option("--clearance", config.clearance_m, "object centre to walls, m (default: pallet half-diagonal + 0.1)")
+  app.add_option("--lmax", config.lmax_m, "L_max^w: longest leg between sub-goals, m")
+      ->default_val(config.lmax_m);
+  app.add_option("--clearance", config.clearance_m,
+                 "object centre to walls, m (default: pallet half-diagonal + 0.1)")
       ->default_val(config.clearance_m);
   std::string method = "auto";
   app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
@@ -51,7 +53,8 @@ int main(int argc, char** argv) {
         return planning::plan_route(map, config, ends);
       } catch (const Error& e) {
         // A problem with the map's own data names the map.
-        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) throw Error(e.kind(), map_path, e.what());
+        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty())
+          throw Error(e.kind(), map_path, e.what());
         throw;
       }
     }();
@@ -61,7 +64,8 @@ int main(int argc, char** argv) {
     }
     const planning::Route& route = result.route;
     std::vector<OutputFile> outputs;
-    if (!geojson_path.empty()) outputs.emplace_back(geojson_path, planning::route_to_geojson(route));
+    if (!geojson_path.empty())
+      outputs.emplace_back(geojson_path, planning::route_to_geojson(route));
     if (!svg_path.empty()) outputs.emplace_back(svg_path, planning::route_to_svg(route));
     if (!nav2_path.empty()) outputs.emplace_back(nav2_path, planning::route_to_nav2_graph(route));
     if (json) {

@@ -26,7 +26,8 @@ void engine(benchmark::State& state, const std::string& name, int which) {
   for (auto _ : state) {
     std::optional<std::vector<Vec2>> path;
     if (which == 0) {
-      const geometry::NavMesh mesh(space.components()[static_cast<std::size_t>(space.component_of(*map.start))]);
+      const geometry::NavMesh mesh(
+          space.components()[static_cast<std::size_t>(space.component_of(*map.start))]);
       path = planning::shortest_path(mesh, *map.start, *map.goal);
     } else {
       planning::OmplOptions o;
@@ -49,8 +50,9 @@ const int registered = [] {
   for (const char* map : {"corridor", "simple_polygon", "complex_polygon", "maze"}) {
     const char* names[] = {"funnel", "prmstar", "rrtstar"};
     for (int e = 0; e < 3; ++e) {
-      auto* b = benchmark::RegisterBenchmark((std::string("BM_PathEngine/") + map + "/" + names[e]).c_str(),
-                                             [map, e](benchmark::State& s) { engine(s, map, e); });
+      auto* b = benchmark::RegisterBenchmark(
+          (std::string("BM_PathEngine/") + map + "/" + names[e]).c_str(),
+          [map, e](benchmark::State& s) { engine(s, map, e); });
       b->Unit(benchmark::kMillisecond);
       if (e > 0) b->Iterations(5);
     }

@@ -11,7 +11,8 @@
 
 namespace {
 
-void plan_map(benchmark::State& state, const tsd::geometry::Map& map, tsd::planning::Method method) {
+void plan_map(benchmark::State& state, const tsd::geometry::Map& map,
+              tsd::planning::Method method) {
   tsd::planning::PlannerConfig config;
   config.method = method;
   std::size_t vertices = 0;
@@ -50,8 +51,9 @@ void register_all() {
   // Generated mazes for the growth rate: vertices grow with side², cost should grow ~n log n.
   for (int side : {10, 20, 30, 40}) {
     const auto map = maze_of(side);
-    benchmark::RegisterBenchmark(("BM_Plan/maze_generated_" + std::to_string(side) + "x" + std::to_string(side)).c_str(),
-                                 [map](benchmark::State& s) { plan_map(s, map, Method::kAuto); })
+    benchmark::RegisterBenchmark(
+        ("BM_Plan/maze_generated_" + std::to_string(side) + "x" + std::to_string(side)).c_str(),
+        [map](benchmark::State& s) { plan_map(s, map, Method::kAuto); })
         ->Unit(benchmark::kMillisecond);
   }
 }

@@ -1,5 +1,6 @@
 #include "tsd/core/atomic_file.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -7,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "tsd/core/error.hpp"
 
@@ -17,7 +17,8 @@ namespace {
 
 std::filesystem::path temp_beside(const std::string& path) {
   const std::filesystem::path target(path);
-  return target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  return target.parent_path() /
+         ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
 }
 
 /// Writes `content` to `tmp`; returns an error message, empty on success.

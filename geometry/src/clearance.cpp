@@ -52,8 +52,7 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   } else {
     GEOSBufferParams_setJoinStyle_r(ctx, params, GEOSBUF_JOIN_ROUND);
   }
-  GeomPtr eroded(GEOSBufferWithParams_r(ctx, simplified.get(), params, -clearance_m),
-                 {ctx});
+  GeomPtr eroded(GEOSBufferWithParams_r(ctx, simplified.get(), params, -clearance_m), {ctx});
   GEOSBufferParams_destroy_r(ctx, params);
   if (!eroded) {
     throw Error(ErrorKind::kInternal, "", "GEOS buffer failed: " + impl_->ctx.take_error());

@@ -31,7 +31,9 @@ PolygonData largest(GEOSContextHandle_t ctx, const GEOSGeometry* g) {
 }
 
 /// Uniform integer in [0, n) from the generator's raw output, the same on every platform.
-std::size_t pick(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+std::size_t pick(std::mt19937_64& rng, std::size_t n) {
+  return static_cast<std::size_t>(rng() % n);
+}
 
 }  // namespace
 
@@ -91,9 +93,11 @@ Map make_maze(const MazeSpec& spec) {
 
 Map make_corridor(const std::vector<Vec2>& centreline, double width_m) {
   GeosContext ctx;
-  GEOSCoordSequence* seq = GEOSCoordSeq_create_r(ctx.get(), static_cast<unsigned>(centreline.size()), 2);
+  GEOSCoordSequence* seq =
+      GEOSCoordSeq_create_r(ctx.get(), static_cast<unsigned>(centreline.size()), 2);
   for (std::size_t i = 0; i < centreline.size(); ++i) {
-    GEOSCoordSeq_setXY_r(ctx.get(), seq, static_cast<unsigned>(i), centreline[i].x, centreline[i].y);
+    GEOSCoordSeq_setXY_r(ctx.get(), seq, static_cast<unsigned>(i), centreline[i].x,
+                         centreline[i].y);
   }
   GeomPtr line(GEOSGeom_createLineString_r(ctx.get(), seq), {ctx.get()});
   GEOSBufferParams* params = GEOSBufferParams_create_r(ctx.get());

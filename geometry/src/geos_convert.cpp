@@ -34,8 +34,9 @@ GeomPtr make_geos_polygon(GEOSContextHandle_t ctx, const PolygonData& poly) {
   GEOSGeometry* shell = make_ring(ctx, poly.outer);
   std::vector<GEOSGeometry*> holes;
   for (const Ring& h : poly.holes) holes.push_back(make_ring(ctx, h));
-  return GeomPtr(GEOSGeom_createPolygon_r(ctx, shell, holes.data(), static_cast<unsigned>(holes.size())),
-                 {ctx});
+  return GeomPtr(
+      GEOSGeom_createPolygon_r(ctx, shell, holes.data(), static_cast<unsigned>(holes.size())),
+      {ctx});
 }
 
 GeomPtr make_geos_point(GEOSContextHandle_t ctx, Vec2 p) {

@@ -32,7 +32,8 @@ void check_structure(std::string_view wkt, const std::string& source) {
   std::size_t end = std::string_view::npos;
   for (std::size_t i = 0; i < wkt.size() && end == std::string_view::npos; ++i) {
     if (wkt[i] == '(') {
-      if (++depth > kMaxNesting) fail(source, fmt::format("parentheses nested deeper than {} levels", kMaxNesting));
+      if (++depth > kMaxNesting)
+        fail(source, fmt::format("parentheses nested deeper than {} levels", kMaxNesting));
     } else if (wkt[i] == ')') {
       if (--depth == 0) end = i + 1;
     }
@@ -51,7 +52,8 @@ void check_coordinate(double x, double y, const std::string& source, const std::
     fail(source, fmt::format("non-finite coordinate ({} {}) at {}", x, y, where));
   }
   if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate) {
-    fail(source, fmt::format("coordinate ({:.6g} {:.6g}) at {} is beyond {:g} m", x, y, where, kMaxCoordinate));
+    fail(source, fmt::format("coordinate ({:.6g} {:.6g}) at {} is beyond {:g} m", x, y, where,
+                             kMaxCoordinate));
   }
 }
 
@@ -184,7 +186,9 @@ Map parse_map_wkt(std::string_view wkt, const std::string& source) {
   return map;
 }
 
-Map read_map_file(const std::string& path) { return parse_map_wkt(read_file(path), path); }
+Map read_map_file(const std::string& path) {
+  return parse_map_wkt(read_file(path), path);
+}
 
 namespace {
 

@@ -27,7 +27,8 @@ struct IndexToPoint {
 
 using TraitsBase = CGAL::Search_traits_2<Epick>;
 using Traits = CGAL::Search_traits_adapter<std::size_t, IndexToPoint, TraitsBase>;
-using Distance = CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
+using Distance =
+    CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
 using Search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance>;
 using Tree = Search::Tree;
 
@@ -63,15 +64,18 @@ std::vector<Midpoint> generate_midpoints(const std::vector<Vec2>& inner,
     for (std::size_t k = kCandidates;; k *= 4) {
       const auto want = static_cast<unsigned>(std::min(k, outer.size()));
       std::vector<std::size_t> found;
-      for (const auto& hit : Search(tree, q, want, 0, true, Distance(pmap))) found.push_back(hit.first);
+      for (const auto& hit : Search(tree, q, want, 0, true, Distance(pmap)))
+        found.push_back(hit.first);
       std::sort(found.begin(), found.end(), [&](std::size_t a, std::size_t b) {
-        const CGAL::Comparison_result c = CGAL::compare_distance_to_point(q, outer_pts[a], outer_pts[b]);
+        const CGAL::Comparison_result c =
+            CGAL::compare_distance_to_point(q, outer_pts[a], outer_pts[b]);
         return c == CGAL::SMALLER || (c == CGAL::EQUAL && a < b);
       });
       bool done = false;
       for (std::size_t j : found) {
         // Lines 9–11: the midpoint of the pair, constructed exactly.
-        const Vec2 m = detail::to_vec2(CGAL::midpoint(detail::to_epeck(inner[i]), detail::to_epeck(outer[j])));
+        const Vec2 m =
+            detail::to_vec2(CGAL::midpoint(detail::to_epeck(inner[i]), detail::to_epeck(outer[j])));
         if (!admissible || admissible(m)) {
           mids.push_back({m, i, j});
           done = true;
@@ -84,7 +88,8 @@ std::vector<Midpoint> generate_midpoints(const std::vector<Vec2>& inner,
   return mids;
 }
 
-std::vector<Midpoint> generate_midpoints(const Workspace& workspace, const MidpointFilter& admissible) {
+std::vector<Midpoint> generate_midpoints(const Workspace& workspace,
+                                         const MidpointFilter& admissible) {
   std::vector<Vec2> inner;
   std::vector<Vec2> outer;
   for (const ClassifiedVertex& v : workspace.classify_vertices()) {

@@ -27,7 +27,8 @@ struct IndexToPoint {
 
 using TraitsBase = CGAL::Search_traits_2<Epick>;
 using Traits = CGAL::Search_traits_adapter<std::size_t, IndexToPoint, TraitsBase>;
-using Distance = CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
+using Distance =
+    CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
 using Search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance>;
 
 }  // namespace

@@ -22,8 +22,9 @@ std::vector<Epeck::Point_2> split_segment_exact(Vec2 a, Vec2 b, double lmax_m, S
   const Epeck::Vector_2 ab = to_epeck(b) - pa;
   for (std::size_t k = 1; k < pieces; ++k) {
     // Algorithm 3, line 5: p_via at L_max^w from the current start (paper), or k/n of the way.
-    const double t = rule == SplitRule::kPaper ? static_cast<double>(k) * cut / d
-                                               : static_cast<double>(k) / static_cast<double>(pieces);
+    const double t = rule == SplitRule::kPaper
+                         ? static_cast<double>(k) * cut / d
+                         : static_cast<double>(k) / static_cast<double>(pieces);
     out.push_back(pa + Epeck::FT(t) * ab);
   }
   const Epeck::FT lmax2 = Epeck::FT(lmax_m) * Epeck::FT(lmax_m);
@@ -42,7 +43,8 @@ std::vector<Epeck::Point_2> split_segment_exact(Vec2 a, Vec2 b, double lmax_m, S
 
 std::vector<Vec2> split_segment(Vec2 a, Vec2 b, double lmax_m, SplitRule rule) {
   std::vector<Vec2> out;
-  for (const auto& p : detail::split_segment_exact(a, b, lmax_m, rule)) out.push_back(detail::to_vec2(p));
+  for (const auto& p : detail::split_segment_exact(a, b, lmax_m, rule))
+    out.push_back(detail::to_vec2(p));
   return out;
 }
 

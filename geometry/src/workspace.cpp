@@ -33,7 +33,8 @@ void orient(Ring& ring, CGAL::Polygon_2<Epick>& poly, CGAL::Orientation want) {
 
 }  // namespace
 
-Workspace::Workspace(const PolygonData& polygon) : polygon_(polygon), impl_(std::make_unique<Impl>()) {
+Workspace::Workspace(const PolygonData& polygon)
+    : polygon_(polygon), impl_(std::make_unique<Impl>()) {
   auto outer = to_cgal(polygon_.outer);
   orient(polygon_.outer, outer, CGAL::COUNTERCLOCKWISE);
   impl_->pwh = CGAL::Polygon_with_holes_2<Epick>(outer);
@@ -70,9 +71,8 @@ std::vector<ClassifiedVertex> Workspace::classify_vertices() const {
 bool Workspace::contains(Vec2 p) const {
   const auto q = to_epick(p);
   if (impl_->pwh.outer_boundary().bounded_side(q) != CGAL::ON_BOUNDED_SIDE) return false;
-  return std::all_of(impl_->pwh.holes_begin(), impl_->pwh.holes_end(), [&q](const auto& h) {
-    return h.bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE;
-  });
+  return std::all_of(impl_->pwh.holes_begin(), impl_->pwh.holes_end(),
+                     [&q](const auto& h) { return h.bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE; });
 }
 
 std::size_t Workspace::hole_containing(Vec2 p) const {

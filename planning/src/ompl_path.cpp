@@ -30,7 +30,8 @@ class SegmentValidator : public ob::MotionValidator {
     return space_.segment_clear(as_vec2(a), as_vec2(b));
   }
 
-  bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>& last) const override {
     if (checkMotion(a, b)) return true;
     // Bisect for the last valid fraction, which only some planners ask for.
     double lo = 0.0;
@@ -52,8 +53,8 @@ class SegmentValidator : public ob::MotionValidator {
 
 }  // namespace
 
-std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, Vec2 start, Vec2 goal,
-                                           const OmplOptions& options) {
+std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, Vec2 start,
+                                           Vec2 goal, const OmplOptions& options) {
   const int comp = space.component_of(start);
   if (comp < 0 || comp != space.component_of(goal)) return std::nullopt;
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -76,7 +77,8 @@ std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, 
 
   og::SimpleSetup ss(state_space);
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  ss.setStateValidityChecker([&space, comp](const ob::State* s) { return space.component_of(as_vec2(s)) == comp; });
+  ss.setStateValidityChecker(
+      [&space, comp](const ob::State* s) { return space.component_of(as_vec2(s)) == comp; });
   si->setMotionValidator(std::make_shared<SegmentValidator>(si, space));
   ob::ScopedState<> s(state_space);
   ob::ScopedState<> g(state_space);
@@ -85,7 +87,8 @@ std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, 
   g[0] = goal.x;
   g[1] = goal.y;
   ss.setStartAndGoalStates(s, g);
-  ss.getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  ss.getProblemDefinition()->setOptimizationObjective(
+      std::make_shared<ob::PathLengthOptimizationObjective>(si));
   if (options.planner == OmplPlanner::kPrmStar) {
     ss.setPlanner(std::make_shared<og::PRMstar>(si));
   } else {

@@ -16,14 +16,14 @@ enum class OmplPlanner { kPrmStar, kRrtStar };
 /// Options of ompl_path.
 struct OmplOptions {
   OmplPlanner planner = OmplPlanner::kPrmStar;
-  double time_s = 0.5;      ///< s, planning time (OMPL plans until it runs out)
-  unsigned seed = 1;        ///< OMPL's global RNG seed, set before planning
+  double time_s = 0.5;  ///< s, planning time (OMPL plans until it runs out)
+  unsigned seed = 1;    ///< OMPL's global RNG seed, set before planning
 };
 
 /// A path from start to goal inside `space`'s component holding the start, every segment
 /// checked with ClearanceMap::segment_clear; nullopt when OMPL finds none in the time.
 /// Not deterministic: OMPL stops on wall time.
-std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, Vec2 start, Vec2 goal,
-                                           const OmplOptions& options);
+std::optional<std::vector<Vec2>> ompl_path(const geometry::ClearanceMap& space, Vec2 start,
+                                           Vec2 goal, const OmplOptions& options);
 
 }  // namespace tsd::planning

@@ -2,8 +2,8 @@
 #include <numeric>
 
 #include "graph.hpp"
-#include "tsd/geometry/nearest.hpp"
 #include "route_steps.hpp"
+#include "tsd/geometry/nearest.hpp"
 
 namespace tsd::planning {
 
@@ -17,7 +17,8 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
     if (clearance.component_of(m.p) == component) kept.push_back(m.p);
   }
   // Two inner vertices can share a midpoint (a corridor of parallel walls): keep one node.
-  std::sort(kept.begin(), kept.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(kept.begin(), kept.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
   nodes.insert(nodes.end(), kept.begin(), kept.end());
   nodes.push_back(goal);
@@ -29,7 +30,8 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
     for (std::size_t j : neighbours[i]) {
       // A pair may be found from both ends; test it once, from the lower index, unless only the
       // higher one lists it.
-      const bool mutual = std::find(neighbours[j].begin(), neighbours[j].end(), i) != neighbours[j].end();
+      const bool mutual =
+          std::find(neighbours[j].begin(), neighbours[j].end(), i) != neighbours[j].end();
       if ((j > i || !mutual) && clearance.segment_clear(nodes[i], nodes[j])) {
         boost::add_edge(i, j, distance(nodes[i], nodes[j]), g);
       }
@@ -45,7 +47,8 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
   return out;
 }
 
-std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax_m, geometry::SplitRule rule) {
+std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax_m,
+                                 geometry::SplitRule rule) {
   std::vector<Vec2> out;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     // Algorithm 4, lines 2–8: split the leg between successive waypoints, then the waypoint.

@@ -18,7 +18,9 @@ namespace {
 /// More sub-goals than any robot will follow: a sign of an --lmax far too small for the map.
 constexpr double kMaxSubgoals = 1e6;
 
-std::string where(Vec2 p) { return fmt::format("({:.2f} {:.2f})", p.x, p.y); }
+std::string where(Vec2 p) {
+  return fmt::format("({:.2f} {:.2f})", p.x, p.y);
+}
 
 /// The part holding `p`, or throws naming where `p` is instead.
 std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, const char* name,
@@ -28,14 +30,17 @@ std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, 
   }
   std::string why = "outside the free space";
   for (const auto& ws : parts) {
-    if (const std::size_t h = ws.hole_containing(p); h > 0) why = fmt::format("inside hole {} (an obstacle)", h);
+    if (const std::size_t h = ws.hole_containing(p); h > 0)
+      why = fmt::format("inside hole {} (an obstacle)", h);
   }
-  throw Error(from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData, from_flag ? std::string("--") + name : "",
+  throw Error(from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData,
+              from_flag ? std::string("--") + name : "",
               fmt::format("{} {} is {}", name, where(p), why));
 }
 
 /// The taut path from start to goal through `space`'s component holding both, if any.
-std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Vec2 start, Vec2 goal) {
+std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Vec2 start,
+                                         Vec2 goal) {
   const int comp = space.component_of(start);
   if (comp < 0 || comp != space.component_of(goal)) return std::nullopt;
   const geometry::NavMesh mesh(space.components()[static_cast<std::size_t>(comp)]);
@@ -51,13 +56,15 @@ PlanResult no_route(std::string message) {
 
 }  // namespace
 
-PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, const Endpoints& overrides) {
+PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
+                      const Endpoints& overrides) {
   const auto t0 = std::chrono::steady_clock::now();
   config.validate();
   const std::optional<Vec2> start = overrides.start ? overrides.start : map.start;
   const std::optional<Vec2> goal = overrides.goal ? overrides.goal : map.goal;
   if (!start || !goal) {
-    throw Error(ErrorKind::kUsage, "", "the map has no start and goal points: give --start X,Y and --goal X,Y");
+    throw Error(ErrorKind::kUsage, "",
+                "the map has no start and goal points: give --start X,Y and --goal X,Y");
   }
 
   std::vector<geometry::Workspace> parts;
@@ -65,9 +72,10 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   const std::size_t part = part_holding(parts, *start, "start", overrides.start.has_value());
   const std::size_t goal_part = part_holding(parts, *goal, "goal", overrides.goal.has_value());
   if (part != goal_part) {
-    return no_route(fmt::format("no feasible route: start {} and goal {} lie in different parts of the map "
-                                "(polygons {} and {}), which no passage connects",
-                                where(*start), where(*goal), part, goal_part));
+    return no_route(
+        fmt::format("no feasible route: start {} and goal {} lie in different parts of the map "
+                    "(polygons {} and {}), which no passage connects",
+                    where(*start), where(*goal), part, goal_part));
   }
   const geometry::Workspace& ws = parts[part];
   const double c = config.clearance_m;
@@ -75,16 +83,18 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   for (const auto& [p, name] : {std::pair{*start, "start"}, std::pair{*goal, "goal"}}) {
     const double d = clearance.wall_distance(p);
     if (d < c - clearance.tolerance() || clearance.component_of(p) < 0) {
-      return no_route(fmt::format("no feasible route: {} {} is {:.2f} m from the nearest wall, nearer than "
-                                  "the {:.2f} m clearance the pallet needs",
-                                  name, where(p), d, c));
+      return no_route(
+          fmt::format("no feasible route: {} {} is {:.2f} m from the nearest wall, nearer than "
+                      "the {:.2f} m clearance the pallet needs",
+                      name, where(p), d, c));
     }
   }
   if (clearance.component_of(*start) != clearance.component_of(*goal)) {
     const Bottleneck b = find_bottleneck(ws.polygon(), *start, *goal, c, config.arc_segments);
-    return no_route(fmt::format("no feasible route: passage of {:.2f} m near {} is narrower than the {:.2f} m "
-                                "the pallet needs",
-                                b.width_m, where(b.where), 2 * c));
+    return no_route(
+        fmt::format("no feasible route: passage of {:.2f} m near {} is narrower than the {:.2f} m "
+                    "the pallet needs",
+                    b.width_m, where(b.where), 2 * c));
   }
 
   Route route;
@@ -96,22 +106,25 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   route.workspace = ws.polygon();
   // Vertices are classified on the ring the clearance region was eroded from, so noise far
   // below the pallet's size (sub-millimetre zig-zags, rounding) makes no inner vertices.
-  const geometry::Workspace plan_ws(geometry::simplify_polygon(ws.polygon(), geometry::ClearanceMap::kSimplify));
+  const geometry::Workspace plan_ws(
+      geometry::simplify_polygon(ws.polygon(), geometry::ClearanceMap::kSimplify));
   for (const auto& v : plan_ws.classify_vertices()) {
     if (v.kind != geometry::VertexKind::kFlat) route.vertices.push_back(v);
   }
   // Only pairs whose midpoint the pallet can occupy: across the corridor, not along a wall
   // (docs/paper-mapping.md, Algorithm 2).
   const int free_component = clearance.component_of(*start);
-  route.midpoints = geometry::generate_midpoints(
-      plan_ws, [&clearance, free_component](Vec2 m) { return clearance.component_of(m) == free_component; });
+  route.midpoints = geometry::generate_midpoints(plan_ws, [&clearance, free_component](Vec2 m) {
+    return clearance.component_of(m) == free_component;
+  });
 
   std::vector<Vec2> waypoints;
   if (config.method == Method::kPaper) {
     auto ordered = order_midpoints(clearance, *start, *goal, route.midpoints);
     if (!ordered) {
-      return no_route("no feasible route: the paper's midpoint graph does not connect start and goal "
-                      "with the clearance; --method auto plans without it");
+      return no_route(
+          "no feasible route: the paper's midpoint graph does not connect start and goal "
+          "with the clearance; --method auto plans without it");
     }
     waypoints = std::move(*ordered);
   } else {
@@ -119,8 +132,10 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
     // its path unless it is more than config.mitre_detour times longer: the mitred region is a
     // little smaller than the exact one and can close a passage only the exact region admits.
     auto path = path_in(clearance, *start, *goal);
-    if (!path) throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
-    const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments, geometry::CornerStyle::kMitre);
+    if (!path)
+      throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
+    const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments,
+                                        geometry::CornerStyle::kMitre);
     if (auto sharp = path_in(mitred, *start, *goal);
         sharp && polyline_length(*sharp) <= config.mitre_detour * polyline_length(*path)) {
       path = std::move(sharp);
@@ -129,11 +144,14 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   }
   const double pieces = polyline_length(waypoints) / config.lmax_m;
   if (pieces > kMaxSubgoals) {
-    throw Error(ErrorKind::kUsage, "--lmax",
-                fmt::format("{:g} m would cut the {:.1f} m route into about {:.3g} legs, more than {:g}: raise it",
-                            config.lmax_m, polyline_length(waypoints), pieces, kMaxSubgoals));
+    throw Error(
+        ErrorKind::kUsage, "--lmax",
+        fmt::format(
+            "{:g} m would cut the {:.1f} m route into about {:.3g} legs, more than {:g}: raise it",
+            config.lmax_m, polyline_length(waypoints), pieces, kMaxSubgoals));
   }
-  const auto rule = config.method == Method::kPaper ? geometry::SplitRule::kPaper : geometry::SplitRule::kEven;
+  const auto rule =
+      config.method == Method::kPaper ? geometry::SplitRule::kPaper : geometry::SplitRule::kEven;
   route.subgoals = subgoals_along(waypoints, config.lmax_m, rule);
   if (route.subgoals.empty()) route.subgoals.push_back(*goal);  // start == goal
   route.length_m = polyline_length(route.polyline());
@@ -142,16 +160,19 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config, con
   const auto line = route.polyline();
   for (std::size_t i = 1; i < line.size(); ++i) {
     if (!(line[i - 1] == line[i]) && !clearance.segment_clear(line[i - 1], line[i])) {
-      throw Error(ErrorKind::kInternal, "",
-                  fmt::format("leg {} from {} to {} comes within {:.4f} m of a wall (clearance {:.4f} m)", i,
-                              where(line[i - 1]), where(line[i]), clearance.wall_distance(line[i - 1], line[i]), c));
+      throw Error(
+          ErrorKind::kInternal, "",
+          fmt::format("leg {} from {} to {} comes within {:.4f} m of a wall (clearance {:.4f} m)",
+                      i, where(line[i - 1]), where(line[i]),
+                      clearance.wall_distance(line[i - 1], line[i]), c));
     }
   }
 
   PlanResult result;
   result.ok = true;
   result.route = std::move(route);
-  result.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.plan_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 

@@ -8,22 +8,27 @@
 
 namespace tsd::planning {
 
-const char* method_name(Method m) { return m == Method::kPaper ? "paper" : "auto"; }
+const char* method_name(Method m) {
+  return m == Method::kPaper ? "paper" : "auto";
+}
 
 void PlannerConfig::validate() const {
   if (!std::isfinite(lmax_m) || lmax_m < kMinLmax) {
     throw Error(ErrorKind::kUsage, "--lmax",
-                fmt::format("must be a number of metres ≥ {:g} (the sub-goal spacing), got {:g}", kMinLmax, lmax_m));
+                fmt::format("must be a number of metres ≥ {:g} (the sub-goal spacing), got {:g}",
+                            kMinLmax, lmax_m));
   }
   if (!std::isfinite(clearance_m) || clearance_m < 0) {
     throw Error(ErrorKind::kUsage, "--clearance",
                 fmt::format("must be a non-negative number of metres, got {}", clearance_m));
   }
   if (!std::isfinite(mitre_detour) || mitre_detour < 1.0) {
-    throw Error(ErrorKind::kUsage, "mitre_detour", fmt::format("must be ≥ 1, got {}", mitre_detour));
+    throw Error(ErrorKind::kUsage, "mitre_detour",
+                fmt::format("must be ≥ 1, got {}", mitre_detour));
   }
   if (arc_segments < 2 || arc_segments > 256) {
-    throw Error(ErrorKind::kUsage, "arc_segments", fmt::format("must be in [2, 256], got {}", arc_segments));
+    throw Error(ErrorKind::kUsage, "arc_segments",
+                fmt::format("must be in [2, 256], got {}", arc_segments));
   }
 }
 

@@ -26,7 +26,8 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
 /// Algorithm 4: the sub-goals along `waypoints` (start first): every waypoint after the start,
 /// with Algorithm 3's split points inserted into legs longer than `lmax_m`. The last sub-goal is
 /// the last waypoint.
-std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax_m, geometry::SplitRule rule);
+std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax_m,
+                                 geometry::SplitRule rule);
 
 /// The narrowest passage that separates start and goal when the clearance disconnects them.
 struct Bottleneck {

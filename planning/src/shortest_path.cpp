@@ -74,7 +74,8 @@ int side_towards(const geometry::NavMesh& mesh, int from, int to) {
 
 }  // namespace
 
-std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Vec2 start, Vec2 goal) {
+std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Vec2 start,
+                                               Vec2 goal) {
   const int ts = mesh.locate(start);
   const int tg = mesh.locate(goal);
   if (ts < 0 || tg < 0) return std::nullopt;
@@ -92,7 +93,8 @@ std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Ve
       if (n < 0 || static_cast<std::size_t>(n) < t) continue;
       const int id = static_cast<int>(node_pos.size());
       node_of[t * 3 + static_cast<std::size_t>(s)] = id;
-      node_of[static_cast<std::size_t>(n) * 3 + static_cast<std::size_t>(side_towards(mesh, n, static_cast<int>(t)))] = id;
+      node_of[static_cast<std::size_t>(n) * 3 +
+              static_cast<std::size_t>(side_towards(mesh, n, static_cast<int>(t)))] = id;
       const auto [a, b] = portal(mesh, static_cast<int>(t), s);
       node_pos.push_back(0.5 * (a + b));
       node_tris.emplace_back(static_cast<int>(t), n);
@@ -103,16 +105,20 @@ std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Ve
   WeightedGraph g(node_pos.size() + 2);
   auto link_triangle = [&](int t, std::size_t extra, Vec2 extra_pos) {
     int ids[3];
-    for (int s = 0; s < 3; ++s) ids[s] = node_of[static_cast<std::size_t>(t) * 3 + static_cast<std::size_t>(s)];
+    for (int s = 0; s < 3; ++s)
+      ids[s] = node_of[static_cast<std::size_t>(t) * 3 + static_cast<std::size_t>(s)];
     for (int a = 0; a < 3; ++a) {
       if (ids[a] < 0) continue;
       if (extra != SIZE_MAX) {
-        boost::add_edge(extra, static_cast<std::size_t>(ids[a]), distance(extra_pos, node_pos[static_cast<std::size_t>(ids[a])]), g);
+        boost::add_edge(extra, static_cast<std::size_t>(ids[a]),
+                        distance(extra_pos, node_pos[static_cast<std::size_t>(ids[a])]), g);
       }
       for (int b = a + 1; b < 3 && extra == SIZE_MAX; ++b) {
         if (ids[b] < 0) continue;
         boost::add_edge(static_cast<std::size_t>(ids[a]), static_cast<std::size_t>(ids[b]),
-                        distance(node_pos[static_cast<std::size_t>(ids[a])], node_pos[static_cast<std::size_t>(ids[b])]), g);
+                        distance(node_pos[static_cast<std::size_t>(ids[a])],
+                                 node_pos[static_cast<std::size_t>(ids[b])]),
+                        g);
       }
     }
   };

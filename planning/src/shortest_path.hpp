@@ -15,7 +15,8 @@ namespace tsd::planning {
 /// little longer than the global shortest (measured in docs/performance.md).
 /// nullopt when either point is outside the mesh or they are not connected.
 /// Complexity: O(T log T) for T triangles.
-std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Vec2 start, Vec2 goal);
+std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Vec2 start,
+                                               Vec2 goal);
 
 /// The funnel algorithm ("simple stupid funnel"): the shortest path through a sequence of
 /// portals, each given as (left, right) seen in the direction of travel. The first portal is

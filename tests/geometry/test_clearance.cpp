@@ -8,10 +8,21 @@ using namespace tsd::geometry;
 
 namespace {
 // Two 6 m rooms with a 1 m wall between them: kRooms leaves a 3.6 m opening, kDoor a 1.2 m door.
-const PolygonData kRooms{{{0, 0}, {13, 0}, {13, 6}, {7, 6}, {7, 3.6}, {6, 3.6}, {6, 6}, {0, 6}}, {}};
-const PolygonData kDoor{{{0, 0}, {6, 0}, {6, 2.4}, {7, 2.4}, {7, 0}, {13, 0}, {13, 6}, {7, 6}, {7, 3.6}, {6, 3.6},
-                          {6, 6}, {0, 6}},
+const PolygonData kRooms{{{0, 0}, {13, 0}, {13, 6}, {7, 6}, {7, 3.6}, {6, 3.6}, {6, 6}, {0, 6}},
                          {}};
+const PolygonData kDoor{{{0, 0},
+                         {6, 0},
+                         {6, 2.4},
+                         {7, 2.4},
+                         {7, 0},
+                         {13, 0},
+                         {13, 6},
+                         {7, 6},
+                         {7, 3.6},
+                         {6, 3.6},
+                         {6, 6},
+                         {0, 6}},
+                        {}};
 }  // namespace
 
 TEST(Clearance, DistancesAndSegments) {
@@ -44,7 +55,8 @@ TEST(Clearance, MitredRegionIsInsideTheRoundOneAndKeepsTheClearance) {
     EXPECT_GE(round.wall_distance(p), 0.8 - 1e-9);
     EXPECT_GE(round.component_of(p), 0);
   }
-  for (Vec2 p : round.components()[0].outer) EXPECT_GE(round.wall_distance(p), 0.8 - round.tolerance() - 1e-9);
+  for (Vec2 p : round.components()[0].outer)
+    EXPECT_GE(round.wall_distance(p), 0.8 - round.tolerance() - 1e-9);
 }
 
 TEST(NavMesh, TrianglesCoverThePolygonAndNeighboursAreSymmetric) {
@@ -62,7 +74,8 @@ TEST(NavMesh, TrianglesCoverThePolygonAndNeighboursAreSymmetric) {
     for (int n : tri.neighbor) {
       if (n < 0) continue;
       const auto& nt = mesh.triangles()[static_cast<std::size_t>(n)];
-      EXPECT_NE(std::find(nt.neighbor.begin(), nt.neighbor.end(), static_cast<int>(t)), nt.neighbor.end());
+      EXPECT_NE(std::find(nt.neighbor.begin(), nt.neighbor.end(), static_cast<int>(t)),
+                nt.neighbor.end());
     }
   }
   EXPECT_NEAR(area, 96.0, 1e-9);

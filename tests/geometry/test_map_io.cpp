@@ -27,7 +27,8 @@ std::string parse_error(const std::string& wkt) {
 }  // namespace
 
 TEST(MapIo, ReadsEveryShippedMapWithStartAndGoal) {
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "sle6", "sle8", "sle12"}) {
+  for (const char* name :
+       {"corridor", "simple_polygon", "complex_polygon", "maze", "sle6", "sle8", "sle12"}) {
     const Map m = read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
     ASSERT_EQ(m.parts.size(), 1u) << name;
     EXPECT_TRUE(m.start.has_value()) << name;
@@ -38,7 +39,8 @@ TEST(MapIo, ReadsEveryShippedMapWithStartAndGoal) {
 
 TEST(MapIo, NormalisesRingOrientation) {
   // Clockwise shell, counter-clockwise hole: both flipped, not refused.
-  const Map m = parse_map_wkt("POLYGON((0 0, 0 10, 10 10, 10 0, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
+  const Map m =
+      parse_map_wkt("POLYGON((0 0, 0 10, 10 10, 10 0, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
   EXPECT_GT(signed_area(m.parts[0].outer), 0);
   ASSERT_EQ(m.parts[0].holes.size(), 1u);
   EXPECT_LT(signed_area(m.parts[0].holes[0]), 0);
@@ -51,10 +53,12 @@ TEST(MapIo, DropsRepeatedVertices) {
 }
 
 TEST(MapIo, ReadsMultipolygonAndCollection) {
-  const Map mp = parse_map_wkt("MULTIPOLYGON(((0 0, 4 0, 4 4, 0 4, 0 0)), ((10 0, 14 0, 14 4, 10 4, 10 0)))", "t");
+  const Map mp = parse_map_wkt(
+      "MULTIPOLYGON(((0 0, 4 0, 4 4, 0 4, 0 0)), ((10 0, 14 0, 14 4, 10 4, 10 0)))", "t");
   EXPECT_EQ(mp.parts.size(), 2u);
   EXPECT_FALSE(mp.start.has_value());
-  const Map gc = parse_map_wkt("GEOMETRYCOLLECTION(POLYGON((0 0, 4 0, 4 4, 0 4, 0 0)), POINT(1 1), POINT(3 2))", "t");
+  const Map gc = parse_map_wkt(
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 4 0, 4 4, 0 4, 0 0)), POINT(1 1), POINT(3 2))", "t");
   ASSERT_TRUE(gc.start && gc.goal);
   EXPECT_EQ(*gc.start, (Vec2{1, 1}));
   EXPECT_EQ(*gc.goal, (Vec2{3, 2}));
@@ -80,12 +84,15 @@ TEST(MapIo, RefusesBadInputWithTheReason) {
   EXPECT_NE(parse_error("POLYGON((0 0, 10 0, 10 10, 0 10))").find("closed"), std::string::npos);
   const std::string bow = parse_error("POLYGON((0 0, 10 10, 10 0, 0 10, 0 0))");
   EXPECT_NE(bow.find("Self-intersection at (5 5)"), std::string::npos) << bow;
-  EXPECT_NE(parse_error("POLYGON((0 0, nan 0, 10 10, 0 10, 0 0))").find("non-finite"), std::string::npos);
-  EXPECT_NE(parse_error("POLYGON((0 0, inf 0, 10 10, 0 10, 0 0))").find("non-finite"), std::string::npos);
+  EXPECT_NE(parse_error("POLYGON((0 0, nan 0, 10 10, 0 10, 0 0))").find("non-finite"),
+            std::string::npos);
+  EXPECT_NE(parse_error("POLYGON((0 0, inf 0, 10 10, 0 10, 0 0))").find("non-finite"),
+            std::string::npos);
   EXPECT_NE(parse_error("LINESTRING(0 0, 1 1)").find("not a polygon"), std::string::npos);
   EXPECT_NE(parse_error("POINT(1 1)").find("not a polygon"), std::string::npos);
   EXPECT_NE(parse_error("POLYGON EMPTY").find("empty"), std::string::npos);
-  EXPECT_NE(parse_error("GEOMETRYCOLLECTION(POLYGON((0 0, 4 0, 4 4, 0 4, 0 0)), POINT(1 1))").find("POINT"),
+  EXPECT_NE(parse_error("GEOMETRYCOLLECTION(POLYGON((0 0, 4 0, 4 4, 0 4, 0 0)), POINT(1 1))")
+                .find("POINT"),
             std::string::npos);
 }
 

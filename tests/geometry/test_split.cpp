@@ -51,7 +51,8 @@ TEST(Split, ExactPointsLieOnTheSegmentAndLegsKeepLmax) {
         prev = p;
       }
       EXPECT_LE(CGAL::squared_distance(prev, eb), l2);
-      EXPECT_EQ(pts.size() + 1, static_cast<std::size_t>(std::ceil(distance(a, b) / (lmax * (1 - 1e-12)))));
+      EXPECT_EQ(pts.size() + 1,
+                static_cast<std::size_t>(std::ceil(distance(a, b) / (lmax * (1 - 1e-12)))));
     }
   }
 }

@@ -25,14 +25,16 @@ TEST(Workspace, LCorridorHasOneInnerVertex) {
 }
 
 TEST(Workspace, ClassificationDoesNotDependOnInputOrientation) {
-  const Workspace ws(PolygonData{{{0, 3}, {7, 3}, {7, 10}, {10, 10}, {10, 0}, {0, 0}}, {}});  // clockwise
+  const Workspace ws(
+      PolygonData{{{0, 3}, {7, 3}, {7, 10}, {10, 10}, {10, 0}, {0, 0}}, {}});  // clockwise
   EXPECT_EQ(count(ws.classify_vertices(), VertexKind::kInner), 1u);
   EXPECT_GT(signed_area(ws.polygon().outer), 0);
 }
 
 TEST(Workspace, HoleCornersAreInnerAndCollinearVerticesFlat) {
   // A room with a square pillar; (5 0) is a collinear vertex on the bottom wall.
-  const Map m = parse_map_wkt("POLYGON((0 0, 5 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
+  const Map m =
+      parse_map_wkt("POLYGON((0 0, 5 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
   const Workspace ws(m.parts[0]);
   const auto vs = ws.classify_vertices();
   EXPECT_EQ(count(vs, VertexKind::kOuter), 4u);
@@ -44,7 +46,8 @@ TEST(Workspace, HoleCornersAreInnerAndCollinearVerticesFlat) {
 }
 
 TEST(Workspace, ContainsExcludesWallsAndHoles) {
-  const Map m = parse_map_wkt("POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
+  const Map m =
+      parse_map_wkt("POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4))", "t");
   const Workspace ws(m.parts[0]);
   EXPECT_TRUE(ws.contains({1, 1}));
   EXPECT_FALSE(ws.contains({5, 5}));

@@ -8,14 +8,16 @@ using namespace tsd::planning;
 // Hand-worked: in the L corridor the taut path from (1 1) to (8.5 9) bends once, at the inner
 // corner (7 3).
 TEST(ShortestPath, LCorridorBendsAtTheInnerCorner) {
-  const geometry::NavMesh mesh(geometry::PolygonData{{{0, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 3}, {0, 3}}, {}});
+  const geometry::NavMesh mesh(
+      geometry::PolygonData{{{0, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 3}, {0, 3}}, {}});
   const auto path = shortest_path(mesh, {1, 1}, {8.5, 9});
   ASSERT_TRUE(path.has_value());
   EXPECT_EQ(*path, (std::vector<Vec2>{{1, 1}, {7, 3}, {8.5, 9}}));
 }
 
 TEST(ShortestPath, StraightWhenVisibleAndAroundAHole) {
-  const geometry::PolygonData room{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{4, 2}, {4, 8}, {6, 8}, {6, 2}}}};
+  const geometry::PolygonData room{{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+                                   {{{4, 2}, {4, 8}, {6, 8}, {6, 2}}}};
   const geometry::NavMesh mesh(room);
   const auto direct = shortest_path(mesh, {1, 1}, {9, 1});
   ASSERT_TRUE(direct.has_value());

@@ -37,7 +37,8 @@ void expect_valid(const geometry::Map& map, const Route& r) {
 }  // namespace
 
 TEST(Planner, AutoPlansEveryShippedMap) {
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "sle6", "sle8", "sle12"}) {
+  for (const char* name :
+       {"corridor", "simple_polygon", "complex_polygon", "maze", "sle6", "sle8", "sle12"}) {
     for (double lmax : {2.0, 4.0, 6.0}) {
       const auto map = shipped(name);
       const PlanResult r = plan_route(map, with(Method::kAuto, lmax));
@@ -61,8 +62,8 @@ TEST(Planner, PaperPlansTheMapsItsMidpointGraphConnects) {
 
 TEST(Planner, PaperSplitsLegsWithAlgorithm3) {
   // A straight 20 m corridor at L_max 6: sub-goals at 6, 12, 18 m, then the goal.
-  const geometry::Map map =
-      geometry::parse_map_wkt("GEOMETRYCOLLECTION(POLYGON((0 0, 22 0, 22 3, 0 3, 0 0)), POINT(1 1.5), POINT(21 1.5))", "t");
+  const geometry::Map map = geometry::parse_map_wkt(
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 22 0, 22 3, 0 3, 0 0)), POINT(1 1.5), POINT(21 1.5))", "t");
   const PlanResult r = plan_route(map, with(Method::kPaper, 6.0));
   ASSERT_TRUE(r.ok);
   ASSERT_EQ(r.route.subgoals.size(), 4u);
@@ -81,7 +82,8 @@ TEST(Planner, IsDeterministic) {
 TEST(Planner, NarrowPassageIsNamedWithItsPlace) {
   // Two rooms joined by a 1.2 m door at x 6..7, y 2.4..3.6.
   const geometry::Map map = geometry::parse_map_wkt(
-      "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 2.4, 7 2.4, 7 0, 13 0, 13 6, 7 6, 7 3.6, 6 3.6, 6 6, 0 6, 0 0)),"
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 2.4, 7 2.4, 7 0, 13 0, 13 6, 7 6, 7 3.6, 6 3.6, 6 "
+      "6, 0 6, 0 0)),"
       " POINT(3 3), POINT(10 3))",
       "t");
   const PlanResult r = plan_route(map, with(Method::kAuto));
@@ -95,18 +97,21 @@ TEST(Planner, StartTooNearAWallOrInAnotherPartIsNoRoute) {
       "GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 4, 0 4, 0 0)), POINT(0.3 2), POINT(8 2))", "t");
   const PlanResult r = plan_route(near, with(Method::kAuto));
   ASSERT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("start (0.30 2.00) is 0.30 m from the nearest wall"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("start (0.30 2.00) is 0.30 m from the nearest wall"), std::string::npos)
+      << r.message;
 
   const geometry::Map parts = geometry::parse_map_wkt(
       "MULTIPOLYGON(((0 0, 5 0, 5 5, 0 5, 0 0)), ((10 0, 15 0, 15 5, 10 5, 10 0)))", "t");
-  const PlanResult p = plan_route(parts, with(Method::kAuto), Endpoints{Vec2{2.5, 2.5}, Vec2{12.5, 2.5}});
+  const PlanResult p =
+      plan_route(parts, with(Method::kAuto), Endpoints{Vec2{2.5, 2.5}, Vec2{12.5, 2.5}});
   ASSERT_FALSE(p.ok);
   EXPECT_NE(p.message.find("different parts"), std::string::npos) << p.message;
 }
 
 TEST(Planner, BadEndpointsAndConfigThrow) {
   const geometry::Map room = geometry::parse_map_wkt(
-      "GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4)), POINT(5 5), POINT(8 8))",
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 6 4, 6 6, 4 6, 4 4)), "
+      "POINT(5 5), POINT(8 8))",
       "t");
   try {
     plan_route(room, with(Method::kAuto));
@@ -125,6 +130,8 @@ TEST(Planner, BadEndpointsAndConfigThrow) {
   no_points.start.reset();
   no_points.goal.reset();
   EXPECT_THROW(plan_route(no_points, with(Method::kAuto)), Error);
-  EXPECT_THROW(plan_route(room, with(Method::kAuto, 0.0), Endpoints{Vec2{1, 1}, Vec2{8, 8}}), Error);
-  EXPECT_THROW(plan_route(room, with(Method::kAuto, -1.0), Endpoints{Vec2{1, 1}, Vec2{8, 8}}), Error);
+  EXPECT_THROW(plan_route(room, with(Method::kAuto, 0.0), Endpoints{Vec2{1, 1}, Vec2{8, 8}}),
+               Error);
+  EXPECT_THROW(plan_route(room, with(Method::kAuto, -1.0), Endpoints{Vec2{1, 1}, Vec2{8, 8}}),
+               Error);
 }

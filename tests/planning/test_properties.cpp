@@ -49,7 +49,8 @@ void check_route(const geometry::Map& map, const std::string& what, bool compare
   const geometry::ClearanceMap cm(route.workspace, route.clearance_m);
   const auto line = route.polyline();
   for (std::size_t i = 1; i < line.size(); ++i) {
-    EXPECT_GE(cm.wall_distance(line[i]), route.clearance_m - cm.tolerance() - 1e-9) << what << " sub-goal " << i;
+    EXPECT_GE(cm.wall_distance(line[i]), route.clearance_m - cm.tolerance() - 1e-9)
+        << what << " sub-goal " << i;
     EXPECT_LE(distance(line[i - 1], line[i]), config.lmax_m + 1e-9) << what << " leg " << i;
     EXPECT_TRUE(cm.segment_clear(line[i - 1], line[i])) << what << " leg " << i;
   }
@@ -57,7 +58,8 @@ void check_route(const geometry::Map& map, const std::string& what, bool compare
   EXPECT_GE(route.length_m, distance(*map.start, *map.goal) - 1e-9) << what;
   if (compare_to_reference) {
     const double ref = reference_length(route.workspace, *map.start, *map.goal, route.clearance_m);
-    EXPECT_LE(route.length_m, 1.2 * ref) << what << ": auto " << route.length_m << " m, shortest " << ref << " m";
+    EXPECT_LE(route.length_m, 1.2 * ref)
+        << what << ": auto " << route.length_m << " m, shortest " << ref << " m";
   }
 }
 
@@ -65,7 +67,8 @@ void check_route(const geometry::Map& map, const std::string& what, bool compare
 
 TEST(Properties, RandomCorridors) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    check_route(geometry::make_random_corridor(seed, 6, 3.0), "corridor seed " + std::to_string(seed), true);
+    check_route(geometry::make_random_corridor(seed, 6, 3.0),
+                "corridor seed " + std::to_string(seed), true);
   }
 }
 

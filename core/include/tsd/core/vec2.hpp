@@ -18,13 +18,21 @@ struct Vec2 {
 };
 
 /// Dot product.
-constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+constexpr double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
 /// z of the cross product: > 0 when b is counter-clockwise of a.
-constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+constexpr double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
 /// Euclidean length, m.
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+inline double norm(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
 /// Euclidean distance, m.
-inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
+inline double distance(Vec2 a, Vec2 b) {
+  return norm(a - b);
+}
 
 /// A closed ring of vertices, first vertex not repeated at the end.
 using Ring = std::vector<Vec2>;

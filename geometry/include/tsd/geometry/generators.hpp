@@ -11,11 +11,11 @@ namespace tsd::geometry {
 
 /// A perfect maze on a grid (a random spanning tree of the cells, depth-first).
 struct MazeSpec {
-  int rows = 10;            ///< cells (≥ 1)
-  int cols = 10;            ///< cells (≥ 1)
-  double cell_m = 4.0;      ///< m, grid pitch
-  double wall_m = 1.0;      ///< m, wall thickness; corridors are cell_m − wall_m wide
-  std::uint64_t seed = 1;   ///< the spanning tree's random choices
+  int rows = 10;           ///< cells (≥ 1)
+  int cols = 10;           ///< cells (≥ 1)
+  double cell_m = 4.0;     ///< m, grid pitch
+  double wall_m = 1.0;     ///< m, wall thickness; corridors are cell_m − wall_m wide
+  std::uint64_t seed = 1;  ///< the spanning tree's random choices
 };
 
 /// The maze's free space, start at the centre of cell (0, 0), goal at cell (rows−1, cols−1).

@@ -10,9 +10,9 @@ namespace tsd::geometry {
 
 /// One midpoint p_mid^k and the vertex pair it was made from.
 struct Midpoint {
-  Vec2 p;                   ///< m, rounded from the exact midpoint
-  std::size_t inner = 0;    ///< index into the inner-vertex list passed in
-  std::size_t outer = 0;    ///< index into the outer-vertex list passed in
+  Vec2 p;                 ///< m, rounded from the exact midpoint
+  std::size_t inner = 0;  ///< index into the inner-vertex list passed in
+  std::size_t outer = 0;  ///< index into the outer-vertex list passed in
 };
 
 /// Which midpoints may be used: given a candidate midpoint, true to accept it.
