@@ -53,8 +53,9 @@ int main(int argc, char** argv) {
         return planning::plan_route(map, config, ends);
       } catch (const Error& e) {
         // A problem with the map's own data names the map.
-        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty())
+        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
           throw Error(e.kind(), map_path, e.what());
+        }
         throw;
       }
     }();
@@ -64,8 +65,9 @@ int main(int argc, char** argv) {
     }
     const planning::Route& route = result.route;
     std::vector<OutputFile> outputs;
-    if (!geojson_path.empty())
+    if (!geojson_path.empty()) {
       outputs.emplace_back(geojson_path, planning::route_to_geojson(route));
+    }
     if (!svg_path.empty()) outputs.emplace_back(svg_path, planning::route_to_svg(route));
     if (!nav2_path.empty()) outputs.emplace_back(nav2_path, planning::route_to_nav2_graph(route));
     if (json) {

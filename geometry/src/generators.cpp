@@ -50,10 +50,13 @@ Map make_maze(const MazeSpec& spec) {
     const int r = c / cols;
     const int k = c % cols;
     std::vector<int> next;
-    if (r > 0 && !seen[static_cast<std::size_t>(c - cols)]) next.push_back(c - cols);
-    if (r + 1 < rows && !seen[static_cast<std::size_t>(c + cols)]) next.push_back(c + cols);
-    if (k > 0 && !seen[static_cast<std::size_t>(c - 1)]) next.push_back(c - 1);
-    if (k + 1 < cols && !seen[static_cast<std::size_t>(c + 1)]) next.push_back(c + 1);
+    auto consider = [&](bool exists, int n) {
+      if (exists && !seen[static_cast<std::size_t>(n)]) next.push_back(n);
+    };
+    consider(r > 0, c - cols);
+    consider(r + 1 < rows, c + cols);
+    consider(k > 0, c - 1);
+    consider(k + 1 < cols, c + 1);
     if (next.empty()) {
       stack.pop_back();
       continue;
@@ -69,13 +72,15 @@ Map make_maze(const MazeSpec& spec) {
   const double s = spec.cell_m;
   std::vector<GEOSGeometry*> pieces;
   for (int c = 0; c < rows * cols; ++c) {
+    const int row = c / cols;
     const double x = (c % cols) * s;
-    const double y = (c / cols) * s;
+    const double y = row * s;
     pieces.push_back(rectangle(ctx.get(), x + h, y + h, x + s - h, y + s - h));
   }
   for (auto [a, b] : links) {
+    const int row = std::min(a, b) / cols;
     const double x = (std::min(a, b) % cols) * s;
-    const double y = (std::min(a, b) / cols) * s;
+    const double y = row * s;
     const bool horizontal = std::abs(a - b) == 1;
     pieces.push_back(horizontal ? rectangle(ctx.get(), x + h, y + h, x + 2 * s - h, y + s - h)
                                 : rectangle(ctx.get(), x + h, y + h, x + s - h, y + 2 * s - h));
@@ -117,7 +122,8 @@ Map make_spiral(int turns, double pitch_m, double width_m) {
   std::vector<Vec2> pts{{0, 0}};
   const Vec2 dirs[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (int i = 0; i < turns; ++i) {
-    const double len = pitch_m * (1 + i / 2);
+    const int growth = 1 + i / 2;  // legs grow every second turn
+    const double len = pitch_m * growth;
     pts.push_back(pts.back() + len * dirs[i % 4]);
   }
   return make_corridor(pts, width_m);

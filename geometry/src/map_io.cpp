@@ -32,8 +32,9 @@ void check_structure(std::string_view wkt, const std::string& source) {
   std::size_t end = std::string_view::npos;
   for (std::size_t i = 0; i < wkt.size() && end == std::string_view::npos; ++i) {
     if (wkt[i] == '(') {
-      if (++depth > kMaxNesting)
+      if (++depth > kMaxNesting) {
         fail(source, fmt::format("parentheses nested deeper than {} levels", kMaxNesting));
+      }
     } else if (wkt[i] == ')') {
       if (--depth == 0) end = i + 1;
     }

@@ -64,8 +64,9 @@ std::vector<Midpoint> generate_midpoints(const std::vector<Vec2>& inner,
     for (std::size_t k = kCandidates;; k *= 4) {
       const auto want = static_cast<unsigned>(std::min(k, outer.size()));
       std::vector<std::size_t> found;
-      for (const auto& hit : Search(tree, q, want, 0, true, Distance(pmap)))
+      for (const auto& hit : Search(tree, q, want, 0, true, Distance(pmap))) {
         found.push_back(hit.first);
+      }
       std::sort(found.begin(), found.end(), [&](std::size_t a, std::size_t b) {
         const CGAL::Comparison_result c =
             CGAL::compare_distance_to_point(q, outer_pts[a], outer_pts[b]);

@@ -43,8 +43,9 @@ std::vector<Epeck::Point_2> split_segment_exact(Vec2 a, Vec2 b, double lmax_m, S
 
 std::vector<Vec2> split_segment(Vec2 a, Vec2 b, double lmax_m, SplitRule rule) {
   std::vector<Vec2> out;
-  for (const auto& p : detail::split_segment_exact(a, b, lmax_m, rule))
+  for (const auto& p : detail::split_segment_exact(a, b, lmax_m, rule)) {
     out.push_back(detail::to_vec2(p));
+  }
   return out;
 }
 

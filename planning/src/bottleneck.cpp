@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include "route_steps.hpp"
 #include "shortest_path.hpp"
 #include "tsd/geometry/navmesh.hpp"
@@ -44,7 +46,9 @@ Bottleneck find_bottleneck(const geometry::PolygonData& polygon, Vec2 start, Vec
     const Vec2 a = (*path)[i - 1];
     const Vec2 d = (*path)[i] - a;
     const double len = norm(d);
-    for (double s = 0.0; s < len; s += kStep) {
+    const auto samples = static_cast<int>(std::ceil(len / kStep));
+    for (int k = 0; k < samples; ++k) {
+      const double s = k * kStep;
       const Vec2 p = a + (s / len) * d;
       const int c = high.component_of(p);
       if (c == start_comp) last_in = along + s;

@@ -43,6 +43,7 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
   const std::vector<std::size_t> path = dijkstra_path(g, 0, n - 1);
   if (path.empty()) return std::nullopt;
   std::vector<Vec2> out;
+  out.reserve(path.size());
   for (std::size_t v : path) out.push_back(nodes[v]);
   return out;
 }

@@ -30,8 +30,9 @@ std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, 
   }
   std::string why = "outside the free space";
   for (const auto& ws : parts) {
-    if (const std::size_t h = ws.hole_containing(p); h > 0)
+    if (const std::size_t h = ws.hole_containing(p); h > 0) {
       why = fmt::format("inside hole {} (an obstacle)", h);
+    }
   }
   throw Error(from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData,
               from_flag ? std::string("--") + name : "",
@@ -132,8 +133,9 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
     // its path unless it is more than config.mitre_detour times longer: the mitred region is a
     // little smaller than the exact one and can close a passage only the exact region admits.
     auto path = path_in(clearance, *start, *goal);
-    if (!path)
+    if (!path) {
       throw Error(ErrorKind::kInternal, "", "shortest path failed in a connected component");
+    }
     const geometry::ClearanceMap mitred(ws.polygon(), c, config.arc_segments,
                                         geometry::CornerStyle::kMitre);
     if (auto sharp = path_in(mitred, *start, *goal);

@@ -105,8 +105,9 @@ std::optional<std::vector<Vec2>> shortest_path(const geometry::NavMesh& mesh, Ve
   WeightedGraph g(node_pos.size() + 2);
   auto link_triangle = [&](int t, std::size_t extra, Vec2 extra_pos) {
     int ids[3];
-    for (int s = 0; s < 3; ++s)
+    for (int s = 0; s < 3; ++s) {
       ids[s] = node_of[static_cast<std::size_t>(t) * 3 + static_cast<std::size_t>(s)];
+    }
     for (int a = 0; a < 3; ++a) {
       if (ids[a] < 0) continue;
       if (extra != SIZE_MAX) {
