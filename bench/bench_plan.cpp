@@ -48,8 +48,9 @@ void register_all() {
                                  [map](benchmark::State& s) { plan_map(s, map, Method::kPaper); })
         ->Unit(benchmark::kMillisecond);
   }
-  // Generated mazes for the growth rate: vertices grow with side², cost should grow ~n log n.
-  for (int side : {10, 20, 30, 40}) {
+  // Generated mazes for the growth rate (35×35 ≈ 4,900 vertices): vertices grow with side²,
+  // cost should grow close to n log n.
+  for (int side : {10, 20, 35, 50}) {
     const auto map = maze_of(side);
     benchmark::RegisterBenchmark(
         ("BM_Plan/maze_generated_" + std::to_string(side) + "x" + std::to_string(side)).c_str(),
