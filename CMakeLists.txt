@@ -26,6 +26,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ompl 1.5 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
 # Only libompl itself: it carries its own Boost runtime dependencies.
 find_library(OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 
@@ -39,6 +40,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(planning)
+add_subdirectory(sim)
 add_subdirectory(apps)
 
 if(TSD_BUILD_TESTS)

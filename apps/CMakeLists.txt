@@ -4,3 +4,6 @@ target_link_libraries(tsd_app_common PUBLIC tsd::core CLI11::CLI11)
 
 add_executable(tsdplan tsdplan.cpp)
 target_link_libraries(tsdplan PRIVATE tsd_app_common tsd::planning)
+
+add_executable(tsdsim tsdsim.cpp)
+target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim fmt::fmt)

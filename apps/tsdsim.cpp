@@ -1,0 +1,88 @@
+// tsdsim: runs seeded episodes of the pushing simulation with a policy (CONTRACTS.md).
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app_common.hpp"
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/geometry/map_io.hpp"
+#include "tsd/sim/rollout.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tsd;
+  const std::string program = "tsdsim";
+  CLI::App app{"Runs pushing episodes in the Box2D simulator and summarises them."};
+  tsd::apps::add_version_flag(app, program);
+  double sle = 0;
+  std::string map_path;
+  std::string policy_name;
+  std::size_t episodes = 0;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool quiet = false;
+  std::string svg_path;
+  auto* sle_opt = app.add_option("--sle", sle, "side of the square SLE, m (goal at its centre)")
+                      ->check(CLI::Range(3.0, 100.0));
+  auto* map_opt = app.add_option(
+      "--map", map_path, "a map (WKT): the pallet starts at its start, the goal is its goal");
+  sle_opt->excludes(map_opt);
+  app.add_option("--policy", policy_name, "random, scripted, or a model directory")->required();
+  app.add_option("--episodes", episodes, "number of episodes")
+      ->required()
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  app.add_flag("--json", json, "print the summary JSON on stdout");
+  app.add_option("--svg", svg_path, "draw the trajectories here");
+  app.add_flag("--quiet", quiet, "no progress output");
+
+  return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    if (sle_opt->count() == 0 && map_opt->count() == 0)
+      throw Error(ErrorKind::kUsage, "", "give --sle L or --map MAP");
+    sim::PolicyFactory policy;
+    if (policy_name == "random") {
+      policy = sim::random_policy();
+    } else if (policy_name == "scripted") {
+      policy = sim::scripted_policy();
+    } else if (!std::filesystem::exists(policy_name)) {
+      throw Error(ErrorKind::kNoInput, policy_name,
+                  "no such model directory (policies: random, scripted, or a model)");
+    } else {
+      throw Error(ErrorKind::kUsage, policy_name,
+                  "learned models arrive with tsdtrain (issue 4); use random or scripted");
+    }
+    sim::EnvConfig config;
+    std::unique_ptr<sim::PushEnv> env;
+    std::string where;
+    if (sle_opt->count() > 0) {
+      env = sim::PushEnv::sle(sle, config);
+      where = fmt::format("{:g} m SLE", sle);
+    } else {
+      const geometry::Map map = geometry::read_map_file(map_path);
+      if (!map.start || !map.goal)
+        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points");
+      env = sim::PushEnv::on_map(map.parts.front(), *map.start, *map.goal, config);
+      where = map_path;
+    }
+    const sim::RolloutSummary summary =
+        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty());
+    std::vector<OutputFile> outputs;
+    if (!svg_path.empty()) {
+      const std::string title =
+          fmt::format("{}: {} policy, {} episodes, {}/{} successes", where, policy_name, episodes,
+                      summary.successes, summary.trials);
+      outputs.emplace_back(svg_path, sim::trajectories_svg(*env, summary, title));
+    }
+    if (json) outputs.emplace_back("-", sim::summary_json(summary) + "\n");
+    write_files_atomic(outputs);
+    if (!quiet && !json) {
+      std::cerr << fmt::format(
+          "{}: {} policy: {}/{} successes ({:.2f}), {} control steps in {:.2f} s\n", where,
+          policy_name, summary.successes, summary.trials, summary.success_rate,
+          summary.control_steps, summary.wall_s);
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,62 @@
+#pragma once
+// The paper's MDP (section 5.2): actions eq. (4), observation eqs. (2)–(3), reward eq. (5).
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "tsd/core/pose.hpp"
+
+namespace tsd::sim {
+
+/// How "near a wall" (the collision terms of eq. 5) is decided.
+enum class WallTest {
+  /// Our default: a body's footprint within ε_margin of any wall (touching included). Works on
+  /// any map; the literal tests below can never fire for bodies this size (see paper-mapping).
+  kFootprint,
+  /// Eq. (5) as printed: ‖p − p_g‖₁ > L/2 − ε_margin, centre positions, SLE only.
+  kPaperL1,
+  /// The square's own norm: ‖p − p_g‖∞ > L/2 − ε_margin, centre positions, SLE only.
+  kPaperLinf,
+};
+
+/// Parameters of the MDP, Tables 1 and 2 and section 7.1 of the paper.
+struct MdpConfig {
+  double v_trans_mps = 0.3;    ///< m/s, Table 1
+  double v_rot_radps = 1.0;    ///< rad/s, Table 1
+  double eps_success_m = 0.3;  ///< m, section 7.1
+  double eps_margin_m = 0.1;   ///< m, section 7.1
+  double r_success = 1.0;      ///< Table 1
+  double r_collision = -0.05;  ///< Table 1
+  double w1 = 1.0;             ///< weight of Δd(goal, object), Table 1
+  double w2 = 0.1;             ///< weight of Δd(robot, object), Table 1
+  int max_steps = 1000;        ///< T_step, Table 2
+  int frames = 3;              ///< frames stacked, eq. (3)
+  WallTest wall_test = WallTest::kFootprint;
+  bool terminate_on_collision = false;  ///< end the episode when a collision term fires
+  double sle_side_m = NAN;              ///< m, L of the literal wall tests (SLE only)
+
+  /// Throws Error(kUsage) naming the field, its value and the rule.
+  void validate() const;
+};
+
+/// The eight actions of eq. (4), in its order.
+enum Action : std::size_t { kB, kF, kLT, kRT, kFL, kFR, kBL, kBR, kActionCount };
+
+/// Names as in eq. (4): "B", "F", "LT", "RT", "FL", "FR", "BL", "BR".
+const char* action_name(std::size_t a);
+
+/// The command of action `a`: forward speed (m/s) and turn rate counter-clockwise (rad/s).
+/// Eq. (4) writes "left turn" as [0, −v_rot/2], so its ω is positive clockwise; we negate it so
+/// that left turns turn left. Pure turns run at v_rot/2.
+struct Command {
+  double v;
+  double omega;
+};
+Command command_of(std::size_t a, const MdpConfig& mdp);
+
+/// Eq. (2): [d(r,o), d(r,g), cos θ(r,o), sin θ(r,o), cos θ(r,g), sin θ(r,g)], distances in m,
+/// bearings in the robot's frame (0 = straight ahead, positive to the left).
+std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal);
+
+}  // namespace tsd::sim

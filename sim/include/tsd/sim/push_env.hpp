@@ -1,0 +1,83 @@
+#pragma once
+// The pushing task as an Environment: the paper's SLE, or any map with any goal.
+
+#include <deque>
+#include <memory>
+#include <random>
+
+#include "tsd/core/environment.hpp"
+#include "tsd/geometry/map.hpp"
+#include "tsd/sim/mdp.hpp"
+#include "tsd/sim/push_world.hpp"
+
+namespace tsd::sim {
+
+/// Everything that defines an environment besides its walls.
+struct EnvConfig {
+  SimConfig sim;
+  MdpConfig mdp;
+  double place_gap_m = 0.05;  ///< m, least gap between bodies, and to walls, at the start
+  /// m, the pallet is placed only where the robot fits behind it on the side away from the goal
+  /// (a pallet flush against a wall cannot be pushed off it by a robot that only pushes).
+  double room_behind_m = 0.2;
+};
+
+/// An episode's start: the robot's and the pallet's poses.
+struct EpisodeStart {
+  Pose robot;
+  Pose pallet;
+};
+
+/// The pushing MDP in a Box2D world. reset(seed) rebuilds the world, so the same seed gives
+/// the same episode bit for bit. Not thread-safe; use one per thread.
+class PushEnv : public Environment {
+ public:
+  /// The standard learning environment: an L × L square centred on the goal at the origin;
+  /// robot and pallet placed uniformly at random, not overlapping, inside it.
+  static std::unique_ptr<PushEnv> sle(double side_m, const EnvConfig& config);
+  /// A map part: its outer ring and holes are the walls; each episode the pallet starts at
+  /// `pallet_start` with a random heading and the robot at a random free pose within 1.5 m of it.
+  static std::unique_ptr<PushEnv> on_map(const geometry::PolygonData& polygon, Vec2 pallet_start,
+                                         Vec2 goal, const EnvConfig& config);
+  ~PushEnv() override;
+
+  std::size_t observation_size() const override;
+  std::size_t action_count() const override { return kActionCount; }
+  std::vector<float> reset(std::uint64_t seed) override;
+  StepOutcome step(std::size_t action) override;
+
+  /// Starts an episode from given poses instead of random ones.
+  std::vector<float> reset_to(const EpisodeStart& start);
+  /// Changes the goal mid-episode (sub-goals); the observation refers to it from the next step.
+  void set_goal(Vec2 goal);
+
+  Vec2 goal() const { return goal_; }
+  const PushWorld& world() const { return *world_; }
+  const EnvConfig& config() const { return config_; }
+  int steps() const { return steps_; }
+  double object_travel_m() const { return object_travel_; }
+  double robot_travel_m() const { return robot_travel_; }
+  /// The walls, as given.
+  const std::vector<Ring>& walls() const { return walls_; }
+
+ private:
+  PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bool random_pallet,
+          Vec2 pallet_start);
+  EpisodeStart sample_start(std::mt19937_64& rng);
+  bool near_wall(double gap, Vec2 centre) const;
+  std::vector<float> stacked() const;
+
+  EnvConfig config_;
+  std::vector<Ring> walls_;
+  geometry::Box bounds_;
+  Vec2 goal_;
+  bool random_pallet_;
+  Vec2 pallet_start_;
+  std::unique_ptr<PushWorld> world_;
+  std::deque<std::array<float, 6>> frames_;
+  int steps_ = 0;
+  double object_travel_ = 0.0;
+  double robot_travel_ = 0.0;
+};
+
+}  // namespace tsd::sim

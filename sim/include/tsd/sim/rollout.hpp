@@ -1,0 +1,71 @@
+#pragma once
+// Running many seeded episodes and summarising them (the summary of CONTRACTS.md).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tsd/sim/push_env.hpp"
+
+namespace tsd::sim {
+
+/// Chooses an action from the environment's state and observation.
+using Policy =
+    std::function<std::size_t(const PushEnv& env, const std::vector<float>& observation)>;
+/// Makes a fresh policy for episode `index` with episode seed `seed` (so policies with state or
+/// randomness start each episode the same way whatever ran before).
+using PolicyFactory = std::function<Policy(std::size_t index, std::uint64_t seed)>;
+
+/// One episode.
+struct EpisodeRecord {
+  std::uint64_t seed = 0;
+  bool success = false;
+  std::string reason;  ///< "success", "step_limit", "collision", …
+  int steps = 0;
+  double object_distance_m = 0.0;  ///< the pallet's travel
+  double robot_distance_m = 0.0;   ///< the robot's travel
+  double time_s = 0.0;             ///< simulated time
+  std::vector<Pose> robot_path;    ///< every pose, when kept
+  std::vector<Pose> pallet_path;
+};
+
+/// Many episodes. Distances and times are means over the successes, as in the paper's tables.
+struct RolloutSummary {
+  std::size_t trials = 0;
+  std::size_t successes = 0;
+  double success_rate = 0.0;
+  double mean_object_distance_m = 0.0;
+  double mean_robot_distance_m = 0.0;
+  double mean_time_s = 0.0;
+  std::map<std::string, std::size_t> failures;  ///< reason → count
+  std::uint64_t seed = 0;
+  double wall_s = 0.0;
+  std::uint64_t control_steps = 0;  ///< over all episodes
+  std::vector<EpisodeRecord> episodes;
+};
+
+/// The seed of episode `index` of a run seeded `seed` (SplitMix64 of both): independent of how
+/// many episodes run, or in what order.
+std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index);
+
+/// Runs `episodes` episodes of `env`, episode i from episode_seed(seed, i). Keeps every pose
+/// when `keep_paths`. Single-threaded and deterministic.
+RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& policy, std::size_t episodes,
+                            std::uint64_t seed, bool keep_paths);
+
+/// A policy that picks uniformly among the eight actions, seeded.
+PolicyFactory random_policy();
+/// The scripted pusher (it reads the full poses from the environment).
+PolicyFactory scripted_policy();
+
+/// The summary as one JSON object (CONTRACTS.md) plus "control_steps" and "steps_per_s".
+std::string summary_json(const RolloutSummary& summary);
+
+/// Trajectories like the paper's Figure 4: the arena, every episode's pallet path (and the
+/// robot's, lighter), starts and ends marked, the goal.
+std::string trajectories_svg(const PushEnv& env, const RolloutSummary& summary,
+                             const std::string& title);
+
+}  // namespace tsd::sim

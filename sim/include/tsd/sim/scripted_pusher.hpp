@@ -1,0 +1,42 @@
+#pragma once
+// A hand-written geometric pushing controller over the same eight actions as the DQN. It sees
+// the pallet's full pose (the DQN sees only the paper's robot-relative observation): go round
+// the pallet to the side away from the goal, line up, push, correct, and back off to re-approach
+// when the contact slides off.
+
+#include <cstddef>
+
+#include "tsd/core/pose.hpp"
+#include "tsd/sim/sim_config.hpp"
+
+namespace tsd::sim {
+
+/// Tuning of the scripted pusher, m and rad.
+struct ScriptedPusherConfig {
+  double stage_gap_m = 0.15;      ///< m, how far behind the contact point it lines up
+  double clear_gap_m = 0.12;      ///< m, extra clearance kept from the pallet while going round it
+  double aim_ahead_m = 1.0;       ///< m, it steers at a point this far ahead of the pallet's centre
+  double push_lateral_m = 0.2;    ///< m, largest sideways offset from the push line to keep pushing
+  double push_heading_rad = 0.6;  ///< rad, largest heading error to keep pushing
+  double straight_rad = 0.08;     ///< rad, heading error below which it drives straight
+  double turn_in_place_rad = 0.6;  ///< rad, heading error above which it turns in place
+};
+
+/// The controller; keeps a little state (whether it is pushing). Deterministic.
+class ScriptedPusher {
+ public:
+  explicit ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config = {});
+  /// Forgets the phase (call at each episode start).
+  void reset() { pushing_ = escaping_ = false; }
+  /// The action (eq. 4 index) for the current poses and goal.
+  std::size_t act(Pose robot, Pose pallet, Vec2 goal);
+
+ private:
+  std::size_t drive_towards(Pose robot, Vec2 target) const;
+  SimConfig sim_;
+  ScriptedPusherConfig config_;
+  bool pushing_ = false;
+  bool escaping_ = false;
+};
+
+}  // namespace tsd::sim

@@ -1,0 +1,58 @@
+#include "footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tsd::sim::detail {
+
+std::array<Vec2, 4> corners(Pose pose, double length, double width) {
+  const Vec2 ax = heading(pose.theta);
+  const Vec2 ay{-ax.y, ax.x};
+  const Vec2 hx = (length / 2) * ax;
+  const Vec2 hy = (width / 2) * ay;
+  return {pose.p - hx - hy, pose.p + hx - hy, pose.p + hx + hy, pose.p - hx + hy};
+}
+
+double extent_along(double theta, double length, double width, Vec2 u) {
+  const Vec2 ax = heading(theta);
+  return std::abs(dot(u, ax)) * length / 2 + std::abs(cross(ax, u)) * width / 2;
+}
+
+bool overlap(Pose a, double la, double wa, Pose b, double lb, double wb, double margin) {
+  const auto ca = corners(a, la, wa);
+  const auto cb = corners(b, lb, wb);
+  constexpr double kQuarter = 1.5707963267948966;
+  const Vec2 axes[4] = {heading(a.theta), heading(a.theta + kQuarter), heading(b.theta),
+                        heading(b.theta + kQuarter)};
+  auto span = [](const std::array<Vec2, 4>& c, Vec2 axis) {
+    double lo = std::numeric_limits<double>::max();
+    double hi = -lo;
+    for (Vec2 p : c) {
+      lo = std::min(lo, dot(p, axis));
+      hi = std::max(hi, dot(p, axis));
+    }
+    return std::pair{lo, hi};
+  };
+  for (Vec2 axis : axes) {
+    const auto [a_lo, a_hi] = span(ca, axis);
+    const auto [b_lo, b_hi] = span(cb, axis);
+    if (a_hi + margin < b_lo || b_hi + margin < a_lo) return false;  // a separating axis
+  }
+  return true;
+}
+
+bool inside(const std::vector<Ring>& rings, Vec2 p) {
+  bool in = false;
+  for (const Ring& r : rings) {
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+      if ((r[i].y > p.y) != (r[j].y > p.y) &&
+          p.x < (r[j].x - r[i].x) * (p.y - r[i].y) / (r[j].y - r[i].y) + r[i].x) {
+        in = !in;
+      }
+    }
+  }
+  return in;
+}
+
+}  // namespace tsd::sim::detail

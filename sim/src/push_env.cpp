@@ -1,0 +1,194 @@
+#include "tsd/sim/push_env.hpp"
+
+#include <fmt/format.h>
+
+#include "footprint.hpp"
+#include "tsd/core/error.hpp"
+
+namespace tsd::sim {
+namespace {
+
+/// Uniform double in [lo, hi) from the generator's raw bits: the same on every platform.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+/// Farther than this from a wall counts as far; bounds the wall-gap queries, m.
+constexpr double kWallSearch = 0.5;
+/// Placement attempts before an arena is declared too small.
+constexpr int kPlacementTries = 10000;
+
+}  // namespace
+
+PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bool random_pallet,
+                 Vec2 pallet_start)
+    : config_(config),
+      walls_(std::move(walls)),
+      goal_(goal),
+      random_pallet_(random_pallet),
+      pallet_start_(pallet_start) {
+  config_.sim.validate();
+  config_.mdp.validate();
+  geometry::Map m;
+  m.parts.push_back({walls_.front(), {}});
+  bounds_ = geometry::bounding_box(m);
+}
+
+PushEnv::~PushEnv() = default;
+
+std::unique_ptr<PushEnv> PushEnv::sle(double side_m, const EnvConfig& config) {
+  if (!(side_m >= 3.0) || !std::isfinite(side_m)) {
+    throw Error(ErrorKind::kUsage, "--sle",
+                fmt::format("the SLE side must be ≥ 3 m, got {}", side_m));
+  }
+  const double h = side_m / 2;
+  EnvConfig c = config;
+  if (std::isnan(c.mdp.sle_side_m)) c.mdp.sle_side_m = side_m;
+  return std::unique_ptr<PushEnv>(
+      new PushEnv(c, {{{-h, -h}, {h, -h}, {h, h}, {-h, h}}}, {0, 0}, true, {0, 0}));
+}
+
+std::unique_ptr<PushEnv> PushEnv::on_map(const geometry::PolygonData& polygon, Vec2 pallet_start,
+                                         Vec2 goal, const EnvConfig& config) {
+  std::vector<Ring> walls{polygon.outer};
+  walls.insert(walls.end(), polygon.holes.begin(), polygon.holes.end());
+  return std::unique_ptr<PushEnv>(new PushEnv(config, std::move(walls), goal, false, pallet_start));
+}
+
+std::size_t PushEnv::observation_size() const {
+  return 6 * static_cast<std::size_t>(config_.mdp.frames);
+}
+
+EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
+  const SimConfig& s = config_.sim;
+  const double gap = config_.place_gap_m;
+  for (int attempt = 0; attempt < kPlacementTries; ++attempt) {
+    Pose pallet{pallet_start_, uniform(rng, -kPi, kPi)};
+    if (random_pallet_)
+      pallet.p = {uniform(rng, bounds_.min.x, bounds_.max.x),
+                  uniform(rng, bounds_.min.y, bounds_.max.y)};
+    Pose robot{
+        {uniform(rng, bounds_.min.x, bounds_.max.x), uniform(rng, bounds_.min.y, bounds_.max.y)},
+        uniform(rng, -kPi, kPi)};
+    if (!random_pallet_) {
+      // Near the pallet: within 1.5 m of its edge.
+      const double r = uniform(rng, 0.0, 1.5) + s.pallet_length_m / 2 + s.robot_length_m;
+      const double a = uniform(rng, -kPi, kPi);
+      robot.p = pallet.p + r * heading(a);
+    }
+    if (distance(pallet.p, goal_) < 2 * config_.mdp.eps_success_m) continue;  // already there
+    if (!detail::inside(walls_, robot.p) || !detail::inside(walls_, pallet.p)) continue;
+    if (detail::overlap(robot, s.robot_length_m, s.robot_width_m, pallet, s.pallet_length_m,
+                        s.pallet_width_m, gap)) {
+      continue;
+    }
+    // The robot must fit behind the pallet, on the side away from the goal.
+    const Vec2 u = (1.0 / distance(goal_, pallet.p)) * (goal_ - pallet.p);
+    const double behind =
+        detail::extent_along(pallet.theta, s.pallet_length_m, s.pallet_width_m, u) +
+        s.robot_length_m / 2 + config_.room_behind_m;
+    const Pose pusher{pallet.p - behind * u, std::atan2(u.y, u.x)};
+    world_->place(pusher, pallet);
+    if (world_->robot_wall_gap(kWallSearch) < gap || world_->pallet_wall_gap(kWallSearch) < gap)
+      continue;
+    world_->place(robot, pallet);
+    if (world_->robot_wall_gap(kWallSearch) < gap) continue;
+    return {robot, pallet};
+  }
+  throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
+}
+
+std::vector<float> PushEnv::reset(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  // A fresh world per episode: Box2D's state (contacts, warm starts) never leaks across seeds.
+  world_ =
+      std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0}, Pose{bounds_.max, 0});
+  return reset_to(sample_start(rng));
+}
+
+std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
+  world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
+  steps_ = 0;
+  object_travel_ = 0.0;
+  robot_travel_ = 0.0;
+  const auto f = frame_observation(world_->robot(), world_->pallet().p, goal_);
+  frames_.assign(static_cast<std::size_t>(config_.mdp.frames),
+                 f);  // eq. (3): identical frames at reset
+  return stacked();
+}
+
+void PushEnv::set_goal(Vec2 goal) {
+  goal_ = goal;
+}
+
+std::vector<float> PushEnv::stacked() const {
+  std::vector<float> out;
+  out.reserve(observation_size());
+  for (const auto& f : frames_) out.insert(out.end(), f.begin(), f.end());
+  return out;
+}
+
+bool PushEnv::near_wall(double gap, Vec2 centre) const {
+  const MdpConfig& m = config_.mdp;
+  const double limit = m.sle_side_m / 2 - m.eps_margin_m;
+  switch (m.wall_test) {
+    case WallTest::kFootprint:
+      return gap < m.eps_margin_m;
+    case WallTest::kPaperL1:
+      return std::abs(centre.x - goal_.x) + std::abs(centre.y - goal_.y) > limit;
+    case WallTest::kPaperLinf:
+      return std::max(std::abs(centre.x - goal_.x), std::abs(centre.y - goal_.y)) > limit;
+  }
+  return false;
+}
+
+StepOutcome PushEnv::step(std::size_t action) {
+  const MdpConfig& m = config_.mdp;
+  const Pose r0 = world_->robot();
+  const Pose o0 = world_->pallet();
+  const Command cmd = command_of(action, m);
+  world_->step(cmd.v, cmd.omega);
+  ++steps_;
+  const Pose r1 = world_->robot();
+  const Pose o1 = world_->pallet();
+  object_travel_ += distance(o0.p, o1.p);
+  robot_travel_ += distance(r0.p, r1.p);
+
+  frames_.pop_front();
+  frames_.push_back(frame_observation(r1, o1.p, goal_));
+
+  StepOutcome out;
+  const double d_og = distance(o1.p, goal_);
+  const bool object_near = near_wall(
+      m.wall_test == WallTest::kFootprint ? world_->pallet_wall_gap(kWallSearch) : 0.0, o1.p);
+  const bool robot_near = near_wall(
+      m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
+  // Eq. (5), in its order: success, object at a wall, robot at a wall, else progress.
+  if (d_og < m.eps_success_m) {
+    out.reward = m.r_success;
+    out.terminated = true;
+    out.reason = "success";
+  } else if (object_near) {
+    out.reward = 2 * m.r_collision;
+  } else if (robot_near) {
+    out.reward = m.r_collision;
+  } else {
+    // Δd: how much closer this step brought the object to the goal and the robot to the object.
+    const double dd_og = distance(o0.p, goal_) - d_og;
+    const double dd_ro = distance(r0.p, o0.p) - distance(r1.p, o1.p);
+    out.reward = m.w1 * dd_og + m.w2 * dd_ro;
+  }
+  if (!out.terminated && m.terminate_on_collision && (object_near || robot_near)) {
+    out.terminated = true;
+    out.reason = "collision";
+  }
+  if (!out.terminated && steps_ >= m.max_steps) {
+    out.truncated = true;
+    out.reason = "step_limit";
+  }
+  out.observation = stacked();
+  return out;
+}
+
+}  // namespace tsd::sim

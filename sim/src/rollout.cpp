@@ -1,0 +1,93 @@
+#include "tsd/sim/rollout.hpp"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <random>
+
+#include "tsd/sim/scripted_pusher.hpp"
+
+namespace tsd::sim {
+
+std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + index + 0x632BE59BD9B4E019ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std::size_t episodes,
+                            std::uint64_t seed, bool keep_paths) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RolloutSummary s;
+  s.seed = seed;
+  s.trials = episodes;
+  for (std::size_t i = 0; i < episodes; ++i) {
+    EpisodeRecord rec;
+    rec.seed = episode_seed(seed, i);
+    std::vector<float> obs = env.reset(rec.seed);
+    Policy policy = make_policy(i, rec.seed);
+    if (keep_paths) {
+      rec.robot_path.push_back(env.world().robot());
+      rec.pallet_path.push_back(env.world().pallet());
+    }
+    for (;;) {
+      StepOutcome out = env.step(policy(env, obs));
+      if (keep_paths) {
+        rec.robot_path.push_back(env.world().robot());
+        rec.pallet_path.push_back(env.world().pallet());
+      }
+      obs = std::move(out.observation);
+      if (out.terminated || out.truncated) {
+        rec.success = out.reason == "success";
+        rec.reason = out.reason;
+        break;
+      }
+    }
+    rec.steps = env.steps();
+    rec.object_distance_m = env.object_travel_m();
+    rec.robot_distance_m = env.robot_travel_m();
+    rec.time_s = env.steps() * env.config().sim.control_period_s;
+    s.control_steps += static_cast<std::uint64_t>(rec.steps);
+    if (rec.success) {
+      ++s.successes;
+      s.mean_object_distance_m += rec.object_distance_m;
+      s.mean_robot_distance_m += rec.robot_distance_m;
+      s.mean_time_s += rec.time_s;
+    } else {
+      ++s.failures[rec.reason];
+    }
+    s.episodes.push_back(std::move(rec));
+  }
+  if (s.successes > 0) {
+    const auto k = static_cast<double>(s.successes);
+    s.mean_object_distance_m /= k;
+    s.mean_robot_distance_m /= k;
+    s.mean_time_s /= k;
+  }
+  s.success_rate =
+      episodes > 0 ? static_cast<double>(s.successes) / static_cast<double>(episodes) : 0.0;
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+PolicyFactory random_policy() {
+  return [](std::size_t, std::uint64_t seed) -> Policy {
+    auto rng = std::make_shared<std::mt19937_64>(seed ^ 0xA5A5A5A5ULL);
+    return [rng](const PushEnv&, const std::vector<float>&) {
+      return static_cast<std::size_t>((*rng)() % kActionCount);
+    };
+  };
+}
+
+PolicyFactory scripted_policy() {
+  return [](std::size_t, std::uint64_t) -> Policy {
+    auto pusher = std::make_shared<std::optional<ScriptedPusher>>();
+    return [pusher](const PushEnv& env, const std::vector<float>&) {
+      if (!*pusher) pusher->emplace(env.config().sim);
+      return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal());
+    };
+  };
+}
+
+}  // namespace tsd::sim

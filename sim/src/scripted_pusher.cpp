@@ -1,0 +1,75 @@
+#include "tsd/sim/scripted_pusher.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "footprint.hpp"
+#include "tsd/sim/mdp.hpp"
+
+namespace tsd::sim {
+namespace {
+
+double angle_of(Vec2 v) {
+  return std::atan2(v.y, v.x);
+}
+
+}  // namespace
+
+ScriptedPusher::ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config)
+    : sim_(sim), config_(config) {}
+
+std::size_t ScriptedPusher::drive_towards(Pose robot, Vec2 target) const {
+  const double err = wrap_angle(angle_of(target - robot.p) - robot.theta);
+  // Arcs (FL/FR) turn on a 0.3 m radius: near the target they would circle it, so turn in place.
+  const bool near = distance(robot.p, target) < 2 * sim_.robot_length_m + 0.3;
+  if (std::abs(err) > (near ? config_.straight_rad * 2 : config_.turn_in_place_rad))
+    return err > 0 ? kLT : kRT;
+  if (std::abs(err) > config_.straight_rad) return err > 0 ? kFL : kFR;
+  return kF;
+}
+
+std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
+  const Vec2 to_goal = goal - pallet.p;
+  const double d_goal = norm(to_goal);
+  const Vec2 u = d_goal > 1e-9 ? (1.0 / d_goal) * to_goal : heading(robot.theta);
+  const double face =
+      detail::extent_along(pallet.theta, sim_.pallet_length_m, sim_.pallet_width_m, u);
+  const double contact = face + sim_.robot_length_m / 2;
+  const Vec2 rel = robot.p - pallet.p;
+  const double along = dot(rel, u);      // negative: behind the pallet
+  const double lateral = cross(u, rel);  // signed offset from the push line
+  const double heading_err = wrap_angle(angle_of(u) - robot.theta);
+
+  // Push while behind the pallet, near its face, on the push line and facing the goal.
+  const bool behind = along < -(contact - 0.08) && along > -(contact + config_.stage_gap_m + 0.1);
+  const bool lined_up = std::abs(lateral) < config_.push_lateral_m &&
+                        std::abs(heading_err) < config_.push_heading_rad;
+  pushing_ = behind && lined_up && (pushing_ || std::abs(heading_err) < 0.25);
+  if (pushing_) return drive_towards(robot, pallet.p + config_.aim_ahead_m * u);
+
+  // Otherwise get to the staging point behind the pallet: round the pallet on a circle that
+  // clears it whatever its heading, then straight in along the push line.
+  const Vec2 stage = pallet.p - (contact + config_.stage_gap_m) * u;
+  if (distance(robot.p, stage) < 0.1) {
+    if (std::abs(heading_err) < 0.2) return kF;
+    return heading_err > 0 ? kLT : kRT;
+  }
+  const double orbit = 0.5 * std::hypot(sim_.pallet_length_m, sim_.pallet_width_m) +
+                       0.5 * std::hypot(sim_.robot_length_m, sim_.robot_width_m) +
+                       config_.clear_gap_m;
+  const double d_r = norm(rel);
+  const double a_r = angle_of(rel);
+  const double to_stage = wrap_angle(angle_of(stage - pallet.p) - a_r);
+  if (std::abs(to_stage) < 0.35 && along < 0) return drive_towards(robot, stage);
+  // Inside the circle: out first (to its radius, so it does not dither on the edge), reversing
+  // if the pallet is in front.
+  escaping_ = d_r < orbit - 0.1 || (escaping_ && d_r < orbit);
+  if (escaping_) {
+    if (dot(heading(robot.theta), -1.0 * rel) > 0) return kB;
+    return drive_towards(robot, pallet.p + (orbit / std::max(d_r, 1e-6)) * rel);
+  }
+  const double step = std::copysign(std::min(std::abs(to_stage), 0.6), to_stage);
+  return drive_towards(robot, pallet.p + orbit * heading(a_r + step));
+}
+
+}  // namespace tsd::sim

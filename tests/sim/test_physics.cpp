@@ -1,0 +1,81 @@
+// Physics properties of the pushing world (issue 3): the drive can really push, pushing
+// straight goes straight, off-centre turns, the pallet stops, nothing passes through walls.
+
+#include <gtest/gtest.h>
+
+#include "tsd/sim/push_world.hpp"
+
+using namespace tsd;
+using namespace tsd::sim;
+
+namespace {
+const std::vector<Ring> kRoom{{{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}};
+}  // namespace
+
+TEST(Physics, PushingTheLongFaceStraightMovesThePalletForwardWithLittleTurn) {
+  // Robot behind the pallet's 1.2 m face (pallet's local y axis points at the robot's heading).
+  PushWorld w(SimConfig{}, kRoom, Pose{{0, -1.0}, 1.5707963}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 25; ++i) w.step(0.3, 0);  // 5 s
+  EXPECT_GT(w.pallet().p.y, 0.6);
+  EXPECT_NEAR(w.pallet().p.x, 0.0, 0.05);
+  EXPECT_LT(std::abs(wrap_angle(w.pallet().theta)), 0.05);
+}
+
+TEST(Physics, PushingNearACornerTurnsThePallet) {
+  PushWorld w(SimConfig{}, kRoom, Pose{{0.45, -1.0}, 1.5707963}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 15; ++i) w.step(0.3, 0);
+  EXPECT_GT(std::abs(wrap_angle(w.pallet().theta)), 0.15);
+}
+
+TEST(Physics, PalletStopsWithinCentimetresOnceTheRobotStops) {
+  PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0}, 0}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 15; ++i) w.step(0.3, 0);
+  ASSERT_GT(w.pallet_speed(), 0.2);
+  const Vec2 before = w.pallet().p;
+  for (int i = 0; i < 10; ++i) w.step(-0.3, 0);  // back away
+  EXPECT_LT(distance(before, w.pallet().p), 0.03);
+  EXPECT_LT(w.pallet_speed(), 1e-3);
+}
+
+// Regression: Box2D 2.4 chains collide on one side only; wound the wrong way, the robot drove
+// out of the arena.
+TEST(Physics, NeitherBodyPassesThroughAWallAtFullSpeed) {
+  // Push the pallet into the +x wall, then keep driving for thousands of steps.
+  PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0.1}, 0}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 3000; ++i) {
+    w.step(0.3, i % 200 < 100 ? 0.0 : 0.5);
+    ASSERT_LT(w.pallet().p.x, 5.0 - 0.39) << "step " << i;
+    ASSERT_LT(std::abs(w.robot().p.x), 5.0 - 0.13) << "step " << i;
+    ASSERT_LT(std::abs(w.robot().p.y), 5.0 - 0.13) << "step " << i;
+  }
+}
+
+TEST(Physics, TheRobotCannotDriveThroughThePallet) {
+  PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0}, 0}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 50; ++i) {
+    w.step(0.3, 0);
+    const double gap = (w.pallet().p.x - 0.6) - (w.robot().p.x + 0.1405);
+    ASSERT_GT(gap, -0.02) << "step " << i;
+  }
+}
+
+TEST(Physics, TheDriveOvercomesPalletFriction) {
+  // The issue's pitfall: a velocity-reset controller caps near m·v/dt ≈ 27 N, under the
+  // 44 N of a 15 kg pallet at μ 0.3, and nothing moves. Ours pushes at close to full speed.
+  PushWorld w(SimConfig{}, kRoom, Pose{{-0.74, 0}, 0}, Pose{{0, 0}, 0});
+  for (int i = 0; i < 10; ++i) w.step(0.3, 0);
+  EXPECT_GT(w.pallet_speed(), 0.25);
+}
+
+TEST(Physics, SameInputsSameTrajectory) {
+  auto run = [] {
+    PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0.2}, 0.1}, Pose{{0, 0}, 0.3});
+    double h = 0;
+    for (int i = 0; i < 200; ++i) {
+      w.step(i % 3 ? 0.3 : -0.3, i % 5 ? 0.5 : -1.0);
+      h = h * 1.000001 + w.pallet().p.x * 3 + w.pallet().p.y * 7 + w.robot().theta;
+    }
+    return h;
+  };
+  EXPECT_EQ(run(), run());
+}
