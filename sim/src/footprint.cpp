@@ -19,6 +19,15 @@ double extent_along(double theta, double length, double width, Vec2 u) {
   return std::abs(dot(u, ax)) * length / 2 + std::abs(cross(ax, u)) * width / 2;
 }
 
+double ray_exit(double theta, double length, double width, Vec2 u) {
+  const Vec2 ax = heading(theta);
+  const double along_x = std::abs(dot(u, ax));
+  const double along_y = std::abs(cross(ax, u));
+  const double tx = along_x > 1e-12 ? (length / 2) / along_x : 1e300;
+  const double ty = along_y > 1e-12 ? (width / 2) / along_y : 1e300;
+  return std::min(tx, ty);
+}
+
 bool overlap(Pose a, double la, double wa, Pose b, double lb, double wb, double margin) {
   const auto ca = corners(a, la, wa);
   const auto cb = corners(b, lb, wb);

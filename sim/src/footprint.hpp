@@ -17,6 +17,10 @@ bool overlap(Pose a, double la, double wa, Pose b, double lb, double wb, double 
 /// Half-extent of a length × width rectangle at heading `theta` along unit direction `u`.
 double extent_along(double theta, double length, double width, Vec2 u);
 
+/// Distance from the centre of a length × width rectangle at heading `theta` to its boundary
+/// along unit direction `u` (where a ray from the centre leaves it).
+double ray_exit(double theta, double length, double width, Vec2 u);
+
 /// True when `p` is inside the area the rings bound (even–odd over all rings: inside the outer
 /// ring and outside every hole).
 bool inside(const std::vector<Ring>& rings, Vec2 p);

@@ -32,8 +32,8 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
   const Vec2 to_goal = goal - pallet.p;
   const double d_goal = norm(to_goal);
   const Vec2 u = d_goal > 1e-9 ? (1.0 / d_goal) * to_goal : heading(robot.theta);
-  const double face =
-      detail::extent_along(pallet.theta, sim_.pallet_length_m, sim_.pallet_width_m, u);
+  // Where the push line meets the pallet's face (not its widest corner).
+  const double face = detail::ray_exit(pallet.theta, sim_.pallet_length_m, sim_.pallet_width_m, u);
   const double contact = face + sim_.robot_length_m / 2;
   const Vec2 rel = robot.p - pallet.p;
   const double along = dot(rel, u);      // negative: behind the pallet
@@ -60,16 +60,29 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
   const double d_r = norm(rel);
   const double a_r = angle_of(rel);
   const double to_stage = wrap_angle(angle_of(stage - pallet.p) - a_r);
-  if (std::abs(to_stage) < 0.35 && along < 0) return drive_towards(robot, stage);
-  // Inside the circle: out first (to its radius, so it does not dither on the edge), reversing
-  // if the pallet is in front.
-  escaping_ = d_r < orbit - 0.1 || (escaping_ && d_r < orbit);
+  if (std::abs(to_stage) < 0.35 && along < 0) {
+    escaping_ = false;
+    return drive_towards(robot, stage);
+  }
+  // Too close to go round: out first (to the circle, so it does not dither on its edge),
+  // reversing if the pallet is in front.
+  escaping_ = d_r < orbit - 0.3 || (escaping_ && d_r < orbit - 0.1);
   if (escaping_) {
     if (dot(heading(robot.theta), -1.0 * rel) > 0) return kB;
     return drive_towards(robot, pallet.p + (orbit / std::max(d_r, 1e-6)) * rel);
   }
-  const double step = std::copysign(std::min(std::abs(to_stage), 0.6), to_stage);
-  return drive_towards(robot, pallet.p + orbit * heading(a_r + step));
+  if (d_r > orbit + 0.3) {
+    const double step = std::copysign(std::min(std::abs(to_stage), 0.6), to_stage);
+    return drive_towards(robot, pallet.p + orbit * heading(a_r + step));
+  }
+  // On the circle: follow its tangent towards the stage, steering back onto the radius.
+  const double side = to_stage > 0 ? 1.0 : -1.0;
+  const double correction = std::clamp(1.5 * (d_r - orbit), -0.8, 0.8);
+  const double want = a_r + side * (1.5707963267948966 + correction);
+  const double err = wrap_angle(want - robot.theta);
+  if (std::abs(err) > config_.turn_in_place_rad) return err > 0 ? kLT : kRT;
+  if (std::abs(err) > config_.straight_rad) return err > 0 ? kFL : kFR;
+  return kF;
 }
 
 }  // namespace tsd::sim
