@@ -1,0 +1,136 @@
+// The paper's MDP in the environment: observation eq. (2)–(3), actions eq. (4), reward eq. (5),
+// episodes and determinism, and the scripted pusher's success in the 6 m SLE.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tsd/sim/push_env.hpp"
+#include "tsd/sim/rollout.hpp"
+
+using namespace tsd;
+using namespace tsd::sim;
+
+TEST(Mdp, ObservationOfAConstructedState) {
+  // Robot at (1 0) facing +y; object at (1 2): 2 m straight ahead; goal at (0 0): 1 m to the
+  // west, which is on the robot's left (bearing +90°).
+  const auto f = frame_observation(Pose{{1, 0}, M_PI / 2}, {1, 2}, {0, 0});
+  EXPECT_FLOAT_EQ(f[0], 2.0f);
+  EXPECT_FLOAT_EQ(f[1], 1.0f);
+  EXPECT_NEAR(f[2], 1.0, 1e-6);  // cos 0
+  EXPECT_NEAR(f[3], 0.0, 1e-6);  // sin 0
+  EXPECT_NEAR(f[4], 0.0, 1e-6);  // cos(+90°)
+  EXPECT_NEAR(f[5], 1.0, 1e-6);
+}
+
+TEST(Mdp, ActionsAreEquationFourWithLeftTurningLeft) {
+  const MdpConfig m;
+  EXPECT_EQ(command_of(kB, m).v, -0.3);
+  EXPECT_EQ(command_of(kF, m).v, 0.3);
+  EXPECT_EQ(command_of(kLT, m).omega, 0.5);  // counter-clockwise: left
+  EXPECT_EQ(command_of(kRT, m).omega, -0.5);
+  EXPECT_EQ(command_of(kFL, m).omega, 1.0);
+  EXPECT_EQ(command_of(kFR, m).omega, -1.0);
+  EXPECT_EQ(command_of(kBL, m).v, -0.3);
+  EXPECT_EQ(command_of(kBR, m).omega, -1.0);
+  EXPECT_STREQ(action_name(kFL), "FL");
+}
+
+TEST(Env, ResetStacksIdenticalFramesAndStepShiftsThem) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  const auto obs = env->reset(3);
+  ASSERT_EQ(obs.size(), 18u);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(obs[k], obs[6 + k]);
+    EXPECT_EQ(obs[k], obs[12 + k]);
+  }
+  const auto out = env->step(kF);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(out.observation[k], obs[12 + k]);  // oldest dropped
+}
+
+TEST(Env, RewardIsProgressAwayFromWalls) {
+  // Robot 0.8 m behind the pallet's face, pushing towards the goal: w1·Δd(g,o) + w2·Δd(r,o).
+  auto env = PushEnv::sle(8, EnvConfig{});
+  env->reset_to({Pose{{-1.0, 0}, 0}, Pose{{1.5, 0}, M_PI / 2}});
+  env->set_goal({3.0, 0.0});
+  const Pose r0 = env->world().robot();
+  const Pose o0 = env->world().pallet();
+  const auto out = env->step(kF);
+  const double dd_og = distance(o0.p, {3, 0}) - distance(env->world().pallet().p, {3, 0});
+  const double dd_ro =
+      distance(r0.p, o0.p) - distance(env->world().robot().p, env->world().pallet().p);
+  EXPECT_NEAR(out.reward, 1.0 * dd_og + 0.1 * dd_ro, 1e-9);
+  EXPECT_GT(dd_ro, 0.0);
+  EXPECT_FALSE(out.terminated);
+}
+
+TEST(Env, WallAndSuccessTermsOfEquationFive) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  // Robot against the wall (gap < ε_margin): r_collision.
+  env->reset_to({Pose{{-2.8, 0}, M_PI / 2}, Pose{{1.0, 1.0}, 0}});
+  EXPECT_DOUBLE_EQ(env->step(kLT).reward, -0.05);
+  // Pallet against the wall: 2·r_collision, whatever the robot does.
+  env->reset_to({Pose{{0, 0}, 0}, Pose{{2.35, 0}, 0}});
+  EXPECT_DOUBLE_EQ(env->step(kLT).reward, -0.1);
+  // Pallet within ε_success of the goal: r_success and the episode ends.
+  env->reset_to({Pose{{-1.0, 0}, 0}, Pose{{0.2, 0}, 0}});
+  const auto out = env->step(kLT);
+  EXPECT_DOUBLE_EQ(out.reward, 1.0);
+  EXPECT_TRUE(out.terminated);
+  EXPECT_EQ(out.reason, "success");
+}
+
+TEST(Env, EpisodesTruncateAtTheStepLimit) {
+  EnvConfig c;
+  c.mdp.max_steps = 5;
+  auto env = PushEnv::sle(6, c);
+  env->reset(1);
+  StepOutcome out;
+  for (int i = 0; i < 5; ++i) out = env->step(kLT);
+  EXPECT_TRUE(out.truncated);
+  EXPECT_EQ(out.reason, "step_limit");
+}
+
+TEST(Env, SameSeedSameEpisodeDifferentSeedsDiffer) {
+  auto hash = [](std::uint64_t seed) {
+    auto env = PushEnv::sle(6, EnvConfig{});
+    env->reset(seed);
+    double h = 0;
+    for (int i = 0; i < 300; ++i) {
+      const auto out = env->step(static_cast<std::size_t>((i * 7 + i / 13) % 8));
+      for (float v : out.observation) h = h * 1.0000001 + v;
+    }
+    return h;
+  };
+  EXPECT_EQ(hash(11), hash(11));
+  EXPECT_NE(hash(11), hash(12));
+}
+
+TEST(Env, PlacementKeepsBodiesApartAndInside) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    env->reset(seed);
+    EXPECT_GE(env->world().robot_wall_gap(0.5), 0.05) << seed;
+    EXPECT_GE(env->world().pallet_wall_gap(0.5), 0.05) << seed;
+    EXPECT_FALSE(env->world().robot_touches_pallet()) << seed;
+    EXPECT_GT(distance(env->world().pallet().p, env->goal()), 0.6) << seed;
+  }
+}
+
+TEST(ScriptedPusher, SolvesTheSixMetreSle) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  const RolloutSummary scripted = run_episodes(*env, scripted_policy(), 100, 1, false);
+  EXPECT_GE(scripted.successes, 90u);
+  const RolloutSummary random = run_episodes(*env, random_policy(), 100, 1, false);
+  EXPECT_LE(random.successes, 10u);
+}
+
+TEST(Rollout, SummaryJsonHasTheContractFields) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  const std::string j = summary_json(run_episodes(*env, scripted_policy(), 3, 5, false));
+  for (const char* key : {"\"trials\":3", "\"successes\":", "\"success_rate\":",
+                          "\"mean_object_distance_m\":", "\"mean_robot_distance_m\":",
+                          "\"mean_time_s\":", "\"failures\":{", "\"seed\":5", "\"wall_s\":"}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key << " in " << j;
+  }
+}
