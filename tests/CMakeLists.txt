@@ -34,3 +34,6 @@ set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT 300)
 add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim GTest::gtest_main)
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT 300)
+add_test(NAME cli.tsdsim
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdsim_cli.sh $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR})
+set_tests_properties(cli.tsdsim PROPERTIES TIMEOUT 300)

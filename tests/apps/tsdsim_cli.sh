@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# CLI contract tests for tsdsim (CONTRACTS.md "Every program", `tsdsim`, episode summaries).
+# Usage: bash tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR
+set -u
+TSDSIM=${1:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
+MAPS=${2:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
+PY=/usr/bin/python3
+T=$(mktemp -d) || exit 70
+trap 'rm -rf "$T"' EXIT
+pass=0 fail=0 RC=0
+check() {
+  local what=$1; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
+}
+run() { timeout 120 "$TSDSIM" "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+is_rc() { [ "$RC" -eq "$1" ]; }
+one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -q '^tsdsim: ' "$T/err" && grep -qF -- "$1" "$T/err"; }
+json_ok() { # the summary object with the contract's fields, trials N
+  "$PY" - "$1" "$T/out" <<'PYEOF'
+import json, sys
+d = json.load(open(sys.argv[2]))
+keys = ["trials", "successes", "success_rate", "mean_object_distance_m", "mean_robot_distance_m",
+        "mean_time_s", "failures", "seed", "wall_s"]
+ok = all(k in d for k in keys) and d["trials"] == int(sys.argv[1]) and isinstance(d["failures"], dict)
+ok = ok and d["successes"] + sum(d["failures"].values()) == d["trials"]
+sys.exit(0 if ok else 1)
+PYEOF
+}
+
+run --sle 6 --policy scripted --episodes 20 --seed 3 --json
+check "scripted in the 6 m SLE: exit 0" is_rc 0
+check "scripted: the summary JSON has the contract's fields" json_ok 20
+cp "$T/out" "$T/first"
+run --sle 6 --policy scripted --episodes 20 --seed 3 --json
+check "same seed, same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
+  <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
+run --sle 8 --policy random --episodes 5 --json --svg "$T/t.svg"
+check "random with --svg: exit 0" is_rc 0
+check "random: summary" json_ok 5
+check "the trajectory SVG renders" rsvg-convert "$T/t.svg" -o "$T/t.png"
+run --map "$MAPS/corridor.wkt" --policy scripted --episodes 2 --json
+check "a map: exit 0" is_rc 0
+check "a map: summary" json_ok 2
+
+run --policy scripted --episodes 5
+check "neither --sle nor --map: exit 64" is_rc 64
+check "neither: one line" one_line "--sle"
+run --sle 6 --map "$MAPS/corridor.wkt" --policy scripted --episodes 5
+check "both --sle and --map: exit 64" is_rc 64
+run --sle 1 --policy scripted --episodes 5
+check "--sle 1 (too small): exit 64" is_rc 64
+run --sle 6 --policy scripted --episodes 0
+check "--episodes 0: exit 64" is_rc 64
+run --sle 6 --policy /nonexistent/model --episodes 2
+check "a missing model directory: exit 66" is_rc 66
+check "missing model: one line" one_line "/nonexistent/model"
+run --map /nonexistent.wkt --policy scripted --episodes 2
+check "a missing map: exit 66" is_rc 66
+echo 'POLYGON((0 0, 10 10, 10 0, 0 10, 0 0))' >"$T/bow.wkt"
+run --map "$T/bow.wkt" --policy scripted --episodes 2
+check "an invalid map: exit 65" is_rc 65
+run --sle 6 --policy scripted --episodes 2 --svg /nonexistent/dir/x.svg
+check "an unwritable --svg: exit 73" is_rc 73
+run --help
+check "--help: exit 0" is_rc 0
+run --version
+check "--version: exit 0" is_rc 0
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
