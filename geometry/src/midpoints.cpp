@@ -1,13 +1,8 @@
 #include "tsd/geometry/midpoints.hpp"
 
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_2.h>
-#include <CGAL/Search_traits_adapter.h>
-
 #include <algorithm>
-#include <boost/property_map/property_map.hpp>
 
-#include "cgal_types.hpp"
+#include "kd_tree.hpp"
 
 namespace tsd::geometry {
 namespace {
@@ -15,22 +10,11 @@ namespace {
 using detail::Epick;
 using Point = Epick::Point_2;
 
-/// Maps an outer-vertex index to its point, so the kd-tree stores indices.
-struct IndexToPoint {
-  using key_type = std::size_t;
-  using value_type = Point;
-  using reference = const Point&;
-  using category = boost::readable_property_map_tag;
-  const std::vector<Point>* points = nullptr;
-  friend reference get(const IndexToPoint& m, std::size_t i) { return (*m.points)[i]; }
-};
-
-using TraitsBase = CGAL::Search_traits_2<Epick>;
-using Traits = CGAL::Search_traits_adapter<std::size_t, IndexToPoint, TraitsBase>;
-using Distance =
-    CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
-using Search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance>;
-using Tree = Search::Tree;
+using detail::IndexToPoint;
+using Traits = detail::KdTraits;
+using Distance = detail::KdDistance;
+using Search = detail::KdSearch;
+using Tree = detail::KdTree;
 
 /// Neighbours fetched per query. Ties among more than this many equidistant outer vertices are
 /// broken among the fetched ones only; real maps never have that many.

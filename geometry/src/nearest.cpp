@@ -1,14 +1,9 @@
 #include "tsd/geometry/nearest.hpp"
 
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_2.h>
-#include <CGAL/Search_traits_adapter.h>
-
 #include <algorithm>
-#include <boost/property_map/property_map.hpp>
 #include <numeric>
 
-#include "cgal_types.hpp"
+#include "kd_tree.hpp"
 
 namespace tsd::geometry {
 namespace {
@@ -16,20 +11,11 @@ namespace {
 using detail::Epick;
 using Point = Epick::Point_2;
 
-struct IndexToPoint {
-  using key_type = std::size_t;
-  using value_type = Point;
-  using reference = const Point&;
-  using category = boost::readable_property_map_tag;
-  const std::vector<Point>* points = nullptr;
-  friend reference get(const IndexToPoint& m, std::size_t i) { return (*m.points)[i]; }
-};
-
-using TraitsBase = CGAL::Search_traits_2<Epick>;
-using Traits = CGAL::Search_traits_adapter<std::size_t, IndexToPoint, TraitsBase>;
-using Distance =
-    CGAL::Distance_adapter<std::size_t, IndexToPoint, CGAL::Euclidean_distance<TraitsBase>>;
-using Search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance>;
+using detail::IndexToPoint;
+using Traits = detail::KdTraits;
+using Distance = detail::KdDistance;
+using Search = detail::KdSearch;
+using Tree = detail::KdTree;
 
 }  // namespace
 
