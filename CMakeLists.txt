@@ -27,6 +27,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only libompl itself: it carries its own Boost runtime dependencies.
 find_library(OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 
@@ -41,6 +42,7 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(planning)
 add_subdirectory(sim)
+add_subdirectory(learning)
 add_subdirectory(apps)
 
 if(TSD_BUILD_TESTS)
