@@ -1,0 +1,47 @@
+#pragma once
+// Experience replay memory D (section 5.3): a ring buffer of transitions, sampled uniformly.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+namespace tsd::learning {
+
+/// A sampled mini-batch, column j one transition.
+struct Batch {
+  Eigen::MatrixXf obs;        ///< [obs × B]
+  Eigen::MatrixXf next_obs;   ///< [obs × B]
+  std::vector<int> actions;   ///< [B]
+  Eigen::VectorXf rewards;    ///< [B]
+  Eigen::VectorXf bootstrap;  ///< [B]: 0 where the episode terminated, else 1
+};
+
+/// Fixed capacity; the oldest transitions are overwritten first.
+class ReplayBuffer {
+ public:
+  ReplayBuffer(std::size_t capacity, std::size_t obs_size);
+  /// Adds (s, a, r, s′); `terminal` means s′ ended the episode by the MDP (not by truncation),
+  /// so its value is not bootstrapped.
+  void add(std::span<const float> obs, int action, float reward, std::span<const float> next_obs,
+           bool terminal);
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+  /// Fills `out` with `batch` transitions drawn uniformly with replacement. Precondition: size() >
+  /// 0.
+  void sample(std::size_t batch, std::mt19937_64& rng, Batch& out) const;
+
+ private:
+  std::size_t capacity_;
+  std::size_t obs_size_;
+  std::size_t size_ = 0;
+  std::size_t next_ = 0;
+  std::vector<float> obs_;
+  std::vector<float> next_obs_;
+  std::vector<int> actions_;
+  std::vector<float> rewards_;
+  std::vector<unsigned char> terminal_;
+};
+
+}  // namespace tsd::learning

@@ -1,0 +1,61 @@
+#include "tsd/learning/dqn.hpp"
+
+namespace tsd::learning {
+
+DqnLearner::DqnLearner(const DqnConfig& config, std::uint64_t seed)
+    : config_(config),
+      active_(config.network, seed),
+      target_(active_),  // Algorithm 1, lines 10–11: θ′ and θ start identical
+      adam_(active_.params(), config.adam),
+      grads_(active_.params().zeros_like()) {}
+
+void DqnLearner::sync_target() {
+  target_.params() = active_.params();
+}
+
+int DqnLearner::greedy_action(const Eigen::VectorXf& obs) const {
+  const Eigen::MatrixXf q = active_.predict(obs);
+  Eigen::Index best = 0;
+  q.col(0).maxCoeff(&best);
+  return static_cast<int>(best);
+}
+
+double DqnLearner::update(const Batch& batch) {
+  const Eigen::Index b = batch.obs.cols();
+  const Eigen::MatrixXf q_next_target = target_.predict(batch.next_obs);
+  Eigen::VectorXf next_value(b);
+  if (config_.double_dqn) {
+    const Eigen::MatrixXf q_next_active = active_.predict(batch.next_obs);
+    for (Eigen::Index j = 0; j < b; ++j) {
+      Eigen::Index a = 0;
+      q_next_active.col(j).maxCoeff(&a);
+      next_value(j) = q_next_target(a, j);
+    }
+  } else {
+    next_value = q_next_target.colwise().maxCoeff().transpose();
+  }
+  const Eigen::VectorXf y =
+      batch.rewards + config_.gamma * batch.bootstrap.cwiseProduct(next_value);
+
+  const Eigen::MatrixXf& q = active_.forward(batch.obs);
+  Eigen::MatrixXf d_q = Eigen::MatrixXf::Zero(q.rows(), b);
+  double loss = 0.0;
+  for (Eigen::Index j = 0; j < b; ++j) {
+    const int a = batch.actions[static_cast<std::size_t>(j)];
+    const float delta = q(a, j) - y(j);
+    const float abs_delta = std::abs(delta);
+    if (config_.huber && abs_delta > 1.0f) {
+      loss += abs_delta - 0.5;
+      d_q(a, j) = delta > 0 ? 1.0f : -1.0f;
+    } else {
+      loss += 0.5 * static_cast<double>(delta) * delta;
+      d_q(a, j) = delta;
+    }
+  }
+  d_q /= static_cast<float>(b);
+  active_.backward(d_q, grads_);
+  adam_.step(active_.params(), grads_);
+  return loss / static_cast<double>(b);
+}
+
+}  // namespace tsd::learning
