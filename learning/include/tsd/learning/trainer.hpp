@@ -1,0 +1,72 @@
+#pragma once
+// Algorithm 1 of Eoh (2023): training in units of episodes until the greedy policy's success
+// rate reaches the threshold.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "tsd/core/environment.hpp"
+#include "tsd/learning/dqn.hpp"
+
+namespace tsd::learning {
+
+/// Algorithm 1's parameters (the paper's Table 2 in brackets).
+struct TrainConfig {
+  DqnConfig dqn;
+  int unit_episodes = 500;           ///< N_ep [500]
+  int iterations_per_episode = 200;  ///< N_iter [200]: gradient steps after each episode
+  int target_period_episodes = 32;   ///< T_K [32]: θ′ ← θ every T_K episodes
+  int test_episodes = 30;            ///< N_test [30]: greedy episodes per success measurement
+  double success_threshold = 0.98;   ///< P_success [0.98]
+  std::size_t batch = 512;           ///< mini-batch [512]
+  std::size_t replay_capacity = 10'000'000;  ///< |D| [10⁷]
+  float epsilon_start = 1.0f;                ///< [1.0]
+  float epsilon_end = 0.1f;                  ///< [0.1]
+  int epsilon_decay_episodes = 500;  ///< ε falls linearly to epsilon_end over this many episodes
+  int max_units = 20;                ///< stop after this many units even below the threshold
+
+  /// Throws Error(kUsage) naming the field, its value and the rule.
+  void validate() const;
+};
+
+/// One measurement after a unit (Algorithm 1, lines 27–29).
+struct UnitRecord {
+  int unit = 0;
+  long episodes = 0;   ///< episodes trained so far
+  long env_steps = 0;  ///< environment steps so far
+  long updates = 0;    ///< gradient steps so far
+  double success_rate = 0.0;
+  float epsilon = 0.0f;
+  double mean_loss = 0.0;  ///< over this unit's updates
+};
+
+/// What training did.
+struct TrainResult {
+  bool reached_threshold = false;
+  std::vector<UnitRecord> units;
+};
+
+/// Trains a DQN on `env` (Algorithm 1). Deterministic for a given seed: the episode seeds, the
+/// ε draws and the mini-batches all come from `seed`. `on_episode(episode, epsilon)` is called
+/// after every training episode (for progress output) and may be empty.
+class Trainer {
+ public:
+  Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed);
+  TrainResult run(const std::function<void(long episode, float epsilon)>& on_episode = {});
+  /// Greedy success rate over `episodes` episodes seeded seed_base, seed_base + 1, …
+  double evaluate(int episodes, std::uint64_t seed_base);
+  const DqnLearner& learner() const { return dqn_; }
+
+ private:
+  float epsilon(long episode) const;
+
+  Environment& env_;
+  TrainConfig config_;
+  std::uint64_t seed_;
+  DqnLearner dqn_;
+  ReplayBuffer replay_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace tsd::learning

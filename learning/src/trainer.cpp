@@ -1,0 +1,125 @@
+#include "tsd/learning/trainer.hpp"
+
+#include <string>
+
+#include "tsd/core/error.hpp"
+
+namespace tsd::learning {
+
+void TrainConfig::validate() const {
+  auto at_least = [](const char* name, long v, long min) {
+    if (v < min) {
+      throw Error(ErrorKind::kUsage, name,
+                  "must be ≥ " + std::to_string(min) + ", got " + std::to_string(v));
+    }
+  };
+  at_least("unit_episodes", unit_episodes, 1);
+  at_least("iterations_per_episode", iterations_per_episode, 0);
+  at_least("target_period_episodes", target_period_episodes, 1);
+  at_least("test_episodes", test_episodes, 1);
+  at_least("batch", static_cast<long>(batch), 1);
+  at_least("replay_capacity", static_cast<long>(replay_capacity), 1);
+  at_least("max_units", max_units, 1);
+  if (!(success_threshold >= 0 && success_threshold <= 1)) {
+    throw Error(ErrorKind::kUsage, "success_threshold", "must be in [0, 1]");
+  }
+  if (!(epsilon_start >= 0 && epsilon_start <= 1 && epsilon_end >= 0 && epsilon_end <= 1)) {
+    throw Error(ErrorKind::kUsage, "epsilon", "ε must be in [0, 1]");
+  }
+}
+
+Trainer::Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed)
+    : env_(env),
+      config_(config),
+      seed_(seed),
+      dqn_(config.dqn, seed),
+      replay_(config.replay_capacity, env.observation_size()),
+      rng_(seed ^ 0x5DEECE66DULL) {
+  config_.validate();
+}
+
+float Trainer::epsilon(long episode) const {
+  // Algorithm 1, line 16: linear from ε_start to ε_end, then held.
+  const double f =
+      std::min(1.0, static_cast<double>(episode) / std::max(1, config_.epsilon_decay_episodes));
+  return static_cast<float>(config_.epsilon_start +
+                            f * (config_.epsilon_end - config_.epsilon_start));
+}
+
+double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
+  int successes = 0;
+  for (int i = 0; i < episodes; ++i) {
+    std::vector<float> obs = env_.reset(seed_base + static_cast<std::uint64_t>(i));
+    for (;;) {
+      const auto a = static_cast<std::size_t>(dqn_.greedy_action(
+          Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size()))));
+      StepOutcome out = env_.step(a);
+      if (out.terminated || out.truncated) {
+        successes += out.reason == "success" ? 1 : 0;
+        break;
+      }
+      obs = std::move(out.observation);
+    }
+  }
+  return static_cast<double>(successes) / episodes;
+}
+
+TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
+  TrainResult result;
+  long episode = 0;
+  long env_steps = 0;
+  Batch batch;
+  // Evaluation episodes use their own seeds, never seen in training.
+  const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
+  for (int unit = 1; unit <= config_.max_units; ++unit) {
+    double loss_sum = 0.0;
+    long loss_count = 0;
+    for (int e = 0; e < config_.unit_episodes; ++e, ++episode) {
+      // Lines 14–21: one episode with ε-greedy actions, every transition into D.
+      const float eps = epsilon(episode);
+      std::vector<float> obs = env_.reset(rng_());
+      for (;;) {
+        std::size_t a = 0;
+        if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
+          a = static_cast<std::size_t>(rng_() % env_.action_count());
+        } else {
+          a = static_cast<std::size_t>(dqn_.greedy_action(Eigen::Map<const Eigen::VectorXf>(
+              obs.data(), static_cast<Eigen::Index>(obs.size()))));
+        }
+        StepOutcome out = env_.step(a);
+        ++env_steps;
+        replay_.add(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
+                    out.terminated);
+        if (out.terminated || out.truncated) break;
+        obs = std::move(out.observation);
+      }
+      // Lines 23–25: N_iter mini-batch updates.
+      for (int it = 0; it < config_.iterations_per_episode; ++it) {
+        replay_.sample(config_.batch, rng_, batch);
+        loss_sum += dqn_.update(batch);
+        ++loss_count;
+      }
+      // Line 26: the target network every T_K episodes.
+      if ((episode + 1) % config_.target_period_episodes == 0) dqn_.sync_target();
+      if (on_episode) on_episode(episode + 1, eps);
+    }
+    // Lines 27–33: measure; stop at the threshold, else another unit.
+    UnitRecord rec;
+    rec.unit = unit;
+    rec.episodes = episode;
+    rec.env_steps = env_steps;
+    rec.updates = dqn_.updates();
+    rec.epsilon = epsilon(episode);
+    rec.mean_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
+    rec.success_rate =
+        evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
+    result.units.push_back(rec);
+    if (rec.success_rate >= config_.success_threshold) {
+      result.reached_threshold = true;
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace tsd::learning

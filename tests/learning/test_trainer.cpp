@@ -1,0 +1,90 @@
+// Algorithm 1 on a small deterministic environment: a corridor of cells where only walking to
+// the far end pays. A short seeded run must reach the threshold, and the same seed must give
+// the same training.
+
+#include <gtest/gtest.h>
+
+#include "tsd/learning/trainer.hpp"
+
+using namespace tsd;
+using namespace tsd::learning;
+
+namespace {
+
+/// Cells 0 … 7, start at a seeded cell in 0 … 3, goal 7; actions left/right/stay; 30 steps.
+class Corridor : public Environment {
+ public:
+  std::size_t observation_size() const override { return 8; }
+  std::size_t action_count() const override { return 3; }
+  std::vector<float> reset(std::uint64_t seed) override {
+    cell_ = static_cast<int>(seed % 4);
+    steps_ = 0;
+    return obs();
+  }
+  StepOutcome step(std::size_t a) override {
+    cell_ = std::clamp(cell_ + (a == 0 ? -1 : a == 1 ? 1 : 0), 0, 7);
+    ++steps_;
+    StepOutcome out;
+    out.observation = obs();
+    if (cell_ == 7) {
+      out.reward = 1.0;
+      out.terminated = true;
+      out.reason = "success";
+    } else if (steps_ >= 30) {
+      out.truncated = true;
+      out.reason = "step_limit";
+    }
+    return out;
+  }
+
+ private:
+  std::vector<float> obs() const {
+    std::vector<float> v(8, 0.0f);
+    v[static_cast<std::size_t>(cell_)] = 1.0f;
+    return v;
+  }
+  int cell_ = 0;
+  int steps_ = 0;
+};
+
+TrainConfig small() {
+  TrainConfig c;
+  c.dqn.network = MlpShape{8, {32}, 3};
+  c.dqn.gamma = 0.9f;
+  c.dqn.adam.learning_rate = 3e-3f;
+  c.unit_episodes = 40;
+  c.iterations_per_episode = 20;
+  c.target_period_episodes = 4;
+  c.test_episodes = 8;
+  c.success_threshold = 1.0;
+  c.batch = 32;
+  c.replay_capacity = 5000;
+  c.epsilon_decay_episodes = 40;
+  c.max_units = 10;
+  return c;
+}
+
+}  // namespace
+
+TEST(Trainer, ReachesTheThresholdOnACorridor) {
+  Corridor env;
+  Trainer trainer(env, small(), 1);
+  const double before = trainer.evaluate(8, 500);
+  const TrainResult r = trainer.run();
+  EXPECT_TRUE(r.reached_threshold);
+  EXPECT_EQ(r.units.back().success_rate, 1.0);
+  EXPECT_LT(before, 1.0);  // the untrained greedy policy does not already solve it
+  EXPECT_NEAR(r.units.front().epsilon, 0.1f, 1e-6);
+}
+
+TEST(Trainer, SameSeedSameTraining) {
+  Corridor a;
+  Corridor b;
+  TrainConfig c = small();
+  c.max_units = 1;
+  const TrainResult ra = Trainer(a, c, 9).run();
+  const TrainResult rb = Trainer(b, c, 9).run();
+  ASSERT_EQ(ra.units.size(), rb.units.size());
+  EXPECT_EQ(ra.units[0].mean_loss, rb.units[0].mean_loss);
+  EXPECT_EQ(ra.units[0].env_steps, rb.units[0].env_steps);
+}
