@@ -47,7 +47,7 @@ void BM_DqnUpdate(benchmark::State& state) {
   for (int i = 0; i < 4096; ++i) {
     for (auto& v : s) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
     for (auto& v : s2) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
-    replay.add(s, static_cast<int>(rng() % 8), 0.01f, s2, i % 100 == 0);
+    replay.add(s, static_cast<int>(rng() % 8), 0.01f, s2, i % 100 == 0 ? 0.0f : 0.99f);
   }
   Batch batch;
   replay.sample(kBatch, rng, batch);

@@ -39,5 +39,6 @@ add_test(NAME cli.tsdsim
 set_tests_properties(cli.tsdsim PROPERTIES TIMEOUT 300)
 
 add_executable(learning_tests learning/test_mlp.cpp learning/test_dqn.cpp learning/test_trainer.cpp)
+target_include_directories(learning_tests PRIVATE ${CMAKE_SOURCE_DIR}/learning/src)
 target_link_libraries(learning_tests PRIVATE tsd::learning GTest::gtest_main)
 gtest_discover_tests(learning_tests PROPERTIES TIMEOUT 300)

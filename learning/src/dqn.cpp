@@ -34,8 +34,7 @@ double DqnLearner::update(const Batch& batch) {
   } else {
     next_value = q_next_target.colwise().maxCoeff().transpose();
   }
-  const Eigen::VectorXf y =
-      batch.rewards + config_.gamma * batch.bootstrap.cwiseProduct(next_value);
+  const Eigen::VectorXf y = batch.rewards + batch.discount.cwiseProduct(next_value);
 
   const Eigen::MatrixXf& q = active_.forward(batch.obs);
   Eigen::MatrixXf d_q = Eigen::MatrixXf::Zero(q.rows(), b);
@@ -50,6 +49,23 @@ double DqnLearner::update(const Batch& batch) {
     } else {
       loss += 0.5 * static_cast<double>(delta) * delta;
       d_q(a, j) = delta;
+    }
+  }
+  // Large-margin loss on demonstrations: push the demonstrated action's value above the others.
+  if (config_.margin_weight > 0 && !batch.demo.empty()) {
+    for (Eigen::Index j = 0; j < b; ++j) {
+      if (!batch.demo[static_cast<std::size_t>(j)]) continue;
+      const int a_e = batch.actions[static_cast<std::size_t>(j)];
+      Eigen::VectorXf scored = q.col(j).array() + config_.margin;
+      scored(a_e) -= config_.margin;  // l(a_E, a) = margin for every a but a_E
+      Eigen::Index best = 0;
+      const float with_margin = scored.maxCoeff(&best);
+      const float violation = with_margin - q(a_e, j);
+      if (best != a_e && violation > 0) {
+        loss += config_.margin_weight * violation;
+        d_q(best, j) += config_.margin_weight;
+        d_q(a_e, j) -= config_.margin_weight;
+      }
     }
   }
   d_q /= static_cast<float>(b);

@@ -1,7 +1,9 @@
 #include "tsd/learning/trainer.hpp"
 
+#include <cmath>
 #include <string>
 
+#include "n_step.hpp"
 #include "tsd/core/error.hpp"
 
 namespace tsd::learning {
@@ -23,17 +25,24 @@ void TrainConfig::validate() const {
   if (!(success_threshold >= 0 && success_threshold <= 1)) {
     throw Error(ErrorKind::kUsage, "success_threshold", "must be in [0, 1]");
   }
+  at_least("n_step", n_step, 1);
+  at_least("demo_episodes", demo_episodes, 0);
+  if (!(demo_fraction >= 0 && demo_fraction <= 1))
+    throw Error(ErrorKind::kUsage, "demo_fraction", "must be in [0, 1]");
   if (!(epsilon_start >= 0 && epsilon_start <= 1 && epsilon_end >= 0 && epsilon_end <= 1)) {
     throw Error(ErrorKind::kUsage, "epsilon", "ε must be in [0, 1]");
   }
 }
 
-Trainer::Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed)
+Trainer::Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
+                 Demonstrator demonstrator)
     : env_(env),
       config_(config),
       seed_(seed),
       dqn_(config.dqn, seed),
       replay_(config.replay_capacity, env.observation_size()),
+      demos_(config.demo_episodes > 0 ? config.demo_capacity : 1, env.observation_size()),
+      demonstrator_(std::move(demonstrator)),
       rng_(seed ^ 0x5DEECE66DULL) {
   config_.validate();
 }
@@ -64,6 +73,43 @@ double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
   return static_cast<double>(successes) / episodes;
 }
 
+long Trainer::collect_demonstrations() {
+  if (config_.demo_episodes == 0 || !demonstrator_.act) return 0;
+  detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
+  long n = 0;
+  for (int e = 0; e < config_.demo_episodes; ++e) {
+    std::vector<float> obs = env_.reset(rng_());
+    if (demonstrator_.reset) demonstrator_.reset();
+    for (;;) {
+      const std::size_t a = demonstrator_.act();
+      StepOutcome out = env_.step(a);
+      writer.push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
+                  out.terminated, out.truncated, demos_);
+      ++n;
+      if (out.terminated || out.truncated) break;
+      obs = std::move(out.observation);
+    }
+  }
+  return n;
+}
+
+void Trainer::sample(Batch& batch) {
+  const auto from_demos = demos_.size() > 0
+                              ? static_cast<std::size_t>(std::lround(
+                                    config_.demo_fraction * static_cast<double>(config_.batch)))
+                              : std::size_t{0};
+  const std::size_t from_replay = replay_.size() > 0 ? config_.batch - from_demos : 0;
+  if (from_replay > 0) {
+    replay_.sample(from_replay, rng_, batch);
+    if (from_demos > 0) {
+      demos_.sample(from_demos, rng_, demo_batch_, true);
+      batch.append(demo_batch_);
+    }
+  } else {
+    demos_.sample(config_.batch, rng_, batch, true);
+  }
+}
+
 TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
   TrainResult result;
   long episode = 0;
@@ -71,6 +117,8 @@ TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
   Batch batch;
   // Evaluation episodes use their own seeds, never seen in training.
   const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
+  result.demo_transitions = collect_demonstrations();
+  detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
   for (int unit = 1; unit <= config_.max_units; ++unit) {
     double loss_sum = 0.0;
     long loss_count = 0;
@@ -88,14 +136,15 @@ TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
         }
         StepOutcome out = env_.step(a);
         ++env_steps;
-        replay_.add(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
-                    out.terminated);
+        writer.push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
+                    out.terminated, out.truncated, replay_);
         if (out.terminated || out.truncated) break;
         obs = std::move(out.observation);
       }
       // Lines 23–25: N_iter mini-batch updates.
       for (int it = 0; it < config_.iterations_per_episode; ++it) {
-        replay_.sample(config_.batch, rng_, batch);
+        if (replay_.size() == 0 && demos_.size() == 0) break;
+        sample(batch);
         loss_sum += dqn_.update(batch);
         ++loss_count;
       }
@@ -114,6 +163,11 @@ TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
     rec.success_rate =
         evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
     result.units.push_back(rec);
+    if (rec.success_rate > result.best_success) {
+      result.best_success = rec.success_rate;
+      result.best_unit = unit;
+      result.best_params = dqn_.active().params();
+    }
     if (rec.success_rate >= config_.success_threshold) {
       result.reached_threshold = true;
       break;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "n_step.hpp"
 #include "tsd/learning/dqn.hpp"
 
 using namespace tsd::learning;
@@ -38,7 +39,7 @@ TEST(Dqn, LearnsTheOptimalQOfAChain) {
       for (int a = 0; a < 2; ++a) {
         const int next = a == 1 ? s + 1 : std::max(s - 1, 0);
         const bool end = next == kStates - 1;
-        replay.add(one_hot(s), a, end ? 1.0f : 0.0f, one_hot(next), end);
+        replay.add(one_hot(s), a, end ? 1.0f : 0.0f, one_hot(next), end ? 0.0f : kGamma);
       }
     }
     std::mt19937_64 rng(5);
@@ -72,7 +73,7 @@ TEST(Dqn, HuberClipsTheGradientOfLargeErrors) {
   b.next_obs = Eigen::MatrixXf::Zero(1, 1);
   b.actions = {0};
   b.rewards = Eigen::VectorXf::Constant(1, 3.0f);
-  b.bootstrap = Eigen::VectorXf::Zero(1);
+  b.discount = Eigen::VectorXf::Zero(1);
   EXPECT_NEAR(dqn.update(b), 3.0 - 0.5, 1e-6);  // |δ| = 3 > 1: |δ| − ½
 }
 
@@ -80,7 +81,7 @@ TEST(ReplayBuffer, OverwritesTheOldestAndSamplesWhatItHolds) {
   ReplayBuffer r(3, 1);
   for (int i = 0; i < 5; ++i) {
     const float v = static_cast<float>(i);
-    r.add(std::span<const float>(&v, 1), i, v, std::span<const float>(&v, 1), i == 4);
+    r.add(std::span<const float>(&v, 1), i, v, std::span<const float>(&v, 1), i == 4 ? 0.0f : 0.9f);
   }
   EXPECT_EQ(r.size(), 3u);
   std::mt19937_64 rng(1);
@@ -89,6 +90,49 @@ TEST(ReplayBuffer, OverwritesTheOldestAndSamplesWhatItHolds) {
   for (Eigen::Index j = 0; j < 200; ++j) {
     EXPECT_GE(b.obs(0, j), 2.0f);  // 0 and 1 were overwritten
     EXPECT_EQ(b.rewards(j), b.obs(0, j));
-    EXPECT_EQ(b.bootstrap(j), b.obs(0, j) == 4.0f ? 0.0f : 1.0f);
+    EXPECT_EQ(b.discount(j), b.obs(0, j) == 4.0f ? 0.0f : 0.9f);
   }
+}
+
+TEST(NStep, ReturnsAndDiscountsOverTheWindowAndAtTheEnd) {
+  ReplayBuffer r(10, 1);
+  detail::NStepWriter w(3, 0.5f);
+  auto o = [](float v) { return std::vector<float>{v}; };
+  // Rewards 1, 2, 4, 8 then the episode terminates.
+  w.push(o(0), 0, 1, o(1), false, false, r);
+  w.push(o(1), 0, 2, o(2), false, false, r);
+  w.push(o(2), 0, 4, o(3), false, false, r);  // emits s0: 1 + 0.5·2 + 0.25·4 = 3, s′ = 3, γ³
+  w.push(o(3), 0, 8, o(4), true, false,
+         r);  // emits s1 (2 + 2 + 2 = 6), s2 (4 + 4), s3 (8), all terminal
+  ASSERT_EQ(r.size(), 4u);
+  std::mt19937_64 rng(1);
+  Batch b;
+  r.sample(400, rng, b);
+  for (Eigen::Index j = 0; j < b.obs.cols(); ++j) {
+    const int s = static_cast<int>(b.obs(0, j));
+    const float want[4] = {3.0f, 6.0f, 8.0f, 8.0f};
+    EXPECT_FLOAT_EQ(b.rewards(j), want[s]) << s;
+    EXPECT_FLOAT_EQ(b.discount(j), s == 0 ? 0.125f : 0.0f) << s;
+    EXPECT_FLOAT_EQ(b.next_obs(0, j), s == 0 ? 3.0f : 4.0f) << s;
+  }
+}
+
+TEST(Dqn, LargeMarginLossRaisesTheDemonstratedAction) {
+  DqnConfig c;
+  c.network = MlpShape{2, {8}, 3};
+  c.margin_weight = 1.0f;
+  c.gamma = 0.0f;
+  c.adam.learning_rate = 1e-2f;
+  DqnLearner dqn(c, 4);
+  Batch b;
+  b.obs = Eigen::MatrixXf::Constant(2, 1, 0.5f);
+  b.next_obs = b.obs;
+  b.actions = {2};
+  b.rewards = Eigen::VectorXf::Zero(1);
+  b.discount = Eigen::VectorXf::Zero(1);
+  b.demo = {1};
+  for (int i = 0; i < 300; ++i) dqn.update(b);
+  const Eigen::MatrixXf q = dqn.active().predict(b.obs);
+  EXPECT_EQ(dqn.greedy_action(b.obs.col(0)), 2);
+  EXPECT_GE(q(2, 0) - std::max(q(0, 0), q(1, 0)), 0.79f);  // by about the margin
 }

@@ -77,6 +77,20 @@ TEST(Trainer, ReachesTheThresholdOnACorridor) {
   EXPECT_NEAR(r.units.front().epsilon, 0.1f, 1e-6);
 }
 
+TEST(Trainer, DemonstrationsAndNStepReturnsAlsoReachIt) {
+  Corridor env;
+  TrainConfig c = small();
+  c.n_step = 3;
+  c.demo_episodes = 5;
+  c.dqn.margin_weight = 1.0f;
+  Demonstrator expert{{}, [] { return std::size_t{1}; }};  // always right
+  Trainer trainer(env, c, 2, expert);
+  const TrainResult r = trainer.run();
+  EXPECT_TRUE(r.reached_threshold);
+  EXPECT_GT(r.demo_transitions, 0);
+  EXPECT_EQ(r.best_success, 1.0);
+}
+
 TEST(Trainer, SameSeedSameTraining) {
   Corridor a;
   Corridor b;

@@ -17,6 +17,10 @@ struct DqnConfig {
   float gamma = 0.99f;      ///< discount γ
   bool double_dqn = false;  ///< choose a′ with the active network, value it with the target
   bool huber = false;  ///< Huber loss (δ clipped to ±1 in the gradient) instead of eq. (8)'s square
+  /// DQfD's large-margin loss on demonstrations (Hester et al. 2018): for a demonstrated action
+  /// a_E, max_a [Q(s, a) + margin·(a ≠ a_E)] − Q(s, a_E), weighted by margin_weight.
+  float margin = 0.8f;
+  float margin_weight = 0.0f;  ///< 0 switches it off
 };
 
 /// Active network θ, target network θ′ and the optimiser.
@@ -25,8 +29,8 @@ class DqnLearner {
   DqnLearner(const DqnConfig& config, std::uint64_t seed);
 
   /// One gradient step on `batch`; returns the mean loss before the step.
-  /// TD target y = r + γ · bootstrap · Q′(s′, a*) with a* = argmax Q′(s′, ·) (or argmax Q(s′, ·)
-  /// for Double DQN); loss mean ½(Q(s, a) − y)² (eq. 8) or its Huber form.
+  /// TD target y = R + d · Q′(s′, a*) (d = γ^n, 0 at termination) with a* = argmax Q′(s′, ·),
+  /// or argmax Q(s′, ·) for Double DQN; loss mean ½(Q(s, a) − y)² (eq. 8) or its Huber form.
   double update(const Batch& batch);
   /// θ′ ← θ (Algorithm 1, line 26).
   void sync_target();

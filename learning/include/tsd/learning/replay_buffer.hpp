@@ -11,26 +11,30 @@ namespace tsd::learning {
 
 /// A sampled mini-batch, column j one transition.
 struct Batch {
-  Eigen::MatrixXf obs;        ///< [obs × B]
-  Eigen::MatrixXf next_obs;   ///< [obs × B]
-  std::vector<int> actions;   ///< [B]
-  Eigen::VectorXf rewards;    ///< [B]
-  Eigen::VectorXf bootstrap;  ///< [B]: 0 where the episode terminated, else 1
+  Eigen::MatrixXf obs;       ///< [obs × B]
+  Eigen::MatrixXf next_obs;  ///< [obs × B]
+  std::vector<int> actions;  ///< [B]
+  Eigen::VectorXf rewards;   ///< [B]
+  Eigen::VectorXf discount;  ///< [B]: γ^n of the stored return, 0 where the episode terminated
+  std::vector<unsigned char> demo;  ///< [B]: 1 where the transition is a demonstration
+
+  /// Appends `other`'s transitions after this batch's.
+  void append(const Batch& other);
 };
 
 /// Fixed capacity; the oldest transitions are overwritten first.
 class ReplayBuffer {
  public:
   ReplayBuffer(std::size_t capacity, std::size_t obs_size);
-  /// Adds (s, a, r, s′); `terminal` means s′ ended the episode by the MDP (not by truncation),
-  /// so its value is not bootstrapped.
+  /// Adds (s, a, R, s′, d): R is the (n-step) return and d the factor of s′'s value in the TD
+  /// target — γ^n, or 0 when the episode terminated by the MDP (not by truncation).
   void add(std::span<const float> obs, int action, float reward, std::span<const float> next_obs,
-           bool terminal);
+           float discount);
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return capacity_; }
-  /// Fills `out` with `batch` transitions drawn uniformly with replacement. Precondition: size() >
-  /// 0.
-  void sample(std::size_t batch, std::mt19937_64& rng, Batch& out) const;
+  /// Fills `out` with `batch` transitions drawn uniformly with replacement, flagged `demo`.
+  /// Precondition: size() > 0.
+  void sample(std::size_t batch, std::mt19937_64& rng, Batch& out, bool demo = false) const;
 
  private:
   std::size_t capacity_;
@@ -41,7 +45,7 @@ class ReplayBuffer {
   std::vector<float> next_obs_;
   std::vector<int> actions_;
   std::vector<float> rewards_;
-  std::vector<unsigned char> terminal_;
+  std::vector<float> discount_;
 };
 
 }  // namespace tsd::learning

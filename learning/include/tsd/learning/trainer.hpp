@@ -26,6 +26,12 @@ struct TrainConfig {
   int epsilon_decay_episodes = 500;  ///< ε falls linearly to epsilon_end over this many episodes
   int max_units = 20;                ///< stop after this many units even below the threshold
 
+  // Beyond the paper (the fast preset):
+  int n_step = 1;               ///< n of the n-step return (1: the paper's one-step target)
+  int demo_episodes = 0;        ///< demonstrated episodes collected before training
+  double demo_fraction = 0.25;  ///< share of each mini-batch drawn from the demonstrations
+  std::size_t demo_capacity = 1'000'000;  ///< the demonstrations' own, permanent memory
+
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
 };
@@ -45,6 +51,16 @@ struct UnitRecord {
 struct TrainResult {
   bool reached_threshold = false;
   std::vector<UnitRecord> units;
+  MlpParams best_params;  ///< the active network after the unit with the best success rate
+  double best_success = -1.0;
+  int best_unit = 0;
+  long demo_transitions = 0;
+};
+
+/// An expert that acts in the same environment (the scripted pusher), for demonstrations.
+struct Demonstrator {
+  std::function<void()> reset;       ///< called at the start of each demonstrated episode
+  std::function<std::size_t()> act;  ///< the expert's action in the environment's current state
 };
 
 /// Trains a DQN on `env` (Algorithm 1). Deterministic for a given seed: the episode seeds, the
@@ -52,7 +68,8 @@ struct TrainResult {
 /// after every training episode (for progress output) and may be empty.
 class Trainer {
  public:
-  Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed);
+  Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
+          Demonstrator demonstrator = {});
   TrainResult run(const std::function<void(long episode, float epsilon)>& on_episode = {});
   /// Greedy success rate over `episodes` episodes seeded seed_base, seed_base + 1, …
   double evaluate(int episodes, std::uint64_t seed_base);
@@ -60,13 +77,18 @@ class Trainer {
 
  private:
   float epsilon(long episode) const;
+  long collect_demonstrations();
+  void sample(Batch& batch);
 
   Environment& env_;
   TrainConfig config_;
   std::uint64_t seed_;
   DqnLearner dqn_;
   ReplayBuffer replay_;
+  ReplayBuffer demos_;
+  Demonstrator demonstrator_;
   std::mt19937_64 rng_;
+  Batch demo_batch_;
 };
 
 }  // namespace tsd::learning
