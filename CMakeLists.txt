@@ -43,6 +43,7 @@ add_subdirectory(geometry)
 add_subdirectory(planning)
 add_subdirectory(sim)
 add_subdirectory(learning)
+add_subdirectory(modelio)
 add_subdirectory(apps)
 
 if(TSD_BUILD_TESTS)

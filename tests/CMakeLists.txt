@@ -42,3 +42,7 @@ add_executable(learning_tests learning/test_mlp.cpp learning/test_dqn.cpp learni
 target_include_directories(learning_tests PRIVATE ${CMAKE_SOURCE_DIR}/learning/src)
 target_link_libraries(learning_tests PRIVATE tsd::learning GTest::gtest_main)
 gtest_discover_tests(learning_tests PROPERTIES TIMEOUT 300)
+
+add_executable(modelio_tests modelio/test_model_dir.cpp)
+target_link_libraries(modelio_tests PRIVATE tsd::modelio GTest::gtest_main)
+gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT 120)

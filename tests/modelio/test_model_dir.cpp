@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/modelio/model_dir.hpp"
+
+using namespace tsd;
+using namespace tsd::modelio;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d =
+      std::filesystem::temp_directory_path() / ("tsd_modelio_" + name + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+ModelInfo info_of(const learning::Mlp& net) {
+  ModelInfo i;
+  i.shape = net.shape();
+  i.sle_m = 6;
+  i.command = "tsdtrain --sle 6 --out x";
+  i.seed = 3;
+  i.commit = "abc";
+  i.extra_json = R"({"evaluation":{"success_rate":1.0}})";
+  return i;
+}
+
+ErrorKind load_error(const std::string& dir) {
+  try {
+    load_model(dir);
+  } catch (const Error& e) {
+    return e.kind();
+  }
+  return ErrorKind::kInternal;
+}
+
+}  // namespace
+
+TEST(ModelDir, SaveThenLoadIsBitIdentical) {
+  const learning::Mlp net(learning::MlpShape{18, {16, 12}, 8}, 5);
+  const std::string dir = temp_dir("roundtrip");
+  save_model(dir, net, info_of(net));
+  const LoadedModel m = load_model(dir);
+  for (std::size_t l = 0; l < net.params().weights.size(); ++l) {
+    EXPECT_EQ(m.net.params().weights[l], net.params().weights[l]);
+    EXPECT_EQ(m.net.params().biases[l], net.params().biases[l]);
+  }
+  EXPECT_EQ(m.info.sle_m, 6);
+  EXPECT_EQ(m.info.seed, 3u);
+  EXPECT_NE(m.info.extra_json.find("success_rate"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelDir, RefusesTruncatedCorruptAndMismatchedModels) {
+  const learning::Mlp net(learning::MlpShape{18, {16}, 8}, 5);
+  const std::string dir = temp_dir("bad");
+  save_model(dir, net, info_of(net));
+  const std::string w = dir + "/weights.safetensors";
+  const std::string good = read_file(w);
+
+  write_file_atomic(w, good.substr(0, good.size() - 10));  // truncated data
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+  write_file_atomic(w, good.substr(0, 5));  // truncated header length
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+  std::string garbled = good;
+  garbled[8] = '#';  // the header's opening brace: not JSON any more
+  write_file_atomic(w, garbled);
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+
+  // Another layout: weights of a 16-wide network under a model.json that says 32.
+  write_file_atomic(w, good);
+  std::string meta = read_file(dir + "/model.json");
+  meta.replace(meta.find("16"), 2, "32");
+  write_file_atomic(dir + "/model.json", meta);
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+  write_file_atomic(dir + "/model.json", "{not json");
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+  std::filesystem::remove(dir + "/model.json");
+  EXPECT_EQ(load_error(dir), ErrorKind::kNoInput);
+  EXPECT_EQ(load_error(dir + "/nonexistent"), ErrorKind::kNoInput);
+  std::filesystem::remove_all(dir);
+}
