@@ -44,6 +44,7 @@ add_subdirectory(planning)
 add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(modelio)
+add_subdirectory(training)
 add_subdirectory(apps)
 
 if(TSD_BUILD_TESTS)

@@ -6,4 +6,7 @@ add_executable(tsdplan tsdplan.cpp)
 target_link_libraries(tsdplan PRIVATE tsd_app_common tsd::planning)
 
 add_executable(tsdsim tsdsim.cpp)
-target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim fmt::fmt)
+target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim tsd::training fmt::fmt)
+
+add_executable(tsdtrain tsdtrain.cpp)
+target_link_libraries(tsdtrain PRIVATE tsd_app_common tsd::training fmt::fmt)

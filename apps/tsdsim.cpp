@@ -10,6 +10,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/training/sle_training.hpp"
 
 int main(int argc, char** argv) {
   using namespace tsd;
@@ -50,8 +51,7 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kNoInput, policy_name,
                   "no such model directory (policies: random, scripted, or a model)");
     } else {
-      throw Error(ErrorKind::kUsage, policy_name,
-                  "learned models arrive with tsdtrain (issue 4); use random or scripted");
+      policy = training::model_policy(policy_name);
     }
     sim::EnvConfig config;
     std::unique_ptr<sim::PushEnv> env;

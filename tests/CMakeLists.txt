@@ -46,3 +46,7 @@ gtest_discover_tests(learning_tests PROPERTIES TIMEOUT 300)
 add_executable(modelio_tests modelio/test_model_dir.cpp)
 target_link_libraries(modelio_tests PRIVATE tsd::modelio GTest::gtest_main)
 gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT 120)
+
+add_executable(training_tests training/test_sle_training.cpp)
+target_link_libraries(training_tests PRIVATE tsd::training GTest::gtest_main)
+gtest_discover_tests(training_tests PROPERTIES TIMEOUT 600)

@@ -1,0 +1,95 @@
+// tsdtrain: trains the pushing primitive in the SLE (Algorithm 1) and writes a model directory,
+// or evaluates one (CONTRACTS.md).
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <iostream>
+
+#include "app_common.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/sim/rollout.hpp"
+#include "tsd/training/sle_training.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tsd;
+  const std::string program = "tsdtrain";
+  CLI::App app{
+      "Trains the DQN pushing primitive in the standard learning environment, or evaluates a "
+      "model."};
+  tsd::apps::add_version_flag(app, program);
+  double sle = 0;
+  std::string out_dir;
+  std::string preset = "fast";
+  std::uint64_t seed = 1;
+  int threads = 1;
+  std::string resume;
+  std::string eval_dir;
+  std::size_t trials = 100;
+  bool json = false;
+  bool quiet = false;
+  std::string map_path;
+  bool end_to_end = false;
+  app.add_option("--sle", sle, "side of the square SLE, m")->check(CLI::Range(3.0, 100.0));
+  app.add_option("--out", out_dir, "the model directory to write");
+  app.add_option("--preset", preset, "paper (Table 2) or fast (ours)")
+      ->check(CLI::IsMember({"paper", "fast"}));
+  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  app.add_option("--threads", threads,
+                 "worker threads (training is single-threaded; results never depend on it)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--resume", resume, "continue from a checkpoint directory");
+  app.add_option("--eval", eval_dir, "evaluate this model directory instead of training");
+  app.add_option("--trials", trials, "episodes for --eval")->check(CLI::Range(1, 1000000));
+  app.add_flag("--json", json, "print the summary JSON on stdout");
+  app.add_flag("--quiet", quiet, "no progress output");
+  app.add_option("--map", map_path, "a map, for --end-to-end");
+  app.add_flag("--end-to-end", end_to_end,
+               "train directly in a map towards its goal (the paper's Table 4)");
+
+  return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    if (!resume.empty())
+      throw Error(ErrorKind::kUsage, "--resume", "checkpoints are not written yet (issue 4)");
+    if (end_to_end || !map_path.empty()) {
+      throw Error(ErrorKind::kUsage, "--end-to-end",
+                  "end-to-end training in a map comes with issue 5");
+    }
+    if (sle <= 0) throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
+    if (!eval_dir.empty()) {
+      auto env = sim::PushEnv::sle(sle, sim::EnvConfig{});
+      const sim::RolloutSummary s =
+          sim::run_episodes(*env, training::model_policy(eval_dir), trials, seed, false);
+      if (json) std::cout << sim::summary_json(s) << '\n';
+      if (!quiet && !json) {
+        std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE\n", eval_dir,
+                                 s.successes, s.trials, s.success_rate, sle);
+      }
+      return 0;
+    }
+    if (out_dir.empty())
+      throw Error(ErrorKind::kUsage, "--out", "give the model directory to write");
+    training::SleTrainingRequest req;
+    req.sle_m = sle;
+    req.preset = preset;
+    req.seed = seed;
+    req.out_dir = out_dir;
+    for (int i = 0; i < argc; ++i) req.command += (i ? " " : "") + std::string(argv[i]);
+    const bool bar = !quiet && ::isatty(2);
+    const auto out = training::train_in_sle(req, [bar](long episode, float eps) {
+      if (bar && episode % 10 == 0)
+        std::cerr << fmt::format("\rtraining: episode {} ε {:.2f}   ", episode, eps);
+    });
+    if (bar) std::cerr << '\n';
+    if (!quiet) {
+      for (const auto& u : out.result.units) {
+        std::cerr << fmt::format("unit {}: {} episodes, success {:.2f}, ε {:.2f}, loss {:.4f}\n",
+                                 u.unit, u.episodes, u.success_rate, u.epsilon, u.mean_loss);
+      }
+      std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}; {:.0f} s\n",
+                               out_dir, out.result.best_unit, out.result.best_success,
+                               out.evaluation.successes, out.evaluation.trials, out.train_s);
+    }
+    if (json) std::cout << sim::summary_json(out.evaluation) << '\n';
+    return 0;
+  });
+}

@@ -1,0 +1,46 @@
+#include "tsd/learning/presets.hpp"
+
+#include "tsd/core/error.hpp"
+
+namespace tsd::learning {
+
+TrainConfig paper_preset() {
+  TrainConfig c;  // the defaults are Table 2's
+  c.dqn.network = MlpShape{18, {256, 256, 256, 256}, 8};
+  c.dqn.adam.learning_rate = 1e-3f;
+  c.dqn.gamma = 0.99f;
+  return c;
+}
+
+TrainConfig fast_preset() {
+  TrainConfig c;
+  c.dqn.network = MlpShape{18, {128, 128, 128}, 8};
+  c.dqn.adam.learning_rate = 5e-4f;
+  c.dqn.gamma = 0.99f;
+  c.dqn.double_dqn = true;
+  c.dqn.huber = true;
+  c.dqn.margin = 0.8f;
+  c.dqn.margin_weight = 1.0f;
+  c.batch = 64;
+  c.replay_capacity = 500'000;
+  c.n_step = 10;
+  c.demo_episodes = 100;
+  c.demo_fraction = 0.25;
+  c.unit_episodes = 100;
+  c.iterations_per_episode = 100;
+  c.target_period_episodes = 4;
+  c.test_episodes = 50;
+  c.epsilon_start = 0.5f;
+  c.epsilon_end = 0.05f;
+  c.epsilon_decay_episodes = 300;
+  c.max_units = 40;
+  return c;
+}
+
+TrainConfig preset_named(const std::string& name) {
+  if (name == "paper") return paper_preset();
+  if (name == "fast") return fast_preset();
+  throw Error(ErrorKind::kUsage, "--preset", "must be paper or fast, got '" + name + "'");
+}
+
+}  // namespace tsd::learning

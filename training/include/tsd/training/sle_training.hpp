@@ -1,0 +1,48 @@
+#pragma once
+// Training and evaluating the pushing primitive in the SLE: the simulator, the learner and the
+// model directory put together (what tsdtrain runs).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "tsd/learning/trainer.hpp"
+#include "tsd/sim/rollout.hpp"
+
+namespace tsd::training {
+
+/// One training run.
+struct SleTrainingRequest {
+  double sle_m = 6.0;           ///< m
+  std::string preset = "fast";  ///< "paper" or "fast"
+  std::uint64_t seed = 1;
+  std::string out_dir;            ///< the model directory to write
+  std::string command;            ///< the command line, recorded in model.json
+  int final_eval_episodes = 100;  ///< fresh episodes for the recorded evaluation
+};
+
+/// What happened, for the caller's summary.
+struct SleTrainingOutcome {
+  learning::TrainResult result;
+  double train_s = 0.0;            ///< wall time of training, s
+  sim::RolloutSummary evaluation;  ///< the best unit's network on fresh seeds
+};
+
+/// Trains (Algorithm 1 with the preset; the scripted pusher demonstrates when the preset asks),
+/// keeps the network of the best unit, evaluates it on fresh seeds and writes the model
+/// directory (weights.safetensors, model.json, training.csv). `on_episode` reports progress.
+SleTrainingOutcome train_in_sle(
+    const SleTrainingRequest& request,
+    const std::function<void(long episode, float epsilon)>& on_episode = {});
+
+/// The greedy policy of a model directory, for rollouts (loads and checks it: Error(kInvalidData)
+/// for a bad model, Error(kNoInput) for a missing one).
+sim::PolicyFactory model_policy(const std::string& model_dir);
+
+/// The SLE side a model directory was trained in, m.
+double model_sle(const std::string& model_dir);
+
+/// Seeds of evaluation episodes never used in training (a separate stream from `seed`).
+std::uint64_t evaluation_seed(std::uint64_t seed);
+
+}  // namespace tsd::training
