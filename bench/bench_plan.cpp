@@ -36,13 +36,13 @@ tsd::geometry::Map maze_of(int side) {
 
 void register_all() {
   using tsd::planning::Method;
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze"}) {
+  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "maze_grid"}) {
     const auto map = tsd::geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(),
                                  [map](benchmark::State& s) { plan_map(s, map, Method::kAuto); })
         ->Unit(benchmark::kMillisecond);
   }
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon"}) {
+  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze"}) {
     const auto map = tsd::geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + name + "/paper").c_str(),
                                  [map](benchmark::State& s) { plan_map(s, map, Method::kPaper); })

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Make and measure the shipped maps (maps/*.wkt).
 
-    python3 maps/tools/measure.py generate        # rewrite the seven .wkt files from the designs
+    python3 maps/tools/measure.py generate        # rewrite the eight .wkt files from the designs
     python3 maps/tools/measure.py [FILE.wkt ...]  # measure (default: every maps/*.wkt)
     python3 maps/tools/measure.py sketch FILE.wkt [CELL_M]  # ASCII picture with the path
 
@@ -66,7 +66,38 @@ def inset(end, nxt, d=1.5):
     return (snap(end[0] + (nxt[0] - end[0]) * d / L), snap(end[1] + (nxt[1] - end[1]) * d / L))
 
 
-def maze(cols=8, rows=8, seed=20):
+def maze():
+    """A maze-shaped environment: one winding 3 m corridor on the 4 m grid of maze_grid (1 m
+    walls) from the lower-left to the upper-right cell, 32 cell steps in 20 legs of 1-4 cells
+    (19 turns of 90 deg), and 13 dead-end branches of 1-4 cells off it (15 dead ends).
+    Unlike on maze_grid, the paper's midpoint graph (Algorithm 2) connects start and goal
+    here: the route came from a seeded search and the pockets from greedy growth, each step
+    kept only if that graph still connected; `tsdplan --method paper` checked the result."""
+    moves = {"E": (1, 0), "W": (-1, 0), "N": (0, 1), "S": (0, -1)}
+    route = "ENWNNNENWNEEEESSSESSSENENNNWNENN"  # cell steps from cell (0, 0) to (7, 7)
+    pockets = [((0, 2), "EE"), ((0, 3), "E"), ((1, 4), "E"), ((2, 4), "S"), ((2, 4), "N"),
+               ((1, 6), "NW"), ((2, 6), "N"), ((3, 6), "S"), ((3, 6), "NE"), ((4, 6), "E"),
+               ((4, 4), "WS"), ((5, 2), "WW"), ((5, 1), "W"), ((4, 1), "WS"), ((4, 1), "S"),
+               ((7, 6), "W"), ((7, 7), "WW")]  # (cell carved before, steps into new cells)
+    carved, edges = {(0, 0)}, []
+
+    def carve(cell, steps):
+        assert cell in carved, cell
+        for m in steps:
+            nxt = (cell[0] + moves[m][0], cell[1] + moves[m][1])
+            assert nxt not in carved and 0 <= min(nxt) and max(nxt) < 8, nxt  # a tree: no holes
+            carved.add(nxt)
+            edges.append((cell, nxt))
+            cell = nxt
+        return cell
+
+    goal_cell = carve((0, 0), route)
+    for cell, steps in pockets:
+        carve(cell, steps)
+    return cell_maze(sorted(carved), edges, (0, 0), goal_cell)
+
+
+def maze_grid(cols=8, rows=8, seed=20):
     """A corridor maze: 3 m corridors on a 4 m grid (1 m walls), a spanning tree carved by
     a seeded depth-first search, so it has dead ends and no loops (hence no holes)."""
     state = [seed]
@@ -87,9 +118,14 @@ def maze(cols=8, rows=8, seed=20):
         seen.add(n)
         edges.append(((c, r), n))
         stack.append(n)
-    pitch, width = 4, 3
-    boxes = [(c * pitch, r * pitch, c * pitch + width, r * pitch + width)
-             for c in range(cols) for r in range(rows)]
+    cells = [(c, r) for c in range(cols) for r in range(rows)]
+    return cell_maze(cells, edges, (0, 0), (cols - 1, rows - 1))
+
+
+def cell_maze(cells, edges, start_cell, goal_cell, pitch=4, width=3):
+    """The union of width x width cell squares on a pitch grid and the (pitch - width) strips
+    joining the cells of each edge; start and goal at the centres of their cells."""
+    boxes = [(c * pitch, r * pitch, c * pitch + width, r * pitch + width) for c, r in cells]
     for (c1, r1), (c2, r2) in edges:
         c, r = min(c1, c2), min(r1, r2)
         if c1 != c2:
@@ -100,10 +136,11 @@ def maze(cols=8, rows=8, seed=20):
     for x0, y0, x1, y1 in boxes:
         union.AddGeometry(polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)]))
     merged = union.UnionCascaded()
+    # one polygon without holes: the edges must form a tree of cells
+    assert merged.GetGeometryName() == "POLYGON" and merged.GetGeometryCount() == 1
     ring = drop_collinear(merged.GetGeometryRef(0).GetPoints()[:-1])
-    goal_cell = (cols - 1, rows - 1)
     centre = lambda cell: (cell[0] * pitch + width / 2, cell[1] * pitch + width / 2)
-    return ring, centre((0, 0)), centre(goal_cell)
+    return ring, centre(start_cell), centre(goal_cell)
 
 
 def sle(side):
@@ -113,7 +150,7 @@ def sle(side):
 
 
 DESIGNS = {"corridor": corridor, "simple_polygon": simple_polygon,
-           "complex_polygon": complex_polygon, "maze": maze,
+           "complex_polygon": complex_polygon, "maze": maze, "maze_grid": maze_grid,
            "sle6": lambda: sle(6), "sle8": lambda: sle(8), "sle12": lambda: sle(12)}
 
 

@@ -144,12 +144,12 @@ check "20,000-vertex comb: start 5 m from the walls is routed (got $RC)" is_rc 0
 # ---- success ------------------------------------------------------------------------------
 JSON_RE='^\{"subgoals":[0-9]+,"length_m":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"plan_ms":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"method":"auto"\}$'
 json_line() { [ "$(lines "$T/stdout")" = 1 ] && grep -qE "$JSON_RE" "$T/stdout"; }
-for m in corridor simple_polygon complex_polygon maze sle6 sle8 sle12; do
+for m in corridor simple_polygon complex_polygon maze maze_grid sle6 sle8 sle12; do
   run "$MAPS/$m.wkt" --json
   check "$m: exit 0" is_rc 0
   check "$m --json: one line {\"subgoals\":N,\"length_m\":L,\"plan_ms\":T,\"method\":\"auto\"}" json_line
 done
-for m in corridor simple_polygon complex_polygon; do
+for m in corridor simple_polygon complex_polygon maze; do
   run "$MAPS/$m.wkt" --method paper --json
   check "$m --method paper: exit 0" is_rc 0
   check "$m --method paper: summary says paper" grep -q '"method":"paper"' "$T/stdout"

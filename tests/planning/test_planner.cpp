@@ -49,7 +49,7 @@ TEST(Planner, AutoPlansEveryShippedMap) {
 }
 
 TEST(Planner, PaperPlansTheMapsItsMidpointGraphConnects) {
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "sle12"}) {
+  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "sle12"}) {
     const auto map = shipped(name);
     const PlanResult paper = plan_route(map, with(Method::kPaper));
     ASSERT_TRUE(paper.ok) << name << ": " << paper.message;
@@ -70,6 +70,14 @@ TEST(Planner, PaperSplitsLegsWithAlgorithm3) {
   EXPECT_NEAR(r.route.subgoals[0].x, 7.0, 1e-9);
   EXPECT_NEAR(r.route.subgoals[2].x, 19.0, 1e-9);
   EXPECT_EQ(r.route.subgoals[3], (Vec2{21, 1.5}));
+}
+
+// Regression: on a thick-walled grid maze the paper's midpoints sit at doorways beside wall ends,
+// successive midpoints do not see each other, and --method paper has no route (maps/README.md).
+TEST(Planner, PaperMethodReportsTheGapOnTheGridMaze) {
+  const PlanResult r = plan_route(shipped("maze_grid"), with(Method::kPaper));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("midpoint graph does not connect"), std::string::npos) << r.message;
 }
 
 TEST(Planner, IsDeterministic) {
