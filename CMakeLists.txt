@@ -31,13 +31,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only libompl itself: it carries its own Boost runtime dependencies.
 find_library(OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TSD_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TSD_GIT_COMMIT)
-  set(TSD_GIT_COMMIT "unknown")
-endif()
-
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(planning)
