@@ -29,6 +29,21 @@ std::size_t ScriptedPusher::drive_towards(Pose robot, Vec2 target) const {
 }
 
 std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
+  // Stuck against something it does not see (a wall across its way round): back off, then go
+  // round the other way for a while.
+  ++steps_;
+  if (steps_ % kStuckCheck == 0) {
+    const bool still =
+        distance(robot.p, last_check_.p) < 0.03 &&
+        std::abs(wrap_angle(robot.theta - last_check_.theta)) < 0.2;  // turning is not stuck
+    if (!pushing_ && still) {
+      backoff_until_ = steps_ + 5;
+      reverse_until_ = steps_ + 5 + 6 * kStuckCheck;
+      reversed_ = !reversed_;
+    }
+    last_check_ = robot;
+  }
+  if (steps_ < backoff_until_) return kB;
   const Vec2 to_goal = goal - pallet.p;
   const double d_goal = norm(to_goal);
   const Vec2 u = d_goal > 1e-9 ? (1.0 / d_goal) * to_goal : heading(robot.theta);
@@ -72,11 +87,13 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
     return drive_towards(robot, pallet.p + (orbit / std::max(d_r, 1e-6)) * rel);
   }
   if (d_r > orbit + 0.3) {
-    const double step = std::copysign(std::min(std::abs(to_stage), 0.6), to_stage);
+    const double way = steps_ < reverse_until_ && reversed_ ? -to_stage : to_stage;
+    const double step = std::copysign(std::min(std::abs(to_stage), 0.6), way);
     return drive_towards(robot, pallet.p + orbit * heading(a_r + step));
   }
   // On the circle: follow its tangent towards the stage, steering back onto the radius.
-  const double side = to_stage > 0 ? 1.0 : -1.0;
+  const double side =
+      (to_stage > 0 ? 1.0 : -1.0) * (steps_ < reverse_until_ && reversed_ ? -1.0 : 1.0);
   const double correction = std::clamp(1.5 * (d_r - orbit), -0.8, 0.8);
   const double want = a_r + side * (1.5707963267948966 + correction);
   const double err = wrap_angle(want - robot.theta);

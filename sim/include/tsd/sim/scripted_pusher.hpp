@@ -27,7 +27,11 @@ class ScriptedPusher {
  public:
   explicit ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config = {});
   /// Forgets the phase (call at each episode start).
-  void reset() { pushing_ = escaping_ = false; }
+  void reset() {
+    pushing_ = escaping_ = reversed_ = false;
+    steps_ = backoff_until_ = reverse_until_ = 0;
+    last_check_ = {};
+  }
   /// The action (eq. 4 index) for the current poses and goal.
   std::size_t act(Pose robot, Pose pallet, Vec2 goal);
 
@@ -35,8 +39,15 @@ class ScriptedPusher {
   std::size_t drive_towards(Pose robot, Vec2 target) const;
   SimConfig sim_;
   ScriptedPusherConfig config_;
+  /// Steps between checks that the robot is still getting somewhere.
+  static constexpr long kStuckCheck = 10;
   bool pushing_ = false;
   bool escaping_ = false;
+  bool reversed_ = false;  ///< going round the pallet the other way
+  long steps_ = 0;
+  long backoff_until_ = 0;  ///< reverse until this step
+  long reverse_until_ = 0;  ///< go round the other way until this step
+  Pose last_check_;
 };
 
 }  // namespace tsd::sim
