@@ -27,6 +27,7 @@ void TrainConfig::validate() const {
   }
   at_least("n_step", n_step, 1);
   at_least("demo_episodes", demo_episodes, 0);
+  at_least("pretrain_updates", pretrain_updates, 0);
   if (!(demo_fraction >= 0 && demo_fraction <= 1))
     throw Error(ErrorKind::kUsage, "demo_fraction", "must be in [0, 1]");
   if (!(epsilon_start >= 0 && epsilon_start <= 1 && epsilon_end >= 0 && epsilon_end <= 1)) {
@@ -118,6 +119,13 @@ TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
   // Evaluation episodes use their own seeds, never seen in training.
   const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
   result.demo_transitions = collect_demonstrations();
+  // DQfD's pre-training: learn from the demonstrations alone first.
+  for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
+    sample(batch);
+    dqn_.update(batch);
+    if ((i + 1) % 400 == 0) dqn_.sync_target();
+  }
+  dqn_.sync_target();
   detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
   for (int unit = 1; unit <= config_.max_units; ++unit) {
     double loss_sum = 0.0;

@@ -82,6 +82,7 @@ TEST(Trainer, DemonstrationsAndNStepReturnsAlsoReachIt) {
   TrainConfig c = small();
   c.n_step = 3;
   c.demo_episodes = 5;
+  c.pretrain_updates = 200;
   c.dqn.margin_weight = 1.0f;
   Demonstrator expert{{}, [] { return std::size_t{1}; }};  // always right
   Trainer trainer(env, c, 2, expert);

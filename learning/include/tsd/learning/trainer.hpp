@@ -30,6 +30,8 @@ struct TrainConfig {
   int n_step = 1;               ///< n of the n-step return (1: the paper's one-step target)
   int demo_episodes = 0;        ///< demonstrated episodes collected before training
   double demo_fraction = 0.25;  ///< share of each mini-batch drawn from the demonstrations
+  int pretrain_updates =
+      0;  ///< updates on the demonstrations alone before the first episode (DQfD)
   std::size_t demo_capacity = 1'000'000;  ///< the demonstrations' own, permanent memory
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
