@@ -15,7 +15,7 @@ TrainConfig paper_preset();
 /// Ours (docs/paper-mapping.md): 3 × 128, batch 64, α 5·10⁻⁴, Double DQN with Huber loss,
 /// 10-step returns, 100 scripted demonstrations kept in their own memory (25 % of each batch)
 /// with DQfD's large-margin loss, ε 0.5 → 0.05 over 300 episodes, units of 100 episodes,
-/// 100 updates per episode, the target every 4 episodes, 50 test episodes per unit.
+/// 100 updates per episode, the target every 4 episodes, 100 test episodes per unit.
 TrainConfig fast_preset();
 
 /// "paper" or "fast"; throws Error(kUsage) for anything else.
