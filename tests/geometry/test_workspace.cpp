@@ -20,7 +20,9 @@ TEST(Workspace, LCorridorHasOneInnerVertex) {
   EXPECT_EQ(count(vs, VertexKind::kInner), 1u);
   EXPECT_EQ(count(vs, VertexKind::kOuter), 5u);
   for (const auto& v : vs) {
-    if (v.kind == VertexKind::kInner) EXPECT_EQ(v.p, (Vec2{7, 3}));
+    if (v.kind == VertexKind::kInner) {
+      EXPECT_EQ(v.p, (Vec2{7, 3}));
+    }
   }
 }
 
@@ -41,7 +43,9 @@ TEST(Workspace, HoleCornersAreInnerAndCollinearVerticesFlat) {
   EXPECT_EQ(count(vs, VertexKind::kInner), 4u);
   EXPECT_EQ(count(vs, VertexKind::kFlat), 1u);
   for (const auto& v : vs) {
-    if (v.ring == 1) EXPECT_EQ(v.kind, VertexKind::kInner);
+    if (v.ring == 1) {
+      EXPECT_EQ(v.kind, VertexKind::kInner);
+    }
   }
 }
 
