@@ -50,3 +50,10 @@ gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT 120)
 add_executable(training_tests training/test_sle_training.cpp)
 target_link_libraries(training_tests PRIVATE tsd::training GTest::gtest_main)
 gtest_discover_tests(training_tests PROPERTIES TIMEOUT 600)
+
+add_executable(make_test_model apps/make_test_model.cpp)
+target_link_libraries(make_test_model PRIVATE tsd::modelio)
+add_test(NAME cli.tsdtrain
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
+          $<TARGET_FILE:make_test_model>)
+set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT 300)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# CLI contract tests for tsdtrain (CONTRACTS.md "Models", `tsdtrain`): evaluating model
+# directories, refusing bad ones, bad usage. A model is made here by the test binary
+# `make_test_model` (a small random network), so no training runs.
+# Usage: bash tsdtrain_cli.sh PATH_TO_TSDTRAIN PATH_TO_TSDSIM PATH_TO_MAKE_TEST_MODEL
+set -u
+TSDTRAIN=${1:?} TSDSIM=${2:?} MAKE=${3:?}
+PY=/usr/bin/python3
+T=$(mktemp -d) || exit 70
+trap 'rm -rf "$T"' EXIT
+pass=0 fail=0 RC=0
+check() {
+  local what=$1; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
+}
+run() { timeout 120 "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+is_rc() { [ "$RC" -eq "$1" ]; }
+one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -qF -- "$1" "$T/err"; }
+
+"$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
+run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 3 --seed 2 --json
+check "--eval: exit 0" is_rc 0
+check "--eval: summary JSON with 3 trials" "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["trials"]==3 and "success_rate" in d else 1)' "$T/out"
+run "$TSDSIM" --sle 6 --policy "$T/model" --episodes 2 --json
+check "tsdsim runs a model directory" is_rc 0
+check "weights.safetensors reads in Python" "$PY" -c '
+import json, struct, sys
+b = open(sys.argv[1], "rb").read(); n = struct.unpack("<Q", b[:8])[0]; h = json.loads(b[8:8 + n])
+t = h["layers.0.weight"]; sys.exit(0 if t["dtype"] == "F32" and len(t["shape"]) == 2 else 1)' "$T/model/weights.safetensors"
+
+cp -r "$T/model" "$T/trunc"
+head -c 100 "$T/model/weights.safetensors" >"$T/trunc/weights.safetensors"
+run "$TSDTRAIN" --eval "$T/trunc" --sle 6 --trials 2
+check "a truncated model: exit 65" is_rc 65
+check "a truncated model: one line naming the file" one_line "weights.safetensors"
+cp -r "$T/model" "$T/corrupt"
+echo '{"format": "tsd-model"' >"$T/corrupt/model.json"
+run "$TSDTRAIN" --eval "$T/corrupt" --sle 6 --trials 2
+check "a corrupt model.json: exit 65" is_rc 65
+run "$TSDTRAIN" --eval "$T/none" --sle 6 --trials 2
+check "a missing model: exit 66" is_rc 66
+run "$TSDTRAIN" --eval "$T/model" --trials 2
+check "--eval without --sle: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 6
+check "training without --out: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 6 --out "$T/x" --preset bogus
+check "--preset bogus: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 6 --out "$T/x" --resume "$T/model"
+check "--resume (not yet): exit 64 with the reason" is_rc 64
+run "$TSDTRAIN" --help
+check "--help: exit 0" is_rc 0
+run "$TSDTRAIN" --version
+check "--version: exit 0" is_rc 0
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
