@@ -75,9 +75,17 @@ int main(int argc, char** argv) {
     req.out_dir = out_dir;
     for (int i = 0; i < argc; ++i) req.command += (i ? " " : "") + std::string(argv[i]);
     const bool bar = !quiet && ::isatty(2);
-    const auto out = training::train_in_sle(req, [bar](long episode, float eps) {
-      if (bar && episode % 10 == 0)
-        std::cerr << fmt::format("\rtraining: episode {} ε {:.2f}   ", episode, eps);
+    const auto out = training::train_in_sle(req, [bar](const learning::TrainProgress& p) {
+      if (!bar || p.episode % 5 != 0) return;
+      const double left = p.elapsed_s / static_cast<double>(p.episode) *
+                          static_cast<double>(p.max_episodes - p.episode);
+      std::cerr << fmt::format(
+          "\repisode {}/{} | success {} | ε {:.2f} | loss {:.4f} | {:.0f} steps/s | {:.0f} s, ≤ "
+          "{:.0f} s left   ",
+          p.episode, p.max_episodes,
+          p.last_success < 0 ? std::string("-") : fmt::format("{:.2f}", p.last_success), p.epsilon,
+          p.recent_loss, static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9),
+          p.elapsed_s, left);
     });
     if (bar) std::cerr << '\n';
     if (!quiet) {

@@ -29,7 +29,8 @@ TrainConfig fast_preset() {
   c.unit_episodes = 100;
   c.iterations_per_episode = 100;
   c.target_period_episodes = 4;
-  c.test_episodes = 100;  // 50 left ±0.04 of noise on a 0.9 success rate: too little to pick a unit by
+  c.test_episodes =
+      100;  // 50 left ±0.04 of noise on a 0.9 success rate: too little to pick a unit by
   c.epsilon_start = 0.5f;
   c.epsilon_end = 0.05f;
   c.epsilon_decay_episodes = 300;

@@ -1,5 +1,6 @@
 #include "tsd/learning/trainer.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -111,7 +112,8 @@ void Trainer::sample(Batch& batch) {
   }
 }
 
-TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
+TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_episode) {
+  const auto t0 = std::chrono::steady_clock::now();
   TrainResult result;
   long episode = 0;
   long env_steps = 0;
@@ -158,7 +160,17 @@ TrainResult Trainer::run(const std::function<void(long, float)>& on_episode) {
       }
       // Line 26: the target network every T_K episodes.
       if ((episode + 1) % config_.target_period_episodes == 0) dqn_.sync_target();
-      if (on_episode) on_episode(episode + 1, eps);
+      if (on_episode) {
+        TrainProgress p;
+        p.episode = episode + 1;
+        p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
+        p.epsilon = eps;
+        p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
+        p.recent_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
+        p.env_steps = env_steps;
+        p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        on_episode(p);
+      }
     }
     // Lines 27–33: measure; stop at the threshold, else another unit.
     UnitRecord rec;

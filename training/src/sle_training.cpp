@@ -35,8 +35,9 @@ std::uint64_t evaluation_seed(std::uint64_t seed) {
   return sim::episode_seed(seed ^ 0xE7A1E7A1ULL, 0xFFFF);
 }
 
-SleTrainingOutcome train_in_sle(const SleTrainingRequest& request,
-                                const std::function<void(long, float)>& on_episode) {
+SleTrainingOutcome train_in_sle(
+    const SleTrainingRequest& request,
+    const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const learning::TrainConfig config = learning::preset_named(request.preset);
   auto env = sim::PushEnv::sle(request.sle_m, sim::EnvConfig{});
   sim::ScriptedPusher pusher(env->config().sim);

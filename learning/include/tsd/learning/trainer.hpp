@@ -59,6 +59,17 @@ struct TrainResult {
   long demo_transitions = 0;
 };
 
+/// Where training is, after each episode (for a progress bar).
+struct TrainProgress {
+  long episode = 0;       ///< episodes trained so far
+  long max_episodes = 0;  ///< unit_episodes × max_units: the most it will run
+  float epsilon = 0.0f;
+  double last_success = -1;  ///< the last unit's measured success rate (−1 before the first)
+  double recent_loss = 0.0;  ///< mean loss over this unit so far
+  long env_steps = 0;
+  double elapsed_s = 0.0;
+};
+
 /// An expert that acts in the same environment (the scripted pusher), for demonstrations.
 struct Demonstrator {
   std::function<void()> reset;       ///< called at the start of each demonstrated episode
@@ -66,13 +77,13 @@ struct Demonstrator {
 };
 
 /// Trains a DQN on `env` (Algorithm 1). Deterministic for a given seed: the episode seeds, the
-/// ε draws and the mini-batches all come from `seed`. `on_episode(episode, epsilon)` is called
+/// ε draws and the mini-batches all come from `seed`. `on_episode(progress)` is called
 /// after every training episode (for progress output) and may be empty.
 class Trainer {
  public:
   Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
           Demonstrator demonstrator = {});
-  TrainResult run(const std::function<void(long episode, float epsilon)>& on_episode = {});
+  TrainResult run(const std::function<void(const TrainProgress&)>& on_episode = {});
   /// Greedy success rate over `episodes` episodes seeded seed_base, seed_base + 1, …
   double evaluate(int episodes, std::uint64_t seed_base);
   const DqnLearner& learner() const { return dqn_; }

@@ -33,7 +33,7 @@ struct SleTrainingOutcome {
 /// directory (weights.safetensors, model.json, training.csv). `on_episode` reports progress.
 SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
-    const std::function<void(long episode, float epsilon)>& on_episode = {});
+    const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
 /// The greedy policy of a model directory, for rollouts (loads and checks it: Error(kInvalidData)
 /// for a bad model, Error(kNoInput) for a missing one).
