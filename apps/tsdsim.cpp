@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress output");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
-    if (sle_opt->count() == 0 && map_opt->count() == 0)
+    if (sle_opt->count() == 0 && map_opt->count() == 0) {
       throw Error(ErrorKind::kUsage, "", "give --sle L or --map MAP");
+    }
     sim::PolicyFactory policy;
     if (policy_name == "random") {
       policy = sim::random_policy();
@@ -61,8 +62,9 @@ int main(int argc, char** argv) {
       where = fmt::format("{:g} m SLE", sle);
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
-      if (!map.start || !map.goal)
+      if (!map.start || !map.goal) {
         throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points");
+      }
       env = sim::PushEnv::on_map(map.parts.front(), *map.start, *map.goal, config);
       where = map_path;
     }

@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
                "train directly in a map towards its goal (the paper's Table 4)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
-    if (!resume.empty())
+    if (!resume.empty()) {
       throw Error(ErrorKind::kUsage, "--resume", "checkpoints are not written yet (issue 4)");
+    }
     if (end_to_end || !map_path.empty()) {
       throw Error(ErrorKind::kUsage, "--end-to-end",
                   "end-to-end training in a map comes with issue 5");
@@ -66,8 +67,9 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (out_dir.empty())
+    if (out_dir.empty()) {
       throw Error(ErrorKind::kUsage, "--out", "give the model directory to write");
+    }
     training::SleTrainingRequest req;
     req.sle_m = sle;
     req.preset = preset;

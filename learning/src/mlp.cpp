@@ -9,10 +9,12 @@
 namespace tsd::learning {
 
 void MlpShape::validate() const {
-  if (inputs < 1)
+  if (inputs < 1) {
     throw Error(ErrorKind::kUsage, "inputs", "must be ≥ 1, got " + std::to_string(inputs));
-  if (outputs < 1)
+  }
+  if (outputs < 1) {
     throw Error(ErrorKind::kUsage, "outputs", "must be ≥ 1, got " + std::to_string(outputs));
+  }
   for (std::size_t i = 0; i < hidden.size(); ++i) {
     if (hidden[i] < 1) {
       throw Error(

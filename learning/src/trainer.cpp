@@ -29,8 +29,9 @@ void TrainConfig::validate() const {
   at_least("n_step", n_step, 1);
   at_least("demo_episodes", demo_episodes, 0);
   at_least("pretrain_updates", pretrain_updates, 0);
-  if (!(demo_fraction >= 0 && demo_fraction <= 1))
+  if (!(demo_fraction >= 0 && demo_fraction <= 1)) {
     throw Error(ErrorKind::kUsage, "demo_fraction", "must be in [0, 1]");
+  }
   if (!(epsilon_start >= 0 && epsilon_start <= 1 && epsilon_end >= 0 && epsilon_end <= 1)) {
     throw Error(ErrorKind::kUsage, "epsilon", "ε must be in [0, 1]");
   }

@@ -59,8 +59,9 @@ std::string to_safetensors(const learning::Mlp& net) {
 void save_model(const std::string& dir, const learning::Mlp& net, const ModelInfo& info) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec)
+  if (ec) {
     throw Error(ErrorKind::kCantCreate, dir, "cannot create the model directory: " + ec.message());
+  }
   json j;
   j["format"] = "tsd-model";
   j["format_version"] = 1;
@@ -87,8 +88,9 @@ void save_model(const std::string& dir, const learning::Mlp& net, const ModelInf
 LoadedModel load_model(const std::string& dir) {
   const std::string meta_path = (std::filesystem::path(dir) / "model.json").string();
   const std::string weights_path = (std::filesystem::path(dir) / "weights.safetensors").string();
-  if (!std::filesystem::is_directory(dir))
+  if (!std::filesystem::is_directory(dir)) {
     throw Error(ErrorKind::kNoInput, dir, "no such model directory");
+  }
   const std::string meta_text = read_file(meta_path);
   json meta;
   try {
@@ -126,8 +128,9 @@ LoadedModel load_model(const std::string& dir) {
   if (bytes.size() < 8) corrupt(weights_path, "truncated: shorter than the 8-byte header length");
   std::uint64_t n = 0;
   std::memcpy(&n, bytes.data(), 8);
-  if (n > bytes.size() - 8)
+  if (n > bytes.size() - 8) {
     corrupt(weights_path, "truncated: the header runs past the end of the file");
+  }
   json header;
   try {
     header = json::parse(bytes.substr(8, n));
@@ -157,8 +160,9 @@ LoadedModel load_model(const std::string& dir) {
       for (std::size_t k = 0; k < count; ++k) {
         float v = 0;
         std::memcpy(&v, src + k * sizeof(float), sizeof v);
-        if (!std::isfinite(v))
+        if (!std::isfinite(v)) {
           corrupt(weights_path, "tensor " + name + " holds a non-finite value");
+        }
         // Row-major in the file; Eigen matrices are column-major.
         const std::size_t at =
             transpose ? (k % static_cast<std::size_t>(cols)) * static_cast<std::size_t>(rows) +

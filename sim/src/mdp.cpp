@@ -8,8 +8,9 @@ namespace tsd::sim {
 
 void MdpConfig::validate() const {
   auto positive = [](const char* name, double v) {
-    if (!std::isfinite(v) || v <= 0)
+    if (!std::isfinite(v) || v <= 0) {
       throw Error(ErrorKind::kUsage, name, fmt::format("must be positive, got {}", v));
+    }
   };
   positive("v_trans_mps", v_trans_mps);
   positive("v_rot_radps", v_rot_radps);
@@ -18,10 +19,12 @@ void MdpConfig::validate() const {
     throw Error(ErrorKind::kUsage, "eps_margin_m",
                 fmt::format("must be ≥ 0, got {}", eps_margin_m));
   }
-  if (max_steps < 1)
+  if (max_steps < 1) {
     throw Error(ErrorKind::kUsage, "max_steps", fmt::format("must be ≥ 1, got {}", max_steps));
-  if (frames < 1 || frames > 16)
+  }
+  if (frames < 1 || frames > 16) {
     throw Error(ErrorKind::kUsage, "frames", fmt::format("must be in [1, 16], got {}", frames));
+  }
   if (wall_test != WallTest::kFootprint && !(sle_side_m > 0)) {
     throw Error(ErrorKind::kUsage, "wall_test",
                 "the paper's wall tests need the SLE side (sle_side_m)");

@@ -65,9 +65,10 @@ EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
   const double gap = config_.place_gap_m;
   for (int attempt = 0; attempt < kPlacementTries; ++attempt) {
     Pose pallet{pallet_start_, uniform(rng, -kPi, kPi)};
-    if (random_pallet_)
+    if (random_pallet_) {
       pallet.p = {uniform(rng, bounds_.min.x, bounds_.max.x),
                   uniform(rng, bounds_.min.y, bounds_.max.y)};
+    }
     Pose robot{
         {uniform(rng, bounds_.min.x, bounds_.max.x), uniform(rng, bounds_.min.y, bounds_.max.y)},
         uniform(rng, -kPi, kPi)};
@@ -90,8 +91,9 @@ EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
         s.robot_length_m / 2 + config_.room_behind_m;
     const Pose pusher{pallet.p - behind * u, std::atan2(u.y, u.x)};
     world_->place(pusher, pallet);
-    if (world_->robot_wall_gap(kWallSearch) < gap || world_->pallet_wall_gap(kWallSearch) < gap)
+    if (world_->robot_wall_gap(kWallSearch) < gap || world_->pallet_wall_gap(kWallSearch) < gap) {
       continue;
+    }
     world_->place(robot, pallet);
     if (world_->robot_wall_gap(kWallSearch) < gap) continue;
     return {robot, pallet};

@@ -46,6 +46,7 @@ struct PushWorld::Impl {
   std::unique_ptr<FrictionSetter> friction;
   std::vector<std::pair<b2Vec2, b2Vec2>> segments;  ///< every wall edge, for gap queries
   b2DynamicTree tree;                               ///< their bounding boxes
+  std::vector<std::size_t> segment_of_proxy;        ///< tree proxy id → index into segments
   double v_integral = 0.0;
   double w_integral = 0.0;
   double last_v = NAN;
@@ -75,7 +76,7 @@ double PushWorld::Impl::gap(const b2Body* body, double search_m) const {
     const b2DistanceProxy* body;
     double* best;
     bool QueryCallback(int32 id) {
-      const auto index = reinterpret_cast<std::size_t>(self->tree.GetUserData(id));
+      const std::size_t index = self->segment_of_proxy[static_cast<std::size_t>(id)];
       const b2Vec2 seg[2] = {self->segments[index].first, self->segments[index].second};
       b2DistanceProxy wall;
       wall.Set(seg, 2, 0.0f);
@@ -108,8 +109,9 @@ PushWorld::PushWorld(const SimConfig& config, const std::vector<Ring>& walls, Po
     for (Vec2 p : ring) {
       if (v.empty() || distance(p, {v.back().x, v.back().y}) >= kWeld) v.push_back(to_b2(p));
     }
-    while (v.size() > 2 && distance({v.front().x, v.front().y}, {v.back().x, v.back().y}) < kWeld)
+    while (v.size() > 2 && distance({v.front().x, v.front().y}, {v.back().x, v.back().y}) < kWeld) {
       v.pop_back();
+    }
     if (v.size() < 3) continue;
     // Box2D 2.4 chains are one-sided: they collide on the right of each edge. Free space lies on
     // the side of the ring's interior for the outer ring and its exterior for holes, so orient
@@ -129,7 +131,9 @@ PushWorld::PushWorld(const SimConfig& config, const std::vector<Ring>& walls, Po
       b2AABB box;
       box.lowerBound = b2Min(a, b);
       box.upperBound = b2Max(a, b);
-      impl_->tree.CreateProxy(box, reinterpret_cast<void*>(impl_->segments.size()));
+      const auto id = static_cast<std::size_t>(impl_->tree.CreateProxy(box, nullptr));
+      if (impl_->segment_of_proxy.size() <= id) impl_->segment_of_proxy.resize(id + 1);
+      impl_->segment_of_proxy[id] = impl_->segments.size();
       impl_->segments.emplace_back(a, b);
     }
   }

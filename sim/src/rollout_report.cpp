@@ -49,14 +49,15 @@ std::string trajectories_svg(const PushEnv& env, const RolloutSummary& s,
       w, h, w, h);
   std::string title_text;
   for (char c : title) {
-    if (c == '<')
+    if (c == '<') {
       title_text += "&lt;";
-    else if (c == '>')
+    } else if (c == '>') {
       title_text += "&gt;";
-    else if (c == '&')
+    } else if (c == '&') {
       title_text += "&amp;";
-    else
+    } else {
       title_text += c;
+    }
   }
   out +=
       fmt::format("<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
@@ -64,8 +65,9 @@ std::string trajectories_svg(const PushEnv& env, const RolloutSummary& s,
   std::string walls;
   for (const Ring& r : env.walls()) {
     walls += "M";
-    for (std::size_t i = 0; i < r.size(); ++i)
+    for (std::size_t i = 0; i < r.size(); ++i) {
       walls += fmt::format("{}{:.2f},{:.2f}", i ? " L" : "", X(r[i].x), Y(r[i].y));
+    }
     walls += " Z ";
   }
   out += fmt::format(

@@ -22,8 +22,9 @@ std::size_t ScriptedPusher::drive_towards(Pose robot, Vec2 target) const {
   const double err = wrap_angle(angle_of(target - robot.p) - robot.theta);
   // Arcs (FL/FR) turn on a 0.3 m radius: near the target they would circle it, so turn in place.
   const bool near = distance(robot.p, target) < 2 * sim_.robot_length_m + 0.3;
-  if (std::abs(err) > (near ? config_.straight_rad * 2 : config_.turn_in_place_rad))
+  if (std::abs(err) > (near ? config_.straight_rad * 2 : config_.turn_in_place_rad)) {
     return err > 0 ? kLT : kRT;
+  }
   if (std::abs(err) > config_.straight_rad) return err > 0 ? kFL : kFR;
   return kF;
 }

@@ -17,7 +17,7 @@ namespace tsd::training {
 namespace {
 
 /// The greedy policy of a network: argmax_a Q(s, a), ties to the lowest action.
-sim::PolicyFactory greedy_policy(std::shared_ptr<const learning::Mlp> net) {
+sim::PolicyFactory greedy_policy(const std::shared_ptr<const learning::Mlp>& net) {
   return [net](std::size_t, std::uint64_t) -> sim::Policy {
     return [net](const sim::PushEnv&, const std::vector<float>& obs) {
       const Eigen::MatrixXf q = net->predict(
