@@ -7,14 +7,9 @@
 namespace tsd::sim {
 
 void MdpConfig::validate() const {
-  auto positive = [](const char* name, double v) {
-    if (!std::isfinite(v) || v <= 0) {
-      throw Error(ErrorKind::kUsage, name, fmt::format("must be positive, got {}", v));
-    }
-  };
-  positive("v_trans_mps", v_trans_mps);
-  positive("v_rot_radps", v_rot_radps);
-  positive("eps_success_m", eps_success_m);
+  require_positive("v_trans_mps", v_trans_mps);
+  require_positive("v_rot_radps", v_rot_radps);
+  require_positive("eps_success_m", eps_success_m);
   if (!std::isfinite(eps_margin_m) || eps_margin_m < 0) {
     throw Error(ErrorKind::kUsage, "eps_margin_m",
                 fmt::format("must be ≥ 0, got {}", eps_margin_m));

@@ -32,6 +32,9 @@ class Error : public std::runtime_error {
   std::string subject_;
 };
 
+/// Throws Error(kUsage) naming `name` unless `value` is finite and > 0 (config validation).
+void require_positive(const char* name, double value);
+
 /// Formats an error line: "program: subject: message" (subject omitted when empty).
 std::string format_error_line(const std::string& program, const std::string& subject,
                               const std::string& message);
