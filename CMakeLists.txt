@@ -38,6 +38,7 @@ add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(modelio)
 add_subdirectory(training)
+add_subdirectory(transport)
 add_subdirectory(apps)
 
 if(TSD_BUILD_TESTS)

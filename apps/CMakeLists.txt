@@ -10,3 +10,7 @@ target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim tsd::training fmt::
 
 add_executable(tsdtrain tsdtrain.cpp)
 target_link_libraries(tsdtrain PRIVATE tsd_app_common tsd::training fmt::fmt)
+
+add_executable(tsdtransport tsdtransport.cpp)
+target_link_libraries(tsdtransport PRIVATE tsd_app_common tsd::planning tsd::training tsd::transport
+                                           fmt::fmt)

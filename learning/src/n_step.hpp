@@ -26,6 +26,12 @@ class NStepWriter {
     }
   }
 
+  /// Ends every open return at `next_obs`, bootstrapping from it (the behaviour changes there,
+  /// the episode does not end).
+  void cut(const std::vector<float>& next_obs, ReplayBuffer& out) {
+    while (!window_.empty()) emit(next_obs, false, out);
+  }
+
  private:
   struct Step {
     std::vector<float> obs;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <string>
 
 #include "n_step.hpp"
@@ -29,6 +30,8 @@ void TrainConfig::validate() const {
   at_least("n_step", n_step, 1);
   at_least("demo_episodes", demo_episodes, 0);
   at_least("pretrain_updates", pretrain_updates, 0);
+  at_least("stuck_window", stuck_window, 0);
+  at_least("takeover_steps", takeover_steps, 1);
   if (!(demo_fraction >= 0 && demo_fraction <= 1)) {
     throw Error(ErrorKind::kUsage, "demo_fraction", "must be in [0, 1]");
   }
@@ -96,6 +99,19 @@ long Trainer::collect_demonstrations() {
   return n;
 }
 
+bool Trainer::stuck(const std::deque<std::vector<float>>& recent,
+                    const std::vector<float>& obs) const {
+  if (config_.stuck_window == 0 || !demonstrator_.act ||
+      static_cast<int>(recent.size()) < config_.stuck_window) {
+    return false;
+  }
+  const std::vector<float>& then = recent.front();
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    if (std::abs(obs[i] - then[i]) > config_.stuck_tolerance) return false;
+  }
+  return true;
+}
+
 void Trainer::sample(Batch& batch) {
   const auto from_demos = demos_.size() > 0
                               ? static_cast<std::size_t>(std::lround(
@@ -130,6 +146,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
   }
   dqn_.sync_target();
   detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
+  detail::NStepWriter expert_writer(config_.n_step, config_.dqn.gamma);
   for (int unit = 1; unit <= config_.max_units; ++unit) {
     double loss_sum = 0.0;
     long loss_count = 0;
@@ -137,9 +154,20 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       // Lines 14–21: one episode with ε-greedy actions, every transition into D.
       const float eps = epsilon(episode);
       std::vector<float> obs = env_.reset(rng_());
+      std::deque<std::vector<float>> recent;  // the last stuck_window observations
+      int takeover_left = 0;
       for (;;) {
         std::size_t a = 0;
-        if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
+        if (takeover_left == 0 && stuck(recent, obs)) {
+          writer.cut(obs, replay_);
+          if (demonstrator_.reset) demonstrator_.reset();
+          takeover_left = config_.takeover_steps;
+          ++result.takeovers;
+        }
+        const bool expert = takeover_left > 0;
+        if (expert) {
+          a = demonstrator_.act();
+        } else if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
           a = static_cast<std::size_t>(rng_() % env_.action_count());
         } else {
           a = static_cast<std::size_t>(dqn_.greedy_action(Eigen::Map<const Eigen::VectorXf>(
@@ -147,9 +175,18 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
         }
         StepOutcome out = env_.step(a);
         ++env_steps;
-        writer.push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
-                    out.terminated, out.truncated, replay_);
+        (expert ? expert_writer : writer)
+            .push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
+                  out.terminated, out.truncated, expert ? demos_ : replay_);
+        if (expert && --takeover_left == 0) {
+          expert_writer.cut(out.observation, demos_);
+          recent.clear();
+        }
         if (out.terminated || out.truncated) break;
+        if (config_.stuck_window > 0) {
+          recent.push_back(obs);
+          if (static_cast<int>(recent.size()) > config_.stuck_window) recent.pop_front();
+        }
         obs = std::move(out.observation);
       }
       // Lines 23–25: N_iter mini-batch updates.

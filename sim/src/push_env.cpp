@@ -114,14 +114,22 @@ std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
   steps_ = 0;
   object_travel_ = 0.0;
   robot_travel_ = 0.0;
-  const auto f = frame_observation(world_->robot(), world_->pallet().p, goal_);
-  frames_.assign(static_cast<std::size_t>(config_.mdp.frames),
-                 f);  // eq. (3): identical frames at reset
+  // Eq. (3): identical frames at reset.
+  history_.assign(static_cast<std::size_t>(config_.mdp.frames),
+                  {world_->robot(), world_->pallet().p});
+  frames_.clear();
+  for (const auto& [robot, pallet] : history_)
+    frames_.push_back(frame_observation(robot, pallet, goal_));
   return stacked();
 }
 
-void PushEnv::set_goal(Vec2 goal) {
+std::vector<float> PushEnv::set_goal(Vec2 goal) {
   goal_ = goal;
+  // Every stacked frame refers to the new goal (the poses are remembered, not just the frames).
+  frames_.clear();
+  for (const auto& [robot, pallet] : history_)
+    frames_.push_back(frame_observation(robot, pallet, goal_));
+  return stacked();
 }
 
 std::vector<float> PushEnv::stacked() const {
@@ -159,6 +167,8 @@ StepOutcome PushEnv::step(std::size_t action) {
 
   frames_.pop_front();
   frames_.push_back(frame_observation(r1, o1.p, goal_));
+  history_.pop_front();
+  history_.emplace_back(r1, o1.p);
 
   StepOutcome out;
   const double d_og = distance(o1.p, goal_);

@@ -3,6 +3,7 @@
 // rate reaches the threshold.
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct TrainConfig {
   int pretrain_updates =
       0;  ///< updates on the demonstrations alone before the first episode (DQfD)
   std::size_t demo_capacity = 1'000'000;  ///< the demonstrations' own, permanent memory
+  /// Expert take-over: when the agent's observation comes back to (within stuck_tolerance of)
+  /// what it was stuck_window steps before — stalled, or looping — the demonstrator drives for
+  /// takeover_steps and those steps become demonstrations. 0: never (the paper).
+  int stuck_window = 0;
+  float stuck_tolerance = 0.01f;  ///< largest |Δ| of any observation entry that counts as "same"
+  int takeover_steps = 40;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -57,6 +64,7 @@ struct TrainResult {
   double best_success = -1.0;
   int best_unit = 0;
   long demo_transitions = 0;
+  long takeovers = 0;  ///< times the demonstrator took over a stuck agent
 };
 
 /// Where training is, after each episode (for a progress bar).
@@ -92,6 +100,9 @@ class Trainer {
   float epsilon(long episode) const;
   long collect_demonstrations();
   void sample(Batch& batch);
+  /// Whether the agent is stalled or looping: obs is within stuck_tolerance of the oldest of
+  /// the last stuck_window observations.
+  bool stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs) const;
 
   Environment& env_;
   TrainConfig config_;

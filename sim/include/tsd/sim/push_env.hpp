@@ -48,8 +48,9 @@ class PushEnv : public Environment {
 
   /// Starts an episode from given poses instead of random ones.
   std::vector<float> reset_to(const EpisodeStart& start);
-  /// Changes the goal mid-episode (sub-goals); the observation refers to it from the next step.
-  void set_goal(Vec2 goal);
+  /// Changes the goal mid-episode (sub-goals) and returns the observation relative to it: every
+  /// stacked frame is recomputed from the remembered poses. The step count carries on.
+  std::vector<float> set_goal(Vec2 goal);
 
   Vec2 goal() const { return goal_; }
   const PushWorld& world() const { return *world_; }
@@ -75,6 +76,7 @@ class PushEnv : public Environment {
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;
   std::deque<std::array<float, 6>> frames_;
+  std::deque<std::pair<Pose, Vec2>> history_;  ///< robot pose and pallet position of each frame
   int steps_ = 0;
   double object_travel_ = 0.0;
   double robot_travel_ = 0.0;

@@ -1,0 +1,211 @@
+// tsdtransport: plans a map's sub-goal route and pushes the pallet along it in simulation, over
+// many seeded trials (Algorithm 5, CONTRACTS.md). `tsdtransport merge F...` joins shards.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app_common.hpp"
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/geometry/map_io.hpp"
+#include "tsd/planning/planner.hpp"
+#include "tsd/training/sle_training.hpp"
+#include "tsd/transport/report.hpp"
+
+namespace {
+
+using namespace tsd;
+
+int merge_main(int argc, char** argv) {
+  const std::string program = "tsdtransport merge";
+  CLI::App app{"Joins the --json outputs of the shards of one tsdtransport run."};
+  tsd::apps::add_version_flag(app, "tsdtransport");
+  std::vector<std::string> files;
+  std::string json_path = "-";
+  app.add_option("FILES", files, "shard outputs (tsdtransport --shard I/N --json F)")->required();
+  app.add_option("--json", json_path, "write the merged summary here ('-' for stdout)")
+      ->default_val(json_path);
+  return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    const auto [summary, info] = transport::merge_summaries(files);
+    std::vector<OutputFile> outputs;
+    outputs.emplace_back(json_path, transport::summary_json(summary, info) + "\n");
+    write_files_atomic(outputs);
+    if (json_path != "-") std::cout << transport::table_row(summary, info);
+    return 0;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "merge") return merge_main(argc - 1, argv + 1);
+  const std::string program = "tsdtransport";
+  CLI::App app{
+      "Pushes the pallet through a map via its planned sub-goals (Algorithm 5), over seeded "
+      "trials. 'tsdtransport merge F...' joins shard outputs."};
+  tsd::apps::add_version_flag(app, program);
+  std::string map_path;
+  std::string model_dir;
+  std::string policy_name;
+  planning::PlannerConfig plan_config;
+  transport::TransportConfig config;
+  std::string method = "auto";
+  std::size_t trials = 200;
+  std::uint64_t seed = 1;
+  int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  std::string shard_text = "0/1";
+  std::string json_path;
+  std::string svg_path;
+  std::string trajectories_path;
+  std::string start_text;
+  std::string goal_text;
+  bool no_recovery = false;
+  bool quiet = false;
+  app.add_option("MAP", map_path, "map file (WKT, metres) with start and goal")->required();
+  auto* model_opt = app.add_option("--model", model_dir, "model directory (tsdtrain --out)");
+  auto* policy_opt = app.add_option("--policy", policy_name, "scripted: the scripted pusher")
+                         ->check(CLI::IsMember({"scripted"}));
+  model_opt->excludes(policy_opt);
+  app.add_option("--lmax", plan_config.lmax_m, "L_max^w: longest leg between sub-goals, m")
+      ->default_val(plan_config.lmax_m);
+  app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
+      ->check(CLI::IsMember({"paper", "auto"}))
+      ->default_val(method);
+  app.add_option("--clearance", plan_config.clearance_m, "object centre to walls, m")
+      ->default_val(plan_config.clearance_m);
+  app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
+  app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
+  app.add_option("--trials", trials, "number of trials")
+      ->default_val(trials)
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  app.add_option("--threads", threads, "worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--shard", shard_text, "run only the trials t with t mod N == I")
+      ->default_val(shard_text);
+  app.add_option("--json", json_path, "write the summary JSON here ('-' for stdout)");
+  app.add_option("--svg", svg_path, "draw ten trials' trajectories here");
+  app.add_option("--trajectories", trajectories_path, "write every pose of every trial (CSV)");
+  app.add_option("--leg-steps", config.leg_step_limit, "control steps one leg may take")
+      ->default_val(config.leg_step_limit)
+      ->check(CLI::Range(1, 10000000));
+  app.add_flag("--no-recovery", no_recovery, "give up when a leg fails (the paper's behaviour)");
+  app.add_flag("--quiet", quiet, "no progress output");
+
+  return tsd::apps::run_main(program, app, argc, argv, [&]() {
+    if (model_opt->count() == 0 && policy_opt->count() == 0) {
+      throw Error(ErrorKind::kUsage, "", "give --model DIR or --policy scripted");
+    }
+    const transport::Shard shard = transport::parse_shard(shard_text);
+    config.recovery = !no_recovery;
+    plan_config.method = method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
+    plan_config.validate();
+    planning::Endpoints ends;
+    if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
+    if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
+
+    // The policy first: a bad model is reported before any planning.
+    sim::PolicyFactory policy;
+    transport::RunInfo info;
+    if (model_opt->count() > 0) {
+      if (!std::filesystem::exists(model_dir)) {
+        throw Error(ErrorKind::kNoInput, model_dir, "no such model directory");
+      }
+      policy = training::model_policy(model_dir);
+      info.sle_m = training::model_sle(model_dir);
+      info.policy = model_dir;
+      if (info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
+        throw Error(ErrorKind::kUsage, "--lmax",
+                    fmt::format("{:g} m legs need a model trained in an SLE of at least {:g} m "
+                                "(2 × L_max^w); {} was trained in {:g} m and never saw such "
+                                "distances",
+                                plan_config.lmax_m, 2 * plan_config.lmax_m, model_dir, info.sle_m));
+      }
+    } else {
+      policy = sim::scripted_policy();
+      info.policy = "scripted";
+    }
+
+    const geometry::Map map = geometry::read_map_file(map_path);
+    const planning::PlanResult plan = [&] {
+      try {
+        return planning::plan_route(map, plan_config, ends);
+      } catch (const Error& e) {
+        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
+          throw Error(e.kind(), map_path, e.what());
+        }
+        throw;
+      }
+    }();
+    if (!plan.ok) {
+      tsd::apps::print_error(program, map_path, "no feasible route: " + plan.message);
+      return 1;
+    }
+    const planning::Route& route = plan.route;
+    transport::TransportTask task;
+    task.workspace = route.workspace;
+    task.start = route.start;
+    task.subgoals = route.subgoals;
+    // Recovery re-plans from where the pallet is; when that is too near a wall for the
+    // clearance, with the pallet's bare half-diagonal.
+    task.replan = [&map, plan_config, goal = route.goal](Vec2 pallet) {
+      planning::Endpoints from{pallet, goal};
+      for (double clearance : {plan_config.clearance_m, planning::kPalletHalfDiagonal}) {
+        planning::PlannerConfig c = plan_config;
+        c.clearance_m = std::min(c.clearance_m, clearance);
+        try {
+          const planning::PlanResult r = planning::plan_route(map, c, from);
+          if (r.ok) return std::optional<std::vector<Vec2>>(r.route.subgoals);
+        } catch (const Error&) {
+          // The pallet is off the free space it can be planned in: keep the old sub-goals.
+        }
+      }
+      return std::optional<std::vector<Vec2>>();
+    };
+
+    info.map = map_path;
+    info.lmax_m = plan_config.lmax_m;
+    info.method = method;
+    info.recovery = config.recovery;
+    info.trials_total = trials;
+    info.shard = shard;
+    info.subgoals = route.subgoals.size();
+    info.route_length_m = route.length_m;
+    const bool draw = !svg_path.empty();
+    const bool every_pose = !trajectories_path.empty();
+    // The drawing shows the first ten trials of this shard.
+    const std::size_t draw_limit = shard.index + 10 * shard.count;
+    const transport::TransportSummary summary = transport::run_trials(
+        task, policy, config, trials, seed, threads, shard,
+        [&](std::size_t t) { return every_pose || (draw && t < draw_limit); });
+
+    std::vector<OutputFile> outputs;
+    if (draw) {
+      const std::string title =
+          fmt::format("{}: {}, L_max {:g} m, {} method: {}/{} successes", map_path, info.policy,
+                      info.lmax_m, method, summary.successes, summary.trials);
+      outputs.emplace_back(svg_path, transport::trajectories_svg(task, summary, title));
+    }
+    if (every_pose) {
+      outputs.emplace_back(trajectories_path,
+                           transport::trajectories_csv(summary, task.env.sim.control_period_s));
+    }
+    if (!json_path.empty()) {
+      outputs.emplace_back(json_path, transport::summary_json(summary, info) + "\n");
+    }
+    if (json_path != "-") {
+      outputs.emplace_back("-", transport::table_header() + transport::table_row(summary, info));
+    }
+    write_files_atomic(outputs);
+    if (!quiet) {
+      std::cerr << fmt::format(
+          "{}: {}/{} successes ({:.2f}), {} recoveries, {} control steps in {:.2f} s\n", map_path,
+          summary.successes, summary.trials, summary.success_rate, summary.recoveries,
+          summary.control_steps, summary.wall_s);
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,113 @@
+#pragma once
+// Algorithm 5 of Eoh (2023): the robot pushes the pallet from sub-goal to sub-goal with one
+// policy, over many independent seeded trials. Sub-goals are plain points: this module knows no
+// planner (a re-planner, when recovery wants one, is handed in as a function).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsd/geometry/map.hpp"
+#include "tsd/sim/push_env.hpp"
+#include "tsd/sim/rollout.hpp"
+
+namespace tsd::transport {
+
+/// Sub-goals from the pallet's current position to the final goal, or nullopt when none.
+using Replanner = std::function<std::optional<std::vector<Vec2>>(Vec2 pallet)>;
+
+/// What is transported where.
+struct TransportTask {
+  geometry::PolygonData workspace;  ///< walls: the map part holding the start
+  Vec2 start;                       ///< m, the pallet's start
+  std::vector<Vec2> subgoals;       ///< visiting order; the last is the goal (non-empty)
+  Replanner replan;                 ///< may be empty: recovery then only backs off
+  sim::EnvConfig env;               ///< physics and MDP (its max_steps is not used)
+};
+
+/// Limits and recovery of a trial.
+struct TransportConfig {
+  /// Control steps one leg (sub-goal) may take, T_step of the paper's Table 2.
+  int leg_step_limit = 1000;
+  /// Control steps without the pallet getting progress_m closer to its sub-goal that end a leg.
+  int stall_steps = 400;
+  double progress_m = 0.1;  ///< m
+  /// Going past the paper: when a leg fails, back off, re-plan from where the pallet is and
+  /// go on, at most max_recoveries times per trial. False: the paper's behaviour.
+  bool recovery = true;
+  int max_recoveries = 3;
+  int backoff_steps = 10;  ///< control steps of reversing (0.06 m each) when recovering
+
+  /// Throws Error(kUsage) naming the field, its value and the rule.
+  void validate() const;
+};
+
+/// One trial.
+struct TrialRecord {
+  std::size_t index = 0;
+  std::uint64_t seed = 0;
+  bool success = false;
+  std::string reason;  ///< "success", "step_limit", "no_progress"
+  int steps = 0;
+  int legs_done = 0;  ///< sub-goals reached
+  int recoveries = 0;
+  double object_distance_m = 0.0;
+  double robot_distance_m = 0.0;
+  double time_s = 0.0;            ///< simulated
+  std::vector<Pose> robot_path;   ///< every pose, when kept
+  std::vector<Pose> pallet_path;  ///< every pose, when kept
+  std::vector<int> leg_of_step;   ///< index of the sub-goal in force at each kept pose
+  std::vector<Vec2> subgoals;     ///< the sub-goals it ended with (re-planning changes them)
+};
+
+/// Which trials a run does: those with index mod count == index_of_shard.
+struct Shard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+};
+/// Parses "I/N" (0 ≤ I < N); throws Error(kUsage) otherwise.
+Shard parse_shard(const std::string& text);
+
+/// Many trials. Distances and times are means over the successes, as in the paper's tables.
+struct TransportSummary {
+  std::size_t trials = 0;  ///< trials run (in this shard)
+  std::size_t successes = 0;
+  double success_rate = 0.0;
+  double mean_object_distance_m = 0.0;
+  double mean_robot_distance_m = 0.0;
+  double mean_time_s = 0.0;
+  std::map<std::string, std::size_t> failures;  ///< reason → count
+  std::size_t recoveries = 0;                   ///< over every trial
+  std::uint64_t seed = 0;
+  double wall_s = 0.0;
+  std::uint64_t control_steps = 0;
+  std::vector<TrialRecord> records;  ///< by trial index
+};
+
+/// The seed of trial `index` of a run seeded `seed`: independent of threads and shards.
+std::uint64_t trial_seed(std::uint64_t seed, std::size_t index);
+
+/// One trial of Algorithm 5 in `env` (built from `task`, reused between trials): the pallet at
+/// the start with a random heading and the robot at a random free pose within 1.5 m of it (as
+/// PushEnv::on_map places them), then the policy pushes towards each sub-goal in turn; a sub-goal
+/// is reached when the pallet's centre is within ε_success of it.
+TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
+                      const sim::PolicyFactory& policy, const TransportConfig& config,
+                      std::uint64_t seed, std::size_t index, bool keep_paths);
+
+/// Trials 0..trials−1 of the shard, on `threads` threads (each with its own environment).
+/// `keep_paths(index)` says which trials keep every pose. The result does not depend on
+/// `threads`. `policy` and `task.replan` must be safe to call from several threads (the
+/// re-planner is called under a lock).
+TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,
+                            const TransportConfig& config, std::size_t trials, std::uint64_t seed,
+                            int threads, Shard shard,
+                            const std::function<bool(std::size_t)>& keep_paths);
+
+/// Recomputes the totals and means of `s` from its records.
+void summarise(TransportSummary& s);
+
+}  // namespace tsd::transport

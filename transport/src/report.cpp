@@ -1,0 +1,185 @@
+// The summary JSON, its merge, and the table row.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/transport/report.hpp"
+
+namespace tsd::transport {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
+
+Json run_json(const RunInfo& r) {
+  Json j;
+  j["map"] = r.map;
+  j["policy"] = r.policy;
+  j["sle_m"] = r.sle_m;
+  j["lmax_m"] = r.lmax_m;
+  j["method"] = r.method;
+  j["recovery"] = r.recovery;
+  j["trials_total"] = r.trials_total;
+  j["shard"] = fmt::format("{}/{}", r.shard.index, r.shard.count);
+  j["subgoals"] = r.subgoals;
+  j["route_length_m"] = round6(r.route_length_m);
+  return j;
+}
+
+}  // namespace
+
+std::string summary_json(const TransportSummary& s, const RunInfo& info) {
+  Json j;
+  j["trials"] = s.trials;
+  j["successes"] = s.successes;
+  j["success_rate"] = round6(s.success_rate);
+  j["mean_object_distance_m"] = round6(s.mean_object_distance_m);
+  j["mean_robot_distance_m"] = round6(s.mean_robot_distance_m);
+  j["mean_time_s"] = round6(s.mean_time_s);
+  j["failures"] = Json::object();
+  for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
+  j["seed"] = s.seed;
+  j["wall_s"] = round6(s.wall_s);
+  j["recoveries"] = s.recoveries;
+  j["control_steps"] = s.control_steps;
+  j["run"] = run_json(info);
+  Json trials = Json::array();
+  for (const TrialRecord& r : s.records) {
+    Json t;
+    t["trial"] = r.index;
+    t["success"] = r.success;
+    t["reason"] = r.reason;
+    t["steps"] = r.steps;
+    t["legs_done"] = r.legs_done;
+    t["recoveries"] = r.recoveries;
+    // Full precision: merged means must equal a single run's.
+    t["object_distance_m"] = r.object_distance_m;
+    t["robot_distance_m"] = r.robot_distance_m;
+    t["time_s"] = r.time_s;
+    trials.push_back(std::move(t));
+  }
+  j["trial_results"] = std::move(trials);
+  return j.dump();
+}
+
+std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::string>& files) {
+  if (files.empty()) throw Error(ErrorKind::kUsage, "merge", "give the shard outputs to merge");
+  TransportSummary out;
+  RunInfo info;
+  Json first_run;
+  double wall = 0.0;
+  std::vector<std::string> owner;  // file of each trial index
+  for (const std::string& f : files) {
+    const std::string text = read_file(f);
+    Json j;
+    try {
+      j = Json::parse(text);
+      const Json& run = j.at("run");
+      Json same = run;
+      same.erase("shard");
+      if (first_run.is_null()) {
+        first_run = same;
+        info.map = run.at("map").get<std::string>();
+        info.policy = run.at("policy").get<std::string>();
+        info.sle_m = run.at("sle_m").get<double>();
+        info.lmax_m = run.at("lmax_m").get<double>();
+        info.method = run.at("method").get<std::string>();
+        info.recovery = run.at("recovery").get<bool>();
+        info.trials_total = run.at("trials_total").get<std::size_t>();
+        info.subgoals = run.at("subgoals").get<std::size_t>();
+        info.route_length_m = run.at("route_length_m").get<double>();
+        out.seed = j.at("seed").get<std::uint64_t>();
+        owner.assign(info.trials_total, "");
+      } else if (same != first_run || j.at("seed").get<std::uint64_t>() != out.seed) {
+        throw Error(ErrorKind::kInvalidData, f,
+                    fmt::format("not a shard of the same run as {} (map, policy, lmax, method, "
+                                "recovery, trials and seed must agree)",
+                                files.front()));
+      }
+      wall += j.at("wall_s").get<double>();
+      for (const Json& t : j.at("trial_results")) {
+        TrialRecord r;
+        r.index = t.at("trial").get<std::size_t>();
+        r.success = t.at("success").get<bool>();
+        r.reason = t.at("reason").get<std::string>();
+        r.steps = t.at("steps").get<int>();
+        r.legs_done = t.at("legs_done").get<int>();
+        r.recoveries = t.at("recoveries").get<int>();
+        r.object_distance_m = t.at("object_distance_m").get<double>();
+        r.robot_distance_m = t.at("robot_distance_m").get<double>();
+        r.time_s = t.at("time_s").get<double>();
+        if (r.index >= owner.size()) {
+          throw Error(
+              ErrorKind::kInvalidData, f,
+              fmt::format("trial {} is outside the run's {} trials", r.index, owner.size()));
+        }
+        if (!owner[r.index].empty()) {
+          throw Error(ErrorKind::kInvalidData, f,
+                      fmt::format("trial {} is also in {}", r.index, owner[r.index]));
+        }
+        owner[r.index] = f;
+        out.records.push_back(std::move(r));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(ErrorKind::kInvalidData, f,
+                  fmt::format("not a tsdtransport --json output ({})", e.what()));
+    }
+  }
+  std::size_t missing = 0;
+  std::size_t first_missing = 0;
+  for (std::size_t i = 0; i < owner.size(); ++i) {
+    if (owner[i].empty() && missing++ == 0) first_missing = i;
+  }
+  if (missing > 0) {
+    throw Error(ErrorKind::kInvalidData, files.front(),
+                fmt::format("{} of the run's {} trials are in none of the files (first: trial {})",
+                            missing, owner.size(), first_missing));
+  }
+  std::sort(out.records.begin(), out.records.end(),
+            [](const TrialRecord& a, const TrialRecord& b) { return a.index < b.index; });
+  summarise(out);
+  out.wall_s = wall;
+  info.shard = Shard{0, 1};
+  return {out, info};
+}
+
+std::string table_header() {
+  return "| environment | SLE | L_max^w | success/trials (rate) | object travel | robot travel |\n"
+         "| --- | --- | --- | --- | --- | --- |\n";
+}
+
+std::string table_row(const TransportSummary& s, const RunInfo& info) {
+  const std::string env = std::filesystem::path(info.map).stem().string();
+  const std::string sle = info.sle_m > 0 ? fmt::format("{:g} m", info.sle_m) : "scripted";
+  const bool any = s.successes > 0;
+  return fmt::format("| {} | {} | {:g} m | {}/{} ({:.2f}) | {} | {} |\n", env, sle, info.lmax_m,
+                     s.successes, s.trials, s.success_rate,
+                     any ? fmt::format("{:.2f} m", s.mean_object_distance_m) : "-",
+                     any ? fmt::format("{:.2f} m", s.mean_robot_distance_m) : "-");
+}
+
+std::string trajectories_csv(const TransportSummary& s, double control_period_s) {
+  std::string out =
+      "trial,step,t_s,subgoal,robot_x,robot_y,robot_theta,object_x,object_y,object_theta\n";
+  for (const TrialRecord& r : s.records) {
+    for (std::size_t i = 0; i < r.robot_path.size(); ++i) {
+      const Pose& a = r.robot_path[i];
+      const Pose& o = r.pallet_path[i];
+      out += fmt::format("{},{},{:.1f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", r.index, i,
+                         static_cast<double>(i) * control_period_s, r.leg_of_step[i], a.p.x, a.p.y,
+                         a.theta, o.p.x, o.p.y, o.theta);
+    }
+  }
+  return out;
+}
+
+}  // namespace tsd::transport

@@ -1,0 +1,238 @@
+#include "tsd/transport/transport.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <climits>
+#include <mutex>
+#include <thread>
+
+#include "tsd/core/error.hpp"
+
+namespace tsd::transport {
+
+void TransportConfig::validate() const {
+  auto at_least = [](const char* name, int v, int min) {
+    if (v < min) {
+      throw Error(ErrorKind::kUsage, name, fmt::format("must be ≥ {}, got {}", min, v));
+    }
+  };
+  at_least("leg_step_limit", leg_step_limit, 1);
+  at_least("stall_steps", stall_steps, 1);
+  at_least("max_recoveries", max_recoveries, 0);
+  at_least("backoff_steps", backoff_steps, 0);
+  require_positive("progress_m", progress_m);
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  std::size_t used_i = 0;
+  std::size_t used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const std::string i = text.substr(0, slash);
+    const std::string n = text.substr(slash + 1);
+    if (i.empty() || n.empty() || i[0] == '-' || n[0] == '-') throw std::invalid_argument("sign");
+    s.index = std::stoul(i, &used_i);
+    s.count = std::stoul(n, &used_n);
+    if (used_i != i.size() || used_n != n.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw Error(ErrorKind::kUsage, "--shard", fmt::format("must be I/N, got '{}'", text));
+  }
+  if (s.count == 0 || s.index >= s.count) {
+    throw Error(ErrorKind::kUsage, "--shard", fmt::format("needs 0 ≤ I < N, got '{}'", text));
+  }
+  return s;
+}
+
+std::uint64_t trial_seed(std::uint64_t seed, std::size_t index) {
+  return sim::episode_seed(seed, index);
+}
+
+namespace {
+
+/// Where the pallet is in the current leg, and whether it is stalled.
+struct LegWatch {
+  int steps = 0;
+  int since_progress = 0;
+  double best = 0.0;
+  void start(double d) {
+    steps = 0;
+    since_progress = 0;
+    best = d;
+  }
+  /// One step; returns the failure reason, or "" while the leg may go on.
+  std::string step(double d, const TransportConfig& c) {
+    ++steps;
+    if (d < best - c.progress_m) {
+      best = d;
+      since_progress = 0;
+    } else {
+      ++since_progress;
+    }
+    if (steps >= c.leg_step_limit) return "step_limit";
+    if (since_progress >= c.stall_steps) return "no_progress";
+    return "";
+  }
+};
+
+}  // namespace
+
+TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
+                      const sim::PolicyFactory& make_policy, const TransportConfig& config,
+                      std::uint64_t seed, std::size_t index, bool keep_paths) {
+  TrialRecord rec;
+  rec.index = index;
+  rec.seed = seed;
+  rec.subgoals = task.subgoals;
+  std::size_t k = 0;  // the sub-goal in force
+  env.set_goal(rec.subgoals[k]);
+  std::vector<float> obs = env.reset(seed);
+  sim::Policy policy = make_policy(index, seed);
+  auto keep = [&] {
+    if (!keep_paths) return;
+    rec.robot_path.push_back(env.world().robot());
+    rec.pallet_path.push_back(env.world().pallet());
+    rec.leg_of_step.push_back(static_cast<int>(k));
+  };
+  keep();
+  LegWatch leg;
+  leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
+  for (;;) {
+    StepOutcome out = env.step(policy(env, obs));
+    keep();
+    const double d = distance(env.world().pallet().p, rec.subgoals[k]);
+    if (d < env.config().mdp.eps_success_m) {
+      // Algorithm 5, lines 7–10: the next sub-goal, or done.
+      ++rec.legs_done;
+      if (++k == rec.subgoals.size()) {
+        rec.success = true;
+        rec.reason = "success";
+        break;
+      }
+      obs = env.set_goal(rec.subgoals[k]);
+      leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
+      continue;
+    }
+    obs = std::move(out.observation);
+    const std::string failure = leg.step(d, config);
+    if (failure.empty()) continue;
+    if (!config.recovery || rec.recoveries >= config.max_recoveries) {
+      rec.reason = failure;
+      break;
+    }
+    // Recovery: reverse out of whatever holds the robot, then re-plan from the pallet.
+    ++rec.recoveries;
+    for (int i = 0; i < config.backoff_steps; ++i) {
+      obs = env.step(sim::kB).observation;
+      keep();
+    }
+    if (task.replan) {
+      if (auto fresh = task.replan(env.world().pallet().p); fresh && !fresh->empty()) {
+        rec.subgoals.resize(k);
+        rec.subgoals.insert(rec.subgoals.end(), fresh->begin(), fresh->end());
+      }
+    }
+    obs = env.set_goal(rec.subgoals[k]);
+    // A fresh policy (the scripted pusher keeps state), seeded apart from the first.
+    policy =
+        make_policy(index, sim::episode_seed(seed, static_cast<std::uint64_t>(rec.recoveries)));
+    leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
+  }
+  rec.steps = env.steps();
+  rec.object_distance_m = env.object_travel_m();
+  rec.robot_distance_m = env.robot_travel_m();
+  rec.time_s = env.steps() * env.config().sim.control_period_s;
+  return rec;
+}
+
+void summarise(TransportSummary& s) {
+  s.trials = s.records.size();
+  s.successes = 0;
+  s.mean_object_distance_m = s.mean_robot_distance_m = s.mean_time_s = 0.0;
+  s.failures.clear();
+  s.recoveries = 0;
+  s.control_steps = 0;
+  for (const TrialRecord& r : s.records) {
+    s.control_steps += static_cast<std::uint64_t>(r.steps);
+    s.recoveries += static_cast<std::size_t>(r.recoveries);
+    if (r.success) {
+      ++s.successes;
+      s.mean_object_distance_m += r.object_distance_m;
+      s.mean_robot_distance_m += r.robot_distance_m;
+      s.mean_time_s += r.time_s;
+    } else {
+      ++s.failures[r.reason];
+    }
+  }
+  if (s.successes > 0) {
+    const auto n = static_cast<double>(s.successes);
+    s.mean_object_distance_m /= n;
+    s.mean_robot_distance_m /= n;
+    s.mean_time_s /= n;
+  }
+  s.success_rate =
+      s.trials > 0 ? static_cast<double>(s.successes) / static_cast<double>(s.trials) : 0.0;
+}
+
+TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,
+                            const TransportConfig& config, std::size_t trials, std::uint64_t seed,
+                            int threads, Shard shard,
+                            const std::function<bool(std::size_t)>& keep_paths) {
+  config.validate();
+  if (task.subgoals.empty()) throw Error(ErrorKind::kUsage, "", "a transport needs a sub-goal");
+  if (threads < 1) {
+    throw Error(ErrorKind::kUsage, "--threads", fmt::format("must be ≥ 1, got {}", threads));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::size_t> mine;
+  for (std::size_t t = shard.index; t < trials; t += shard.count) mine.push_back(t);
+  TransportSummary s;
+  s.seed = seed;
+  s.records.resize(mine.size());
+
+  // Each trial is seeded by its index alone and writes its own slot: the thread count cannot
+  // change a result. The re-planner runs under a lock (it is rare and may not be reentrant).
+  std::mutex replan_lock;
+  TransportTask shared = task;
+  if (task.replan) {
+    shared.replan = [&replan_lock, &task](Vec2 p) {
+      const std::lock_guard<std::mutex> hold(replan_lock);
+      return task.replan(p);
+    };
+  }
+  sim::EnvConfig env_config = task.env;
+  env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_lock;
+  auto worker = [&] {
+    try {
+      auto env =
+          sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
+      for (std::size_t j = next++; j < mine.size(); j = next++) {
+        const std::size_t t = mine[j];
+        s.records[j] = run_trial(*env, shared, policy, config, trial_seed(seed, t), t,
+                                 keep_paths && keep_paths(t));
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> hold(failure_lock);
+      if (!failure) failure = std::current_exception();
+      next = mine.size();
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(mine.size())));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+  summarise(s);
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace tsd::transport
