@@ -57,3 +57,13 @@ add_test(NAME cli.tsdtrain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
           $<TARGET_FILE:make_test_model>)
 set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT 300)
+
+add_executable(transport_tests transport/test_transport.cpp)
+target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning nlohmann_json::nlohmann_json
+                                              GTest::gtest_main)
+target_compile_definitions(transport_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
+gtest_discover_tests(transport_tests PROPERTIES TIMEOUT 300)
+add_test(NAME cli.tsdtransport
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtransport_cli.sh $<TARGET_FILE:tsdtransport>
+          $<TARGET_FILE:make_test_model> ${TSD_MAPS_DIR})
+set_tests_properties(cli.tsdtransport PROPERTIES TIMEOUT 300)

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# CLI contract tests for tsdtransport (CONTRACTS.md): the summary JSON and table row, shards and
+# merge, and every kind of bad input with its one error line and exit code. Uses the scripted
+# pusher and a small random model (make_test_model), so no training runs.
+# Usage: bash tsdtransport_cli.sh PATH_TO_TSDTRANSPORT PATH_TO_MAKE_TEST_MODEL MAPS_DIR
+set -u
+TSDT=${1:?} MAKE=${2:?} MAPS=${3:?}
+PY=/usr/bin/python3
+T=$(mktemp -d) || exit 70
+trap 'rm -rf "$T"' EXIT
+pass=0 fail=0 RC=0
+check() {
+  local what=$1; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
+}
+run() { timeout 300 "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+is_rc() { [ "$RC" -eq "$1" ]; }
+one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -qF -- "$1" "$T/err"; }
+json_is() { "$PY" -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if ($1) else 1)" "$2"; }
+absent() { [ ! -e "$1" ]; }
+C=$MAPS/corridor.wkt
+
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 1 --json "$T/a.json" --svg "$T/a.svg" --trajectories "$T/a.csv"
+check "scripted run: exit 0" is_rc 0
+check "summary JSON has the contract's members" json_is 'all(k in d for k in ["trials","successes","success_rate","mean_object_distance_m","mean_robot_distance_m","mean_time_s","failures","seed","wall_s"]) and d["trials"]==4' "$T/a.json"
+check "stdout is the Table 5 row" grep -q '^| corridor | scripted | 4 m | [0-9]*/4 (' "$T/out"
+check "SVG written" grep -q '</svg>' "$T/a.svg"
+check "CSV has a header and poses" "$PY" -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if r and {"trial","robot_x","object_theta"} <= set(r[0]) else 1)' "$T/a.csv"
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 2 --json "$T/b.json"
+check "two threads: the same trial results" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"]==b["trial_results"] and a["successes"]==b["successes"] else 1)' "$T/a.json" "$T/b.json"
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --shard 0/2 --json "$T/s0.json"
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --shard 1/2 --json "$T/s1.json"
+check "shard 1/2: exit 0" is_rc 0
+run "$TSDT" merge "$T/s0.json" "$T/s1.json" --json "$T/m.json"
+check "merge: exit 0" is_rc 0
+check "merged shards equal the single run" "$PY" -c '
+import json,sys; a,m=(json.load(open(f)) for f in sys.argv[1:])
+for d in (a,m): d.pop("wall_s"); d["run"].pop("shard")
+sys.exit(0 if a==m else 1)' "$T/a.json" "$T/m.json"
+run "$TSDT" merge "$T/s0.json"
+check "merge with a shard missing: exit 65" is_rc 65
+check "merge with a shard missing: one line" one_line "in none of the files"
+run "$TSDT" merge "$T/s0.json" "$T/s0.json"
+check "merge with a shard twice: exit 65" is_rc 65
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 4 --shard 1/2 --json "$T/other.json"
+run "$TSDT" merge "$T/s0.json" "$T/other.json"
+check "merge of two runs: exit 65" is_rc 65
+echo '{"trials": 2' >"$T/bad.json"
+run "$TSDT" merge "$T/bad.json"
+check "merge of a non-summary: exit 65" is_rc 65
+run "$TSDT" merge "$T/nope.json"
+check "merge of a missing file: exit 66" is_rc 66
+run "$TSDT" "$C" --policy scripted --trials 2 --json -
+check "--json - prints the JSON on stdout" json_is 'd["trials"]==2' "$T/out"
+
+"$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
+run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --json "$T/m1.json"
+check "a model runs: exit 0" is_rc 0
+run "$TSDT" "$C" --model "$T/model" --lmax 4 --trials 1 --json "$T/x.json"
+check "model SLE < 2 L_max: exit 64" is_rc 64
+check "model SLE < 2 L_max: one line with the reason" one_line "never saw such distances"
+check "model SLE < 2 L_max: no output file" absent "$T/x.json"
+cp -r "$T/model" "$T/trunc"; head -c 100 "$T/model/weights.safetensors" >"$T/trunc/weights.safetensors"
+run "$TSDT" "$C" --model "$T/trunc" --lmax 3 --trials 1
+check "a truncated model: exit 65" is_rc 65
+run "$TSDT" "$C" --model "$T/none" --trials 1
+check "a missing model: exit 66" is_rc 66
+run "$TSDT" "$C" --policy scripted --trials 0
+check "--trials 0: exit 64" is_rc 64
+for bad in 2/2 x 1/0 -1/2; do
+  run "$TSDT" "$C" --policy scripted --trials 2 --shard "$bad"
+  check "--shard $bad: exit 64" is_rc 64
+done
+run "$TSDT" "$C"
+check "no policy: exit 64" is_rc 64
+run "$TSDT" "$C" --policy scripted --model "$T/model"
+check "both --policy and --model: exit 64" is_rc 64
+run "$TSDT" "$C" --policy random
+check "--policy random: exit 64" is_rc 64
+printf 'POLYGON((0 0, 10 0, 0 10, 10 10, 0 0))' >"$T/bowtie.wkt"
+run "$TSDT" "$T/bowtie.wkt" --policy scripted --trials 1 --start 1,1 --goal 2,2 --json "$T/y.json"
+check "an invalid map: exit 65" is_rc 65
+check "an invalid map: one line" one_line "invalid map"
+check "an invalid map: no output file" absent "$T/y.json"
+printf 'GEOMETRYCOLLECTION(POLYGON((0 0, 20 0, 20 3, 10 3, 10 0.9, 9.5 0.9, 9.5 3, 0 3, 0 0)), POINT(2 1.5), POINT(18 1.5))' >"$T/narrow.wkt"
+run "$TSDT" "$T/narrow.wkt" --policy scripted --trials 1
+check "no feasible route: exit 1" is_rc 1
+check "no feasible route: one line" one_line "no feasible route"
+run "$TSDT" "$T/missing.wkt" --policy scripted
+check "a missing map: exit 66" is_rc 66
+run "$TSDT" "$C" --policy scripted --trials 1 --json /nonexistent/dir/x.json
+check "an unwritable output: exit 73" is_rc 73
+run "$TSDT" --help
+check "--help: exit 0" is_rc 0
+run "$TSDT" --version
+check "--version: exit 0" is_rc 0
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

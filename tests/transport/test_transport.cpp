@@ -1,0 +1,137 @@
+// Algorithm 5 over seeded trials: success on the corridor, independence of threads and shards,
+// failure reasons in constructed stuck cases.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tsd/core/error.hpp"
+#include "tsd/geometry/map_io.hpp"
+#include "tsd/planning/planner.hpp"
+#include "tsd/transport/report.hpp"
+
+namespace tsd::transport {
+namespace {
+
+TransportTask corridor_task() {
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/corridor.wkt");
+  const planning::PlanResult plan = planning::plan_route(map, planning::PlannerConfig{});
+  EXPECT_TRUE(plan.ok);
+  TransportTask t;
+  t.workspace = plan.route.workspace;
+  t.start = plan.route.start;
+  t.subgoals = plan.route.subgoals;
+  return t;
+}
+
+/// The summary without its wall time (the only member that may differ between runs).
+nlohmann::json without_wall(const std::string& json) {
+  nlohmann::json j = nlohmann::json::parse(json);
+  j.erase("wall_s");
+  j["run"].erase("shard");
+  return j;
+}
+
+RunInfo info_for(std::size_t trials, Shard shard = {}) {
+  RunInfo i;
+  i.map = "corridor.wkt";
+  i.policy = "scripted";
+  i.lmax_m = 4;
+  i.method = "auto";
+  i.trials_total = trials;
+  i.shard = shard;
+  return i;
+}
+
+TEST(Transport, ScriptedPusherCrossesTheCorridor) {
+  const TransportTask task = corridor_task();
+  const TransportSummary s =
+      run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 7, 1, {}, {});
+  EXPECT_EQ(s.trials, 4u);
+  EXPECT_GE(s.successes, 3u);
+  for (const TrialRecord& r : s.records) {
+    if (!r.success) continue;
+    EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
+    // The pallet went at least the straight distance from start to goal.
+    EXPECT_GE(r.object_distance_m, distance(task.start, task.subgoals.back()) - 0.3);
+  }
+}
+
+TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {
+  const TransportTask task = corridor_task();
+  const TransportConfig c;
+  const auto one = run_trials(task, sim::scripted_policy(), c, 4, 3, 1, {}, {});
+  const auto two = run_trials(task, sim::scripted_policy(), c, 4, 3, 2, {}, {});
+  EXPECT_EQ(without_wall(summary_json(one, info_for(4))),
+            without_wall(summary_json(two, info_for(4))));
+
+  const auto dir = std::filesystem::temp_directory_path() / "tsd_transport_shards";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto part = run_trials(task, sim::scripted_policy(), c, 4, 3, 1, Shard{i, 2}, {});
+    EXPECT_EQ(part.trials, 2u);
+    files.push_back((dir / ("shard" + std::to_string(i) + ".json")).string());
+    std::ofstream(files.back()) << summary_json(part, info_for(4, Shard{i, 2}));
+  }
+  const auto [merged, merged_info] = merge_summaries(files);
+  EXPECT_EQ(without_wall(summary_json(merged, merged_info)),
+            without_wall(summary_json(one, info_for(4))));
+
+  // The same shard twice, or one missing, is refused.
+  EXPECT_THROW(merge_summaries({files[0], files[0]}), Error);
+  EXPECT_THROW(merge_summaries({files[0]}), Error);
+  std::filesystem::remove_all(dir);
+}
+
+sim::PolicyFactory constant(std::size_t action) {
+  return [action](std::size_t, std::uint64_t) -> sim::Policy {
+    return [action](const sim::PushEnv&, const std::vector<float>&) { return action; };
+  };
+}
+
+TEST(Transport, StuckTrialsFailWithTheirReason) {
+  const TransportTask task = corridor_task();
+  // Turning in place never moves the pallet: no progress, after every recovery.
+  TransportConfig c;
+  c.stall_steps = 60;
+  const auto turning = run_trials(task, constant(sim::kLT), c, 3, 1, 1, {}, {});
+  EXPECT_EQ(turning.successes, 0u);
+  ASSERT_EQ(turning.failures.size(), 1u);
+  EXPECT_EQ(turning.failures.at("no_progress"), 3u);
+  EXPECT_EQ(turning.recoveries, 3u * static_cast<std::size_t>(c.max_recoveries));
+  // The paper's behaviour: no recovery, and a leg limit shorter than the stall window.
+  c.recovery = false;
+  c.leg_step_limit = 30;
+  const auto limited = run_trials(task, constant(sim::kLT), c, 2, 1, 1, {}, {});
+  EXPECT_EQ(limited.failures.at("step_limit"), 2u);
+  EXPECT_EQ(limited.recoveries, 0u);
+  for (const auto& r : limited.records) EXPECT_EQ(r.steps, 30);
+}
+
+TEST(Transport, ShardSpecsAreChecked) {
+  EXPECT_EQ(parse_shard("1/3").index, 1u);
+  EXPECT_EQ(parse_shard("1/3").count, 3u);
+  for (const char* bad : {"3/3", "1", "a/b", "-1/2", "1/0", "1/2x", ""}) {
+    EXPECT_THROW(parse_shard(bad), Error) << bad;
+  }
+}
+
+TEST(Transport, PathsAreKeptOnlyWhereAsked) {
+  const TransportTask task = corridor_task();
+  TransportConfig c;
+  c.leg_step_limit = 20;
+  c.recovery = false;
+  const auto s =
+      run_trials(task, constant(sim::kF), c, 3, 1, 2, {}, [](std::size_t t) { return t == 1; });
+  EXPECT_TRUE(s.records[0].robot_path.empty());
+  EXPECT_EQ(s.records[1].robot_path.size(), static_cast<std::size_t>(s.records[1].steps) + 1);
+  const std::string csv = trajectories_csv(s, 0.2);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), s.records[1].steps + 2);
+  EXPECT_NE(trajectories_svg(task, s, "t").find("<polyline"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tsd::transport
