@@ -8,6 +8,7 @@
 
 #include "app_common.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/training/sle_training.hpp"
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   std::string map_path;
   bool end_to_end = false;
+  int max_units = 0;
   app.add_option("--sle", sle, "side of the square SLE, m")->check(CLI::Range(3.0, 100.0));
   app.add_option("--out", out_dir, "the model directory to write");
   app.add_option("--preset", preset, "paper (Table 2) or fast (ours)")
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_flag("--quiet", quiet, "no progress output");
   app.add_option("--map", map_path, "a map, for --end-to-end");
+  app.add_option("--max-units", max_units, "train at most this many units (default: the preset's)")
+      ->check(CLI::Range(1, 100000));
   app.add_flag("--end-to-end", end_to_end,
                "train directly in a map towards its goal (the paper's Table 4)");
 
@@ -51,11 +55,16 @@ int main(int argc, char** argv) {
     if (!resume.empty()) {
       throw Error(ErrorKind::kUsage, "--resume", "checkpoints are not written yet (issue 4)");
     }
-    if (end_to_end || !map_path.empty()) {
-      throw Error(ErrorKind::kUsage, "--end-to-end",
-                  "end-to-end training in a map comes with issue 5");
+    if (end_to_end != !map_path.empty()) {
+      throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
     }
-    if (sle <= 0) throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
+    if (end_to_end && (sle > 0 || !eval_dir.empty())) {
+      throw Error(ErrorKind::kUsage, "--end-to-end",
+                  "trains in a map: no --sle; evaluate with tsdtransport --end-to-end");
+    }
+    if (sle <= 0 && !end_to_end) {
+      throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
+    }
     if (!eval_dir.empty()) {
       auto env = sim::PushEnv::sle(sle, sim::EnvConfig{});
       const sim::RolloutSummary s =
@@ -75,9 +84,10 @@ int main(int argc, char** argv) {
     req.preset = preset;
     req.seed = seed;
     req.out_dir = out_dir;
+    req.max_units = max_units;
     for (int i = 0; i < argc; ++i) req.command += (i ? " " : "") + std::string(argv[i]);
     const bool bar = !quiet && ::isatty(2);
-    const auto out = training::train_in_sle(req, [bar](const learning::TrainProgress& p) {
+    const auto progress = [bar](const learning::TrainProgress& p) {
       if (!bar || p.episode % 5 != 0) return;
       const double left = p.elapsed_s / static_cast<double>(p.episode) *
                           static_cast<double>(p.max_episodes - p.episode);
@@ -88,7 +98,19 @@ int main(int argc, char** argv) {
           p.last_success < 0 ? std::string("-") : fmt::format("{:.2f}", p.last_success), p.epsilon,
           p.recent_loss, static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9),
           p.elapsed_s, left);
-    });
+    };
+    training::SleTrainingOutcome out;
+    if (end_to_end) {
+      const geometry::Map map = geometry::read_map_file(map_path);
+      if (!map.start || !map.goal) {
+        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points");
+      }
+      out = training::train_end_to_end(
+          req, training::EndToEndTask{map_path, map.parts.front(), *map.start, *map.goal},
+          progress);
+    } else {
+      out = training::train_in_sle(req, progress);
+    }
     if (bar) std::cerr << '\n';
     if (!quiet) {
       for (const auto& u : out.result.units) {

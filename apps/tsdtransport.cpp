@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   std::string start_text;
   std::string goal_text;
   bool no_recovery = false;
+  bool end_to_end = false;
   bool quiet = false;
   app.add_option("MAP", map_path, "map file (WKT, metres) with start and goal")->required();
   auto* model_opt = app.add_option("--model", model_dir, "model directory (tsdtrain --out)");
@@ -89,9 +90,13 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "write the summary JSON here ('-' for stdout)");
   app.add_option("--svg", svg_path, "draw ten trials' trajectories here");
   app.add_option("--trajectories", trajectories_path, "write every pose of every trial (CSV)");
-  app.add_option("--leg-steps", config.leg_step_limit, "control steps one leg may take")
-      ->default_val(config.leg_step_limit)
-      ->check(CLI::Range(1, 10000000));
+  auto* leg_steps_opt =
+      app.add_option("--leg-steps", config.leg_step_limit,
+                     "control steps one leg may take (default 1000; 3000 with --end-to-end)")
+          ->check(CLI::Range(1, 10000000));
+  auto* e2e_flag = app.add_flag(
+      "--end-to-end", end_to_end,
+      "no sub-goals: push straight for the goal, one leg (the paper's Table 4 baseline)");
   app.add_flag("--no-recovery", no_recovery, "give up when a leg fails (the paper's behaviour)");
   app.add_flag("--quiet", quiet, "no progress output");
 
@@ -100,6 +105,7 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kUsage, "", "give --model DIR or --policy scripted");
     }
     const transport::Shard shard = transport::parse_shard(shard_text);
+    const bool leg_steps_given = leg_steps_opt->count() > 0;
     config.recovery = !no_recovery;
     plan_config.method = method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
     plan_config.validate();
@@ -117,7 +123,13 @@ int main(int argc, char** argv) {
       policy = training::model_policy(model_dir);
       info.sle_m = training::model_sle(model_dir);
       info.policy = model_dir;
-      if (info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
+      if (info.sle_m == 0 && !end_to_end) {
+        throw Error(ErrorKind::kUsage, "--model",
+                    model_dir +
+                        " was trained end to end in a map, not in an SLE: run it with "
+                        "--end-to-end");
+      }
+      if (!end_to_end && info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
         throw Error(ErrorKind::kUsage, "--lmax",
                     fmt::format("{:g} m legs need a model trained in an SLE of at least {:g} m "
                                 "(2 × L_max^w); {} was trained in {:g} m and never saw such "
@@ -130,6 +142,13 @@ int main(int argc, char** argv) {
     }
 
     const geometry::Map map = geometry::read_map_file(map_path);
+    if (end_to_end) {
+      // One leg from the start straight to the goal: the planner only checks the endpoints.
+      plan_config.lmax_m = 1e6;
+      plan_config.method = planning::Method::kAuto;
+      if (e2e_flag->count() > 0 && !leg_steps_given)
+        config.leg_step_limit = training::kEndToEndSteps;
+    }
     const planning::PlanResult plan = [&] {
       try {
         return planning::plan_route(map, plan_config, ends);
@@ -148,10 +167,10 @@ int main(int argc, char** argv) {
     transport::TransportTask task;
     task.workspace = route.workspace;
     task.start = route.start;
-    task.subgoals = route.subgoals;
+    task.subgoals = end_to_end ? std::vector<Vec2>{route.goal} : route.subgoals;
     // Recovery re-plans from where the pallet is; when that is too near a wall for the
     // clearance, with the pallet's bare half-diagonal.
-    task.replan = [&map, plan_config, goal = route.goal](Vec2 pallet) {
+    auto replan = [&map, plan_config, goal = route.goal](Vec2 pallet) {
       planning::Endpoints from{pallet, goal};
       for (double clearance : {plan_config.clearance_m, planning::kPalletHalfDiagonal}) {
         planning::PlannerConfig c = plan_config;
@@ -165,10 +184,13 @@ int main(int argc, char** argv) {
       }
       return std::optional<std::vector<Vec2>>();
     };
+    if (!end_to_end) {
+      task.replan = replan;
+    }
 
     info.map = map_path;
-    info.lmax_m = plan_config.lmax_m;
-    info.method = method;
+    info.lmax_m = end_to_end ? 0.0 : plan_config.lmax_m;
+    info.method = end_to_end ? "end-to-end" : method;
     info.recovery = config.recovery;
     info.trials_total = trials;
     info.shard = shard;

@@ -32,6 +32,9 @@ void TrainConfig::validate() const {
   at_least("pretrain_updates", pretrain_updates, 0);
   at_least("stuck_window", stuck_window, 0);
   at_least("takeover_steps", takeover_steps, 1);
+  if (!(weight_average >= 0 && weight_average < 1)) {
+    throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
+  }
   if (!(demo_fraction >= 0 && demo_fraction <= 1)) {
     throw Error(ErrorKind::kUsage, "demo_fraction", "must be in [0, 1]");
   }
@@ -48,6 +51,7 @@ Trainer::Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed
       dqn_(config.dqn, seed),
       replay_(config.replay_capacity, env.observation_size()),
       demos_(config.demo_episodes > 0 ? config.demo_capacity : 1, env.observation_size()),
+      average_(dqn_.active()),
       demonstrator_(std::move(demonstrator)),
       rng_(seed ^ 0x5DEECE66DULL) {
   config_.validate();
@@ -66,9 +70,11 @@ double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
   for (int i = 0; i < episodes; ++i) {
     std::vector<float> obs = env_.reset(seed_base + static_cast<std::uint64_t>(i));
     for (;;) {
-      const auto a = static_cast<std::size_t>(dqn_.greedy_action(
-          Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size()))));
-      StepOutcome out = env_.step(a);
+      const Eigen::MatrixXf q = measured().predict(
+          Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size())));
+      Eigen::Index best = 0;
+      q.col(0).maxCoeff(&best);
+      StepOutcome out = env_.step(static_cast<std::size_t>(best));
       if (out.terminated || out.truncated) {
         successes += out.reason == "success" ? 1 : 0;
         break;
@@ -112,6 +118,25 @@ bool Trainer::stuck(const std::deque<std::vector<float>>& recent,
   return true;
 }
 
+const Mlp& Trainer::measured() const {
+  return config_.weight_average > 0 ? average_ : dqn_.active();
+}
+
+double Trainer::update(Batch& batch) {
+  sample(batch);
+  const double loss = dqn_.update(batch);
+  if (config_.weight_average > 0) {
+    const float tau = config_.weight_average;
+    MlpParams& avg = average_.params();
+    const MlpParams& now = dqn_.active().params();
+    for (std::size_t l = 0; l < avg.weights.size(); ++l) {
+      avg.weights[l] = (1 - tau) * avg.weights[l] + tau * now.weights[l];
+      avg.biases[l] = (1 - tau) * avg.biases[l] + tau * now.biases[l];
+    }
+  }
+  return loss;
+}
+
 void Trainer::sample(Batch& batch) {
   const auto from_demos = demos_.size() > 0
                               ? static_cast<std::size_t>(std::lround(
@@ -140,11 +165,11 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
   result.demo_transitions = collect_demonstrations();
   // DQfD's pre-training: learn from the demonstrations alone first.
   for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
-    sample(batch);
-    dqn_.update(batch);
+    update(batch);
     if ((i + 1) % 400 == 0) dqn_.sync_target();
   }
   dqn_.sync_target();
+  average_.params() = dqn_.active().params();
   detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
   detail::NStepWriter expert_writer(config_.n_step, config_.dqn.gamma);
   for (int unit = 1; unit <= config_.max_units; ++unit) {
@@ -192,8 +217,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       // Lines 23–25: N_iter mini-batch updates.
       for (int it = 0; it < config_.iterations_per_episode; ++it) {
         if (replay_.size() == 0 && demos_.size() == 0) break;
-        sample(batch);
-        loss_sum += dqn_.update(batch);
+        loss_sum += update(batch);
         ++loss_count;
       }
       // Line 26: the target network every T_K episodes.
@@ -224,7 +248,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     if (rec.success_rate > result.best_success) {
       result.best_success = rec.success_rate;
       result.best_unit = unit;
-      result.best_params = dqn_.active().params();
+      result.best_params = measured().params();
     }
     if (rec.success_rate >= config_.success_threshold) {
       result.reached_threshold = true;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/version.hpp"
@@ -35,19 +36,22 @@ std::uint64_t evaluation_seed(std::uint64_t seed) {
   return sim::episode_seed(seed ^ 0xE7A1E7A1ULL, 0xFFFF);
 }
 
-SleTrainingOutcome train_in_sle(
-    const SleTrainingRequest& request,
-    const std::function<void(const learning::TrainProgress&)>& on_episode) {
-  const learning::TrainConfig config = learning::preset_named(request.preset);
-  auto env = sim::PushEnv::sle(request.sle_m, sim::EnvConfig{});
-  sim::ScriptedPusher pusher(env->config().sim);
+namespace {
+
+/// Trains in `env`, keeps the best unit, evaluates it on fresh seeds and writes the model.
+SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request, double sle_m,
+                            const std::string& extra_json,
+                            const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  learning::TrainConfig config = learning::preset_named(request.preset);
+  if (request.max_units > 0) config.max_units = request.max_units;
+  sim::ScriptedPusher pusher(env.config().sim);
   learning::Demonstrator expert{[&pusher] { pusher.reset(); },
                                 [&pusher, &env] {
-                                  return pusher.act(env->world().robot(), env->world().pallet(),
-                                                    env->goal());
+                                  return pusher.act(env.world().robot(), env.world().pallet(),
+                                                    env.goal());
                                 }};
   const auto t0 = std::chrono::steady_clock::now();
-  learning::Trainer trainer(*env, config, request.seed, expert);
+  learning::Trainer trainer(env, config, request.seed, expert);
   SleTrainingOutcome out;
   out.result = trainer.run(on_episode);
   out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -55,7 +59,7 @@ SleTrainingOutcome train_in_sle(
   learning::Mlp best(config.dqn.network, request.seed);
   best.params() = out.result.best_params;
   out.evaluation = sim::run_episodes(
-      *env, greedy_policy(std::make_shared<const learning::Mlp>(best)),
+      env, greedy_policy(std::make_shared<const learning::Mlp>(best)),
       static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false);
 
   std::string csv = "unit,episodes,env_steps,updates,success_rate,epsilon,mean_loss\n";
@@ -66,18 +70,42 @@ SleTrainingOutcome train_in_sle(
   const long episodes = out.result.units.empty() ? 0 : out.result.units.back().episodes;
   modelio::ModelInfo info;
   info.shape = config.dqn.network;
-  info.sle_m = request.sle_m;
+  info.sle_m = sle_m;
   info.command = request.command;
   info.seed = request.seed;
   info.commit = git_commit();
   info.extra_json = fmt::format(
-      R"({{"preset":"{}","training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{}}},"evaluation":{}}})",
-      request.preset, episodes, out.result.units.size(), out.train_s,
+      R"({{"preset":"{}",{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
+      request.preset, extra_json, episodes, out.result.units.size(), out.train_s,
       out.result.reached_threshold ? "true" : "false", out.result.best_unit,
-      out.result.best_success, out.result.demo_transitions, sim::summary_json(out.evaluation));
+      out.result.best_success, out.result.demo_transitions, out.result.takeovers,
+      sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
   write_file_atomic((std::filesystem::path(request.out_dir) / "training.csv").string(), csv);
   return out;
+}
+
+}  // namespace
+
+SleTrainingOutcome train_in_sle(
+    const SleTrainingRequest& request,
+    const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  auto env = sim::PushEnv::sle(request.sle_m, sim::EnvConfig{});
+  return train_in(*env, request, request.sle_m, "", on_episode);
+}
+
+SleTrainingOutcome train_end_to_end(
+    const SleTrainingRequest& request, const EndToEndTask& task,
+    const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  sim::EnvConfig config;
+  config.mdp.max_steps = kEndToEndSteps;
+  auto env = sim::PushEnv::on_map(task.workspace, task.start, task.goal, config);
+  nlohmann::json e2e;
+  e2e["map"] = task.map_name;
+  e2e["start"] = {task.start.x, task.start.y};
+  e2e["goal"] = {task.goal.x, task.goal.y};
+  e2e["episode_steps"] = kEndToEndSteps;
+  return train_in(*env, request, 0.0, "\"end_to_end\":" + e2e.dump() + ",", on_episode);
 }
 
 sim::PolicyFactory model_policy(const std::string& model_dir) {

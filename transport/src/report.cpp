@@ -159,10 +159,13 @@ std::string table_header() {
 
 std::string table_row(const TransportSummary& s, const RunInfo& info) {
   const std::string env = std::filesystem::path(info.map).stem().string();
-  const std::string sle = info.sle_m > 0 ? fmt::format("{:g} m", info.sle_m) : "scripted";
+  const std::string sle = info.sle_m > 0              ? fmt::format("{:g} m", info.sle_m)
+                          : info.policy == "scripted" ? std::string("scripted")
+                                                      : std::string("end-to-end");
+  const std::string lmax = info.lmax_m > 0 ? fmt::format("{:g} m", info.lmax_m) : "-";
   const bool any = s.successes > 0;
-  return fmt::format("| {} | {} | {:g} m | {}/{} ({:.2f}) | {} | {} |\n", env, sle, info.lmax_m,
-                     s.successes, s.trials, s.success_rate,
+  return fmt::format("| {} | {} | {} | {}/{} ({:.2f}) | {} | {} |\n", env, sle, lmax, s.successes,
+                     s.trials, s.success_rate,
                      any ? fmt::format("{:.2f} m", s.mean_object_distance_m) : "-",
                      any ? fmt::format("{:.2f} m", s.mean_robot_distance_m) : "-");
 }

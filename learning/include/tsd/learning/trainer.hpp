@@ -40,6 +40,10 @@ struct TrainConfig {
   int stuck_window = 0;
   float stuck_tolerance = 0.01f;  ///< largest |Δ| of any observation entry that counts as "same"
   int takeover_steps = 40;
+  /// τ of an exponential moving average of the active network's weights, updated after every
+  /// gradient step; the units are then measured, and the best kept, on the average. 0: the
+  /// active network itself (the paper).
+  float weight_average = 0.0f;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -100,6 +104,10 @@ class Trainer {
   float epsilon(long episode) const;
   long collect_demonstrations();
   void sample(Batch& batch);
+  /// One gradient step (and the weight average's); returns the loss.
+  double update(Batch& batch);
+  /// The network that is measured and kept.
+  const Mlp& measured() const;
   /// Whether the agent is stalled or looping: obs is within stuck_tolerance of the oldest of
   /// the last stuck_window observations.
   bool stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs) const;
@@ -110,6 +118,7 @@ class Trainer {
   DqnLearner dqn_;
   ReplayBuffer replay_;
   ReplayBuffer demos_;
+  Mlp average_;  ///< the weight average (weight_average > 0)
   Demonstrator demonstrator_;
   std::mt19937_64 rng_;
   Batch demo_batch_;

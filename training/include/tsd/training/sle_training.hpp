@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "tsd/geometry/map.hpp"
 #include "tsd/learning/trainer.hpp"
 #include "tsd/sim/rollout.hpp"
 
@@ -19,7 +20,20 @@ struct SleTrainingRequest {
   std::string out_dir;            ///< the model directory to write
   std::string command;            ///< the command line, recorded in model.json
   int final_eval_episodes = 100;  ///< fresh episodes for the recorded evaluation
+  int max_units = 0;              ///< units at most (0: the preset's)
 };
+
+/// The end-to-end baseline (the paper's Table 4): training directly in a map, from its start
+/// towards its final goal, with no sub-goals.
+struct EndToEndTask {
+  std::string map_name;  ///< recorded in model.json
+  geometry::PolygonData workspace;
+  Vec2 start;
+  Vec2 goal;
+};
+/// Control steps of one end-to-end episode (training and evaluation): a whole map, not an SLE
+/// leg, so three times T_step.
+inline constexpr int kEndToEndSteps = 3000;
 
 /// What happened, for the caller's summary.
 struct SleTrainingOutcome {
@@ -35,11 +49,17 @@ SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
+/// Trains the end-to-end baseline in `task` with the request's preset, seed and budget, and
+/// writes the model directory (sle_m 0, "end_to_end" in model.json). request.sle_m is unused.
+SleTrainingOutcome train_end_to_end(
+    const SleTrainingRequest& request, const EndToEndTask& task,
+    const std::function<void(const learning::TrainProgress&)>& on_episode = {});
+
 /// The greedy policy of a model directory, for rollouts (loads and checks it: Error(kInvalidData)
 /// for a bad model, Error(kNoInput) for a missing one).
 sim::PolicyFactory model_policy(const std::string& model_dir);
 
-/// The SLE side a model directory was trained in, m.
+/// The SLE side a model directory was trained in, m (0 for an end-to-end model).
 double model_sle(const std::string& model_dir);
 
 /// Seeds of evaluation episodes never used in training (a separate stream from `seed`).
