@@ -24,8 +24,12 @@ TrainConfig fast_preset() {
   c.batch = 64;
   c.replay_capacity = 500'000;
   c.n_step = 10;
-  c.demo_episodes = 100;
-  c.demo_fraction = 0.25;
+  c.demo_episodes = 300;
+  c.demo_fraction = 0.5;
+  c.pretrain_updates = 10'000;  // DQfD pre-training on the demonstrations
+  c.stuck_window = 12;          // the scripted pusher takes over a stalled or looping agent
+  c.takeover_steps = 40;
+  c.weight_average = 0.0005f;  // units measured (and the best kept) on the weight average
   c.unit_episodes = 100;
   c.iterations_per_episode = 100;
   c.target_period_episodes = 4;
