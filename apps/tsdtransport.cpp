@@ -77,6 +77,10 @@ int main(int argc, char** argv) {
       ->default_val(method);
   app.add_option("--clearance", plan_config.clearance_m, "object centre to walls, m")
       ->default_val(plan_config.clearance_m);
+  app.add_option("--turn-room", plan_config.turn_room_m,
+                 "move each turn of the route (up to 1.5 m) so the pallet has this much more "
+                 "room than the clearance there, m (0: off)")
+      ->default_val(plan_config.turn_room_m);
   app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--trials", trials, "number of trials")

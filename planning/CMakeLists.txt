@@ -6,6 +6,7 @@ add_library(tsd_planning
   src/shortest_path.cpp
   src/paper_route.cpp
   src/bottleneck.cpp
+  src/turn_room.cpp
   src/ompl_path.cpp
   src/geojson_writer.cpp
   src/svg_writer.cpp

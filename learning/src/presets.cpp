@@ -27,7 +27,7 @@ TrainConfig fast_preset() {
   c.demo_episodes = 300;
   c.demo_fraction = 0.5;
   c.pretrain_updates = 10'000;  // DQfD pre-training on the demonstrations
-  c.stuck_window = 12;          // the scripted pusher takes over a stalled or looping agent
+  c.stuck_window = 64;          // the scripted pusher takes over a stalled or looping agent
   c.takeover_steps = 40;
   c.weight_average = 0.0005f;  // units measured (and the best kept) on the weight average
   c.unit_episodes = 100;

@@ -105,17 +105,24 @@ long Trainer::collect_demonstrations() {
   return n;
 }
 
-bool Trainer::stuck(const std::deque<std::vector<float>>& recent,
-                    const std::vector<float>& obs) const {
-  if (config_.stuck_window == 0 || !demonstrator_.act ||
-      static_cast<int>(recent.size()) < config_.stuck_window) {
-    return false;
+bool Trainer::stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs,
+                    bool* stalled) const {
+  if (config_.stuck_window == 0 || !demonstrator_.act || recent.size() < 2) return false;
+  auto same = [&](const std::vector<float>& then) {
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (std::abs(obs[i] - then[i]) > config_.stuck_tolerance) return false;
+    }
+    return true;
+  };
+  // The newest is the previous step's: equal to it is a stall, but also the first step of a
+  // slow push, so it counts only together with an older match.
+  for (std::size_t k = 0; k + 1 < recent.size(); ++k) {
+    if (same(recent[k])) {
+      *stalled = same(recent.back());
+      return true;
+    }
   }
-  const std::vector<float>& then = recent.front();
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    if (std::abs(obs[i] - then[i]) > config_.stuck_tolerance) return false;
-  }
-  return true;
+  return false;
 }
 
 const Mlp& Trainer::measured() const {
@@ -183,9 +190,11 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       int takeover_left = 0;
       for (;;) {
         std::size_t a = 0;
-        if (takeover_left == 0 && stuck(recent, obs)) {
+        bool stalled = false;
+        if (takeover_left == 0 && stuck(recent, obs, &stalled)) {
           writer.cut(obs, replay_);
           if (demonstrator_.reset) demonstrator_.reset();
+          if (demonstrator_.take_over) demonstrator_.take_over(stalled);
           takeover_left = config_.takeover_steps;
           ++result.takeovers;
         }

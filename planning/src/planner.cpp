@@ -11,6 +11,7 @@
 #include "tsd/geometry/navmesh.hpp"
 #include "tsd/geometry/simplify.hpp"
 #include "tsd/geometry/workspace.hpp"
+#include "turn_room.hpp"
 
 namespace tsd::planning {
 namespace {
@@ -143,6 +144,9 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
       path = std::move(sharp);
     }
     waypoints = std::move(*path);
+  }
+  if (config.turn_room_m > 0) {
+    detail::make_turn_room(waypoints, clearance, config.turn_room_m, config.turn_shift_m);
   }
   const double pieces = polyline_length(waypoints) / config.lmax_m;
   if (pieces > kMaxSubgoals) {

@@ -26,6 +26,12 @@ void PlannerConfig::validate() const {
     throw Error(ErrorKind::kUsage, "mitre_detour",
                 fmt::format("must be ≥ 1, got {}", mitre_detour));
   }
+  if (!std::isfinite(turn_room_m) || turn_room_m < 0 || !std::isfinite(turn_shift_m) ||
+      turn_shift_m < 0) {
+    throw Error(ErrorKind::kUsage, "turn_room_m",
+                fmt::format("turn room and shift must be non-negative metres, got {} and {}",
+                            turn_room_m, turn_shift_m));
+  }
   if (arc_segments < 2 || arc_segments > 256) {
     throw Error(ErrorKind::kUsage, "arc_segments",
                 fmt::format("must be in [2, 256], got {}", arc_segments));

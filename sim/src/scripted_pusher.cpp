@@ -37,11 +37,7 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
     const bool still =
         distance(robot.p, last_check_.p) < 0.03 &&
         std::abs(wrap_angle(robot.theta - last_check_.theta)) < 0.2;  // turning is not stuck
-    if (!pushing_ && still) {
-      backoff_until_ = steps_ + 5;
-      reverse_until_ = steps_ + 5 + 6 * kStuckCheck;
-      reversed_ = !reversed_;
-    }
+    if (!pushing_ && still) back_off();
     last_check_ = robot;
   }
   if (steps_ < backoff_until_) return kB;

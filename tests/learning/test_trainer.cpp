@@ -84,7 +84,7 @@ TEST(Trainer, DemonstrationsAndNStepReturnsAlsoReachIt) {
   c.demo_episodes = 5;
   c.pretrain_updates = 200;
   c.dqn.margin_weight = 1.0f;
-  Demonstrator expert{{}, [] { return std::size_t{1}; }};  // always right
+  Demonstrator expert{{}, [] { return std::size_t{1}; }, {}};  // always right
   Trainer trainer(env, c, 2, expert);
   const TrainResult r = trainer.run();
   EXPECT_TRUE(r.reached_threshold);

@@ -17,6 +17,7 @@ learning::TrainResult short_run(std::uint64_t seed, double* before) {
   auto env = sim::PushEnv::sle(4, sim::EnvConfig{});
   learning::TrainConfig c = learning::fast_preset();
   c.demo_episodes = 30;
+  c.pretrain_updates = 500;
   c.unit_episodes = 30;
   c.iterations_per_episode = 40;
   c.test_episodes = 30;
@@ -25,7 +26,10 @@ learning::TrainResult short_run(std::uint64_t seed, double* before) {
   sim::ScriptedPusher pusher(env->config().sim);
   learning::Demonstrator expert{
       [&] { pusher.reset(); },
-      [&] { return pusher.act(env->world().robot(), env->world().pallet(), env->goal()); }};
+      [&] { return pusher.act(env->world().robot(), env->world().pallet(), env->goal()); },
+      [&](bool stalled) {
+        if (stalled) pusher.back_off();
+      }};
   learning::Trainer trainer(*env, c, seed, expert);
   if (before != nullptr) *before = trainer.evaluate(30, 777);
   return trainer.run();

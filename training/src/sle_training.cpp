@@ -45,11 +45,12 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
   sim::ScriptedPusher pusher(env.config().sim);
-  learning::Demonstrator expert{[&pusher] { pusher.reset(); },
-                                [&pusher, &env] {
-                                  return pusher.act(env.world().robot(), env.world().pallet(),
-                                                    env.goal());
-                                }};
+  learning::Demonstrator expert{
+      [&pusher] { pusher.reset(); },
+      [&pusher, &env] { return pusher.act(env.world().robot(), env.world().pallet(), env.goal()); },
+      [&pusher](bool stalled) {
+        if (stalled) pusher.back_off();
+      }};
   const auto t0 = std::chrono::steady_clock::now();
   learning::Trainer trainer(env, config, request.seed, expert);
   SleTrainingOutcome out;

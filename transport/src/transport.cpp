@@ -7,6 +7,7 @@
 #include <chrono>
 #include <climits>
 #include <mutex>
+#include <random>
 #include <thread>
 
 #include "tsd/core/error.hpp"
@@ -23,6 +24,7 @@ void TransportConfig::validate() const {
   at_least("stall_steps", stall_steps, 1);
   at_least("max_recoveries", max_recoveries, 0);
   at_least("backoff_steps", backoff_steps, 0);
+  at_least("max_turn_steps", max_turn_steps, 0);
   require_positive("progress_m", progress_m);
 }
 
@@ -100,6 +102,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   };
   keep();
   LegWatch leg;
+  int leg_recoveries = 0;
   leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
@@ -115,19 +118,30 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       }
       obs = env.set_goal(rec.subgoals[k]);
       leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
+      leg_recoveries = 0;
       continue;
     }
     obs = std::move(out.observation);
     const std::string failure = leg.step(d, config);
     if (failure.empty()) continue;
-    if (!config.recovery || rec.recoveries >= config.max_recoveries) {
+    if (!config.recovery || leg_recoveries >= config.max_recoveries) {
       rec.reason = failure;
       break;
     }
-    // Recovery: reverse out of whatever holds the robot, then re-plan from the pallet.
+    // Recovery: reverse out of whatever holds the robot, turn a random amount, re-plan from
+    // the pallet.
     ++rec.recoveries;
-    for (int i = 0; i < config.backoff_steps; ++i) {
-      obs = env.step(sim::kB).observation;
+    ++leg_recoveries;
+    std::mt19937_64 rng(
+        sim::episode_seed(seed ^ 0x5EC0'7E5ULL, static_cast<std::uint64_t>(rec.recoveries)));
+    const int turn =
+        config.max_turn_steps > 0
+            ? static_cast<int>(rng() % static_cast<std::uint64_t>(2 * config.max_turn_steps + 1)) -
+                  config.max_turn_steps
+            : 0;
+    for (int i = 0; i < config.backoff_steps + std::abs(turn); ++i) {
+      const std::size_t a = i < config.backoff_steps ? sim::kB : (turn > 0 ? sim::kLT : sim::kRT);
+      obs = env.step(a).observation;
       keep();
     }
     if (task.replan) {

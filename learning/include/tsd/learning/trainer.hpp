@@ -35,8 +35,9 @@ struct TrainConfig {
       0;  ///< updates on the demonstrations alone before the first episode (DQfD)
   std::size_t demo_capacity = 1'000'000;  ///< the demonstrations' own, permanent memory
   /// Expert take-over: when the agent's observation comes back to (within stuck_tolerance of)
-  /// what it was stuck_window steps before — stalled, or looping — the demonstrator drives for
-  /// takeover_steps and those steps become demonstrations. 0: never (the paper).
+  /// one it had 2 to stuck_window steps before — stalled, dithering or spinning on the spot —
+  /// the demonstrator drives for takeover_steps and those steps become demonstrations.
+  /// 0: never (the paper).
   int stuck_window = 0;
   float stuck_tolerance = 0.01f;  ///< largest |Δ| of any observation entry that counts as "same"
   int takeover_steps = 40;
@@ -86,6 +87,9 @@ struct TrainProgress {
 struct Demonstrator {
   std::function<void()> reset;       ///< called at the start of each demonstrated episode
   std::function<std::size_t()> act;  ///< the expert's action in the environment's current state
+  /// Called when the expert takes over a stuck agent; `stalled`: the observation has stopped
+  /// changing (rather than looping). May be empty.
+  std::function<void(bool stalled)> take_over;
 };
 
 /// Trains a DQN on `env` (Algorithm 1). Deterministic for a given seed: the episode seeds, the
@@ -108,9 +112,10 @@ class Trainer {
   double update(Batch& batch);
   /// The network that is measured and kept.
   const Mlp& measured() const;
-  /// Whether the agent is stalled or looping: obs is within stuck_tolerance of the oldest of
-  /// the last stuck_window observations.
-  bool stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs) const;
+  /// Whether the agent is stalled or looping: obs is within stuck_tolerance of one of the last
+  /// stuck_window observations but the newest; `stalled` says whether it is also the newest's.
+  bool stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs,
+             bool* stalled) const;
 
   Environment& env_;
   TrainConfig config_;

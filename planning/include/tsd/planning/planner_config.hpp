@@ -30,6 +30,12 @@ struct PlannerConfig {
   /// from corners) is taken unless it is more than this factor longer than the exact shortest
   /// path, whose turns are many short chords around each corner (≥ 1).
   double mitre_detour = 1.10;
+  /// Ours, for the pusher: move every turn of the route (an interior waypoint, before legs are
+  /// split) by at most turn_shift_m so that the pallet there is turn_room_m farther from every
+  /// wall than the clearance, if the corridor allows, moving it as little as possible. The robot
+  /// has to get round the pallet at a turn. 0: off (the paper's and auto's own waypoints).
+  double turn_room_m = 0.0;
+  double turn_shift_m = 1.5;  ///< m (≥ 0)
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;

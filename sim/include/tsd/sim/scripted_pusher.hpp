@@ -27,6 +27,13 @@ class ScriptedPusher {
  public:
   explicit ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config = {});
   /// Forgets the phase (call at each episode start).
+  /// Told that the robot is stalled (against something it cannot see): backs off first, then
+  /// goes round the other way, as when it finds itself stuck.
+  void back_off() {
+    backoff_until_ = steps_ + 5;
+    reverse_until_ = steps_ + 5 + 6 * kStuckCheck;
+    reversed_ = !reversed_;
+  }
   void reset() {
     pushing_ = escaping_ = reversed_ = false;
     steps_ = backoff_until_ = reverse_until_ = 0;

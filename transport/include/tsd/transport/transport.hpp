@@ -35,11 +35,13 @@ struct TransportConfig {
   /// Control steps without the pallet getting progress_m closer to its sub-goal that end a leg.
   int stall_steps = 400;
   double progress_m = 0.1;  ///< m
-  /// Going past the paper: when a leg fails, back off, re-plan from where the pallet is and
-  /// go on, at most max_recoveries times per trial. False: the paper's behaviour.
+  /// Going past the paper: when a leg fails, back off, turn a random amount (so a
+  /// deterministic policy does not meet the same state again), re-plan from where the pallet
+  /// is and go on, at most max_recoveries times per leg. False: the paper's behaviour.
   bool recovery = true;
-  int max_recoveries = 3;
+  int max_recoveries = 3;  ///< per leg
   int backoff_steps = 10;  ///< control steps of reversing (0.06 m each) when recovering
+  int max_turn_steps = 8;  ///< then up to this many steps of turning in place, either way
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -53,7 +55,7 @@ struct TrialRecord {
   std::string reason;  ///< "success", "step_limit", "no_progress"
   int steps = 0;
   int legs_done = 0;  ///< sub-goals reached
-  int recoveries = 0;
+  int recoveries = 0;  ///< over the whole trial
   double object_distance_m = 0.0;
   double robot_distance_m = 0.0;
   double time_s = 0.0;            ///< simulated

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Writes the paper's Tables 3-5 beside ours into docs/results.md, from scripts/reproduce's raw
+outputs. Usage: results_tables.py OUT_DIR RESULTS_MD TRIALS E2E_UNITS"""
+import datetime
+import json
+import os
+import subprocess
+import sys
+
+out, results, trials, e2e_units = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+MAPS = [("corridor", "Long corridor"), ("simple_polygon", "Simple polygon"),
+        ("complex_polygon", "Complex polygon"), ("maze", "Maze")]
+CONFIGS = [(6, 2), (8, 2), (8, 4), (12, 2), (12, 4), (12, 6)]
+# The paper's Table 5: (successes, object travel m, robot travel m) of 200 trials.
+PAPER5 = {
+    "corridor": [(127, 37.47, 36.42), (143, 29.55, 28.86), (193, 26.94, 26.02),
+                 (131, 27.82, 27.82), (183, 20.20, 19.75), (200, 19.93, 19.33)],
+    "simple_polygon": [(196, 27.45, 27.00), (196, 22.61, 22.25), (146, 22.25, 22.39),
+                       (190, 21.32, 21.11), (195, 17.15, 16.75), (191, 18.08, 17.88)],
+    "complex_polygon": [(150, 59.97, 61.67), (166, 59.53, 61.10), (166, 56.72, 57.46),
+                        (179, 54.33, 55.47), (177, 47.75, 48.78), (157, 56.71, 57.14)],
+    "maze": [(192, 151.06, 150.05), (198, 125.18, 124.08), (135, 134.40, 133.41),
+             (200, 116.70, 115.58), (200, 102.38, 101.46), (196, 98.57, 97.91)],
+}
+PAPER4 = {"corridor": (133, 23.59, 23.21), "simple_polygon": (0, None, None),
+          "complex_polygon": (0, None, None), "maze": (0, None, None)}
+PAPER3 = {6: ("100/100", 2000), 8: ("99/100", 4000), 12: ("100/100", 8000)}
+
+
+def load(name):
+    with open(os.path.join(out, name + ".json")) as f:
+        return json.load(f)
+
+
+def rate(d):
+    if d.get("failed"):
+        return "no route"
+    return f"{d['successes']}/{d['trials']} ({d['success_rate']:.2f})"
+
+
+def travel(d):
+    if d.get("failed") or d["successes"] == 0:
+        return "-", "-"
+    return f"{d['mean_object_distance_m']:.2f} m", f"{d['mean_robot_distance_m']:.2f} m"
+
+
+def paper_cell(p, n=200):
+    k, o, r = p
+    return f"{k}/{n} ({k / n:.2f})", "-" if o is None else f"{o:.2f} m", "-" if r is None else f"{r:.2f} m"
+
+
+commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                        text=True).stdout.strip() or "unknown"
+lines = [
+    "<!-- reproduce:begin (written by scripts/reproduce; do not edit by hand) -->",
+    f"## The paper's tables, reproduced (`scripts/reproduce`, {datetime.date.today()}, commit {commit})",
+    "",
+    f"{trials} trials per row, seed 1. Our rows come from the commands in `scripts/reproduce`;",
+    "the raw summaries are in `out/reproduce/`.",
+    "",
+    "### Table 3: training in the SLE",
+    "",
+    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours: episodes | ours: wall time | scripted pusher |",
+    "| --- | --- | --- | --- | --- | --- | --- |",
+]
+for s in (6, 8, 12):
+    with open(f"models/sle{s}/model.json") as f:
+        meta = json.load(f)
+    ev = load(f"table3_sle{s}")
+    sc = load(f"table3_scripted{s}")
+    tr = meta["training"]
+    lines.append(f"| {s} m | {PAPER3[s][0]} | {PAPER3[s][1]} | {ev['successes']}/{ev['trials']} | "
+                 f"{tr['episodes']} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} |")
+lines += ["", "Ours: `tsdtrain --eval models/sleL --sle L --trials 100 --seed 2023` (episodes the",
+          "training never saw); episodes and wall time from the model's `model.json`.", "",
+          "### Table 4: end-to-end DQN (no sub-goals)", "",
+          f"Trained with `tsdtrain --map MAP --end-to-end --max-units {e2e_units}` ({e2e_units * 100} "
+          "episodes of up to 3,000 steps), evaluated by `tsdtransport MAP --end-to-end --no-recovery`.",
+          "",
+          "| environment | paper: success | paper: object / robot travel | ours: success | ours: object / robot travel |",
+          "| --- | --- | --- | --- | --- |"]
+for key, title in MAPS:
+    d = load(f"t4_{key}")
+    pr, po, prr = paper_cell(PAPER4[key])
+    o, r = travel(d)
+    lines.append(f"| {title} | {pr} | {po} / {prr} | {rate(d)} | {o} / {r} |")
+lines += ["", "### Table 5: transport via sub-goals", "",
+          "\"as the paper\": `--method paper --no-recovery` (Algorithms 2-5). \"ours\": the same",
+          "sub-goals with recovery (back off, re-plan from the pallet, go on; at most 3 times).",
+          "", "| environment | SLE | L_max^w | paper: success | paper: object / robot | as the paper: success | as the paper: object / robot | ours: success | ours: object / robot |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+for key, title in MAPS:
+    for i, (s, l) in enumerate(CONFIGS):
+        pr, po, prr = paper_cell(PAPER5[key][i])
+        a = load(f"t5_{key}_paper_{s}_{l}")
+        b = load(f"t5_{key}_ours_{s}_{l}")
+        ao, ar = travel(a)
+        bo, br = travel(b)
+        lines.append(f"| {title} | {s} m | {l} m | {pr} | {po} / {prr} | {rate(a)} | {ao} / {ar} | "
+                     f"{rate(b)} | {bo} / {br} |")
+lines += ["", "The scripted pusher on the same sub-goals (`--policy scripted --method paper`, recovery on):",
+          "", "| environment | L_max^w | success | object / robot |", "| --- | --- | --- | --- |"]
+for key, title in MAPS:
+    for l in (2, 4):
+        d = load(f"t5_{key}_scripted_{l}")
+        o, r = travel(d)
+        lines.append(f"| {title} | {l} m | {rate(d)} | {o} / {r} |")
+lines.append("<!-- reproduce:end -->")
+block = "\n".join(lines) + "\n"
+
+text = open(results).read() if os.path.exists(results) else "# Results\n"
+begin, end = text.find("<!-- reproduce:begin"), text.find("<!-- reproduce:end -->")
+if begin >= 0 and end >= 0:
+    text = text[:begin] + block + text[end + len("<!-- reproduce:end -->\n"):]
+else:
+    text = text.rstrip("\n") + "\n\n" + block
+tmp = results + ".tmp"
+with open(tmp, "w") as f:
+    f.write(text)
+os.replace(tmp, results)
