@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
   app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
       ->check(CLI::IsMember({"paper", "auto"}))
       ->default_val(method);
+  app.add_option("--turn-room", config.turn_room_m,
+                 "move each turn of the route (up to 1.5 m) so the pallet has this much more "
+                 "room than the clearance there, m (0: off; tsdtransport uses 0.5)")
+      ->default_val(config.turn_room_m);
   app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--geojson", geojson_path, "write the GeoJSON here ('-' for stdout)");

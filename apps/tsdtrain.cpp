@@ -114,8 +114,12 @@ int main(int argc, char** argv) {
     if (bar) std::cerr << '\n';
     if (!quiet) {
       for (const auto& u : out.result.units) {
-        std::cerr << fmt::format("unit {}: {} episodes, success {:.2f}, ε {:.2f}, loss {:.4f}\n",
-                                 u.unit, u.episodes, u.success_rate, u.epsilon, u.mean_loss);
+        std::cerr << fmt::format("unit {}: {} episodes, success {:.2f}{}, ε {:.2f}, loss {:.4f}\n",
+                                 u.unit, u.episodes, u.success_rate,
+                                 u.confirm_rate < 0
+                                     ? std::string()
+                                     : fmt::format(" (confirmation {:.3f})", u.confirm_rate),
+                                 u.epsilon, u.mean_loss);
       }
       std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}; {:.0f} s\n",
                                out_dir, out.result.best_unit, out.result.best_success,

@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   std::string policy_name;
   planning::PlannerConfig plan_config;
   transport::TransportConfig config;
-  std::string method = "auto";
+  std::string method = "paper";
+  plan_config.turn_room_m = 0.5;
   std::size_t trials = 200;
   std::uint64_t seed = 1;
   int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -72,9 +73,12 @@ int main(int argc, char** argv) {
   model_opt->excludes(policy_opt);
   app.add_option("--lmax", plan_config.lmax_m, "L_max^w: longest leg between sub-goals, m")
       ->default_val(plan_config.lmax_m);
-  app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
-      ->check(CLI::IsMember({"paper", "auto"}))
-      ->default_val(method);
+  auto* method_opt =
+      app.add_option("--method", method,
+                     "paper: Algorithms 2-4 (default; auto when its midpoint graph does not "
+                     "connect); auto: shortest path with clearance")
+          ->check(CLI::IsMember({"paper", "auto"}))
+          ->default_val(method);
   app.add_option("--clearance", plan_config.clearance_m, "object centre to walls, m")
       ->default_val(plan_config.clearance_m);
   app.add_option("--turn-room", plan_config.turn_room_m,
@@ -153,16 +157,31 @@ int main(int argc, char** argv) {
       if (e2e_flag->count() > 0 && !leg_steps_given)
         config.leg_step_limit = training::kEndToEndSteps;
     }
-    const planning::PlanResult plan = [&] {
+    auto plan_with = [&](const planning::PlannerConfig& c) {
       try {
-        return planning::plan_route(map, plan_config, ends);
+        return planning::plan_route(map, c, ends);
       } catch (const Error& e) {
         if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
           throw Error(e.kind(), map_path, e.what());
         }
         throw;
       }
-    }();
+    };
+    planning::PlanResult plan = plan_with(plan_config);
+    if (!plan.ok && plan_config.method == planning::Method::kPaper && method_opt->count() == 0) {
+      // The default: the paper's sub-goals where its midpoint graph reaches, else ours.
+      planning::PlannerConfig fallback = plan_config;
+      fallback.method = planning::Method::kAuto;
+      if (planning::PlanResult second = plan_with(fallback); second.ok) {
+        if (!quiet) {
+          std::cerr << "tsdtransport: " << map_path << ": " << plan.message
+                    << "; planning with --method auto instead\n";
+        }
+        plan = std::move(second);
+        plan_config = fallback;
+        method = "auto";
+      }
+    }
     if (!plan.ok) {
       tsd::apps::print_error(program, map_path, "no feasible route: " + plan.message);
       return 1;

@@ -32,6 +32,7 @@ void TrainConfig::validate() const {
   at_least("pretrain_updates", pretrain_updates, 0);
   at_least("stuck_window", stuck_window, 0);
   at_least("takeover_steps", takeover_steps, 1);
+  at_least("confirm_episodes", confirm_episodes, 0);
   if (!(weight_average >= 0 && weight_average < 1)) {
     throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
   }
@@ -253,13 +254,22 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     rec.mean_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
     rec.success_rate =
         evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
+    rec.pooled_rate = rec.success_rate;
+    if (rec.success_rate >= config_.success_threshold && config_.confirm_episodes > 0) {
+      rec.confirm_rate =
+          evaluate(config_.confirm_episodes,
+                   eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
+      rec.pooled_rate =
+          (rec.success_rate * config_.test_episodes + rec.confirm_rate * config_.confirm_episodes) /
+          (config_.test_episodes + config_.confirm_episodes);
+    }
     result.units.push_back(rec);
-    if (rec.success_rate > result.best_success) {
-      result.best_success = rec.success_rate;
+    if (rec.pooled_rate > result.best_success) {
+      result.best_success = rec.pooled_rate;
       result.best_unit = unit;
       result.best_params = measured().params();
     }
-    if (rec.success_rate >= config_.success_threshold) {
+    if (rec.pooled_rate >= config_.success_threshold) {
       result.reached_threshold = true;
       break;
     }

@@ -91,7 +91,9 @@ EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
         s.robot_length_m / 2 + config_.room_behind_m;
     const Pose pusher{pallet.p - behind * u, std::atan2(u.y, u.x)};
     world_->place(pusher, pallet);
-    if (world_->robot_wall_gap(kWallSearch) < gap || world_->pallet_wall_gap(kWallSearch) < gap) {
+    const double pallet_gap = std::max(gap, config_.pallet_wall_gap_m);
+    if (world_->robot_wall_gap(kWallSearch) < gap ||
+        world_->pallet_wall_gap(std::max(kWallSearch, pallet_gap + 0.01)) < pallet_gap) {
       continue;
     }
     world_->place(robot, pallet);

@@ -63,10 +63,13 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
       env, greedy_policy(std::make_shared<const learning::Mlp>(best)),
       static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false);
 
-  std::string csv = "unit,episodes,env_steps,updates,success_rate,epsilon,mean_loss\n";
+  std::string csv =
+      "unit,episodes,env_steps,updates,success_rate,confirm_rate,pooled_rate,epsilon,mean_loss\n";
   for (const auto& u : out.result.units) {
-    csv += fmt::format("{},{},{},{},{:.4f},{:.4f},{:.6f}\n", u.unit, u.episodes, u.env_steps,
-                       u.updates, u.success_rate, u.epsilon, u.mean_loss);
+    csv += fmt::format("{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.6f}\n", u.unit, u.episodes,
+                       u.env_steps, u.updates, u.success_rate,
+                       u.confirm_rate < 0 ? std::string() : fmt::format("{:.4f}", u.confirm_rate),
+                       u.pooled_rate, u.epsilon, u.mean_loss);
   }
   const long episodes = out.result.units.empty() ? 0 : out.result.units.back().episodes;
   modelio::ModelInfo info;

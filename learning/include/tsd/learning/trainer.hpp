@@ -45,6 +45,10 @@ struct TrainConfig {
   /// gradient step; the units are then measured, and the best kept, on the average. 0: the
   /// active network itself (the paper).
   float weight_average = 0.0f;
+  /// When a unit reaches the threshold, it is measured again on this many further fresh
+  /// episodes, and training stops only if both together still reach it (a deterministic
+  /// policy's rate over N_test episodes has a few per cent of noise). 0: stop at once (paper).
+  int confirm_episodes = 0;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -57,6 +61,8 @@ struct UnitRecord {
   long env_steps = 0;  ///< environment steps so far
   long updates = 0;    ///< gradient steps so far
   double success_rate = 0.0;
+  double confirm_rate = -1.0;  ///< over confirm_episodes more, when measured (−1: not)
+  double pooled_rate = 0.0;    ///< both measurements together: what selection and stopping use
   float epsilon = 0.0f;
   double mean_loss = 0.0;  ///< over this unit's updates
 };

@@ -20,6 +20,10 @@ struct EnvConfig {
   /// m, the pallet is placed only where the robot fits behind it on the side away from the goal
   /// (a pallet flush against a wall cannot be pushed off it by a robot that only pushes).
   double room_behind_m = 0.2;
+  /// m, least gap between the pallet's footprint and every wall at the start: the robot's width
+  /// and twice ε_margin, so it can drive all the way round the pallet (the paper does not say
+  /// how it placed the object; docs/paper-mapping.md). place_gap_m allows every start.
+  double pallet_wall_gap_m = 0.506;
 };
 
 /// An episode's start: the robot's and the pallet's poses.
