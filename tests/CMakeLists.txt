@@ -47,8 +47,9 @@ add_executable(modelio_tests modelio/test_model_dir.cpp)
 target_link_libraries(modelio_tests PRIVATE tsd::modelio GTest::gtest_main)
 gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT 120)
 
-add_executable(training_tests training/test_sle_training.cpp)
-target_link_libraries(training_tests PRIVATE tsd::training GTest::gtest_main)
+add_executable(training_tests training/test_sle_training.cpp training/test_shipped_models.cpp)
+target_link_libraries(training_tests PRIVATE tsd::training nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(training_tests PRIVATE TSD_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 gtest_discover_tests(training_tests PROPERTIES TIMEOUT 600)
 
 add_executable(make_test_model apps/make_test_model.cpp)
@@ -59,9 +60,10 @@ add_test(NAME cli.tsdtrain
 set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT 300)
 
 add_executable(transport_tests transport/test_transport.cpp)
-target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning nlohmann_json::nlohmann_json
-                                              GTest::gtest_main)
-target_compile_definitions(transport_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
+target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning tsd::training
+                                              nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(transport_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}"
+                                                   TSD_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 gtest_discover_tests(transport_tests PROPERTIES TIMEOUT 300)
 add_test(NAME cli.tsdtransport
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtransport_cli.sh $<TARGET_FILE:tsdtransport>

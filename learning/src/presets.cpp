@@ -38,7 +38,7 @@ TrainConfig fast_preset() {
   c.epsilon_start = 0.5f;
   c.epsilon_end = 0.05f;
   c.epsilon_decay_episodes = 300;
-  c.confirm_episodes = 200;  // a unit at the threshold must hold it on 200 more episodes
+  c.confirm_episodes = 500;  // a unit at the threshold must hold it on 500 more episodes
   c.max_units = 40;
   return c;
 }

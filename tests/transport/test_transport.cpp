@@ -10,14 +10,15 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 
 namespace tsd::transport {
 namespace {
 
-TransportTask corridor_task() {
+TransportTask corridor_task(planning::PlannerConfig config = {}) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/corridor.wkt");
-  const planning::PlanResult plan = planning::plan_route(map, planning::PlannerConfig{});
+  const planning::PlanResult plan = planning::plan_route(map, config);
   EXPECT_TRUE(plan.ok);
   TransportTask t;
   t.workspace = plan.route.workspace;
@@ -57,6 +58,17 @@ TEST(Transport, ScriptedPusherCrossesTheCorridor) {
     // The pallet went at least the straight distance from start to goal.
     EXPECT_GE(r.object_distance_m, distance(task.start, task.subgoals.back()) - 0.3);
   }
+}
+
+TEST(Transport, AShippedModelCrossesTheCorridor) {
+  planning::PlannerConfig config;
+  config.method = planning::Method::kPaper;
+  config.turn_room_m = 0.5;
+  const TransportTask task = corridor_task(config);
+  const TransportSummary s =
+      run_trials(task, training::model_policy(std::string(TSD_MODELS_DIR) + "/sle8"),
+                 TransportConfig{}, 5, 11, 2, {}, {});
+  EXPECT_GE(s.successes, 4u);
 }
 
 TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {
