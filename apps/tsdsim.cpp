@@ -38,6 +38,11 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_option("--svg", svg_path, "draw the trajectories here");
   app.add_flag("--quiet", quiet, "no progress output");
+  sim::EnvConfig config;
+  app.add_option("--start-gap", config.pallet_wall_gap_m,
+                 "least gap between the pallet and the walls at the start, m (0.05: every start)")
+      ->default_val(config.pallet_wall_gap_m)
+      ->check(CLI::Range(0.0, 10.0));
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     if (sle_opt->count() == 0 && map_opt->count() == 0) {
@@ -54,7 +59,6 @@ int main(int argc, char** argv) {
     } else {
       policy = training::model_policy(policy_name);
     }
-    sim::EnvConfig config;
     std::unique_ptr<sim::PushEnv> env;
     std::string where;
     if (sle_opt->count() > 0) {

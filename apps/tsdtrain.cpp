@@ -52,17 +52,22 @@ int main(int argc, char** argv) {
                "train directly in a map towards its goal (the paper's Table 4)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
-    if (!resume.empty()) {
-      throw Error(ErrorKind::kUsage, "--resume", "checkpoints are not written yet (issue 4)");
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+    if (!resume.empty() &&
+        (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end || !eval_dir.empty())) {
+      throw Error(ErrorKind::kUsage, "--resume",
+                  "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
+                  "--map or --eval with it");
     }
-    if (end_to_end != !map_path.empty()) {
+    if (resume.empty() && end_to_end != !map_path.empty()) {
       throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
     }
     if (end_to_end && (sle > 0 || !eval_dir.empty())) {
       throw Error(ErrorKind::kUsage, "--end-to-end",
                   "trains in a map: no --sle; evaluate with tsdtransport --end-to-end");
     }
-    if (sle <= 0 && !end_to_end) {
+    if (sle <= 0 && !end_to_end && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
     }
     if (!eval_dir.empty()) {
@@ -76,7 +81,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (out_dir.empty()) {
+    if (out_dir.empty() && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--out", "give the model directory to write");
     }
     training::SleTrainingRequest req;
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
     req.seed = seed;
     req.out_dir = out_dir;
     req.max_units = max_units;
-    for (int i = 0; i < argc; ++i) req.command += (i ? " " : "") + std::string(argv[i]);
+    req.command = command;
     const bool bar = !quiet && ::isatty(2);
     const auto progress = [bar](const learning::TrainProgress& p) {
       if (!bar || p.episode % 5 != 0) return;
@@ -100,7 +105,10 @@ int main(int argc, char** argv) {
           p.elapsed_s, left);
     };
     training::SleTrainingOutcome out;
-    if (end_to_end) {
+    if (!resume.empty()) {
+      out = training::resume_training(resume, command, progress);
+      out_dir = resume;
+    } else if (end_to_end) {
       const geometry::Map map = geometry::read_map_file(map_path);
       if (!map.start || !map.goal) {
         throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "state_io.hpp"
+
 namespace tsd::learning {
 
 Adam::Adam(const MlpParams& like, const AdamConfig& config)
@@ -24,6 +26,18 @@ void Adam::step(MlpParams& params, const MlpParams& grads) {
     update(params.weights[l], grads.weights[l], m_.weights[l], v_.weights[l]);
     update(params.biases[l], grads.biases[l], m_.biases[l], v_.biases[l]);
   }
+}
+
+void Adam::save(detail::StateWriter& out) const {
+  out.pod(static_cast<std::int64_t>(t_));
+  out.params(m_);
+  out.params(v_);
+}
+
+void Adam::load(detail::StateReader& in) {
+  t_ = static_cast<long>(in.pod<std::int64_t>());
+  in.params(m_);
+  in.params(v_);
 }
 
 }  // namespace tsd::learning

@@ -1,5 +1,7 @@
 #include "tsd/learning/dqn.hpp"
 
+#include "state_io.hpp"
+
 namespace tsd::learning {
 
 DqnLearner::DqnLearner(const DqnConfig& config, std::uint64_t seed)
@@ -8,6 +10,18 @@ DqnLearner::DqnLearner(const DqnConfig& config, std::uint64_t seed)
       target_(active_),  // Algorithm 1, lines 10–11: θ′ and θ start identical
       adam_(active_.params(), config.adam),
       grads_(active_.params().zeros_like()) {}
+
+void DqnLearner::save(detail::StateWriter& out) const {
+  out.params(active_.params());
+  out.params(target_.params());
+  adam_.save(out);
+}
+
+void DqnLearner::load(detail::StateReader& in) {
+  in.params(active_.params());
+  in.params(target_.params());
+  adam_.load(in);
+}
 
 void DqnLearner::sync_target() {
   target_.params() = active_.params();

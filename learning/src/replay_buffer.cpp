@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "state_io.hpp"
+
 namespace tsd::learning {
 
 ReplayBuffer::ReplayBuffer(std::size_t capacity, std::size_t obs_size)
@@ -27,6 +29,33 @@ void ReplayBuffer::add(std::span<const float> obs, int action, float reward,
   discount_[next_] = discount;
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
+}
+
+void ReplayBuffer::save(detail::StateWriter& out) const {
+  out.pod(static_cast<std::uint64_t>(capacity_));
+  out.pod(static_cast<std::uint64_t>(obs_size_));
+  out.pod(static_cast<std::uint64_t>(size_));
+  out.pod(static_cast<std::uint64_t>(next_));
+  out.vec(obs_, size_ * obs_size_);
+  out.vec(next_obs_, size_ * obs_size_);
+  out.vec(actions_, size_);
+  out.vec(rewards_, size_);
+  out.vec(discount_, size_);
+}
+
+void ReplayBuffer::load(detail::StateReader& in) {
+  if (in.pod<std::uint64_t>() != capacity_ || in.pod<std::uint64_t>() != obs_size_) {
+    detail::StateReader::fail("a replay memory of another size");
+  }
+  size_ = in.pod<std::uint64_t>();
+  next_ = in.pod<std::uint64_t>();
+  if (size_ > capacity_ || next_ >= capacity_)
+    detail::StateReader::fail("a replay memory overfull");
+  in.vec(obs_, size_ * obs_size_);
+  in.vec(next_obs_, size_ * obs_size_);
+  in.vec(actions_, size_);
+  in.vec(rewards_, size_);
+  in.vec(discount_, size_);
 }
 
 void ReplayBuffer::sample(std::size_t batch, std::mt19937_64& rng, Batch& out, bool demo) const {

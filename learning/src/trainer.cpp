@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <sstream>
 #include <string>
 
 #include "n_step.hpp"
+#include "state_io.hpp"
 #include "tsd/core/error.hpp"
 
 namespace tsd::learning {
@@ -24,6 +26,7 @@ void TrainConfig::validate() const {
   at_least("batch", static_cast<long>(batch), 1);
   at_least("replay_capacity", static_cast<long>(replay_capacity), 1);
   at_least("max_units", max_units, 1);
+  at_least("min_units", min_units, 1);
   if (!(success_threshold >= 0 && success_threshold <= 1)) {
     throw Error(ErrorKind::kUsage, "success_threshold", "must be in [0, 1]");
   }
@@ -162,25 +165,36 @@ void Trainer::sample(Batch& batch) {
   }
 }
 
-TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_episode) {
+TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_episode,
+                         const std::function<void(const Trainer&)>& on_unit) {
   const auto t0 = std::chrono::steady_clock::now();
-  TrainResult result;
-  long episode = 0;
-  long env_steps = 0;
+  auto elapsed = [&] {
+    return elapsed_before_s_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  TrainResult& result = result_;
+  long& episode = episode_;
+  long& env_steps = env_steps_;
   Batch batch;
   // Evaluation episodes use their own seeds, never seen in training.
   const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
-  result.demo_transitions = collect_demonstrations();
-  // DQfD's pre-training: learn from the demonstrations alone first.
-  for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
-    update(batch);
-    if ((i + 1) % 400 == 0) dqn_.sync_target();
+  if (!started_) {
+    result.demo_transitions = collect_demonstrations();
+    // DQfD's pre-training: learn from the demonstrations alone first.
+    for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
+      update(batch);
+      if ((i + 1) % 400 == 0) dqn_.sync_target();
+    }
+    dqn_.sync_target();
+    average_.params() = dqn_.active().params();
+    started_ = true;
   }
-  dqn_.sync_target();
-  average_.params() = dqn_.active().params();
+  // Episodes end with their n-step windows flushed, so a unit boundary holds none.
   detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
   detail::NStepWriter expert_writer(config_.n_step, config_.dqn.gamma);
-  for (int unit = 1; unit <= config_.max_units; ++unit) {
+  const bool already_done =
+      result.reached_threshold && static_cast<int>(result.units.size()) >= config_.min_units;
+  for (int unit = next_unit_; unit <= config_.max_units && !already_done; ++unit) {
     double loss_sum = 0.0;
     long loss_count = 0;
     for (int e = 0; e < config_.unit_episodes; ++e, ++episode) {
@@ -240,7 +254,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
         p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
         p.recent_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
         p.env_steps = env_steps;
-        p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        p.elapsed_s = elapsed();
         on_episode(p);
       }
     }
@@ -269,12 +283,81 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       result.best_unit = unit;
       result.best_params = measured().params();
     }
-    if (rec.pooled_rate >= config_.success_threshold) {
-      result.reached_threshold = true;
-      break;
-    }
+    next_unit_ = unit + 1;
+    elapsed_s_ = elapsed();
+    const bool stop = result.best_success >= config_.success_threshold;
+    if (stop) result.reached_threshold = true;
+    if (on_unit) on_unit(*this);
+    if (stop && unit >= config_.min_units) break;
   }
+  elapsed_s_ = elapsed();
   return result;
+}
+
+namespace {
+constexpr std::uint64_t kCheckpointMagic = 0x31544B435F445354ULL;  // "TSD_CKT1"
+}  // namespace
+
+std::string Trainer::checkpoint() const {
+  detail::StateWriter out;
+  out.pod(kCheckpointMagic);
+  out.pod(seed_);
+  out.pod(static_cast<std::uint8_t>(started_));
+  out.pod(static_cast<std::int32_t>(next_unit_));
+  out.pod(static_cast<std::int64_t>(episode_));
+  out.pod(static_cast<std::int64_t>(env_steps_));
+  out.pod(elapsed_s_);
+  std::ostringstream rng;
+  rng << rng_;
+  out.text(rng.str());
+  dqn_.save(out);
+  out.params(average_.params());
+  replay_.save(out);
+  demos_.save(out);
+  // The units so far.
+  out.pod(static_cast<std::uint8_t>(result_.reached_threshold));
+  out.pod(result_.best_success);
+  out.pod(static_cast<std::int32_t>(result_.best_unit));
+  out.pod(static_cast<std::int64_t>(result_.demo_transitions));
+  out.pod(static_cast<std::int64_t>(result_.takeovers));
+  out.pod(static_cast<std::uint64_t>(!result_.best_params.weights.empty()));
+  if (!result_.best_params.weights.empty()) out.params(result_.best_params);
+  out.pod(static_cast<std::uint64_t>(result_.units.size()));
+  for (const UnitRecord& u : result_.units) out.pod(u);
+  return out.bytes();
+}
+
+void Trainer::restore(const std::string& bytes) {
+  detail::StateReader in(bytes);
+  if (in.pod<std::uint64_t>() != kCheckpointMagic)
+    detail::StateReader::fail("no checkpoint header");
+  if (in.pod<std::uint64_t>() != seed_) detail::StateReader::fail("another seed");
+  started_ = in.pod<std::uint8_t>() != 0;
+  next_unit_ = in.pod<std::int32_t>();
+  episode_ = in.pod<std::int64_t>();
+  env_steps_ = in.pod<std::int64_t>();
+  elapsed_before_s_ = elapsed_s_ = in.pod<double>();
+  std::istringstream rng(in.text());
+  rng >> rng_;
+  if (!rng) detail::StateReader::fail("a corrupt random state");
+  dqn_.load(in);
+  in.params(average_.params());
+  replay_.load(in);
+  demos_.load(in);
+  result_ = TrainResult{};
+  result_.reached_threshold = in.pod<std::uint8_t>() != 0;
+  result_.best_success = in.pod<double>();
+  result_.best_unit = in.pod<std::int32_t>();
+  result_.demo_transitions = in.pod<std::int64_t>();
+  result_.takeovers = in.pod<std::int64_t>();
+  if (in.pod<std::uint64_t>() != 0) {
+    result_.best_params = dqn_.active().params();
+    in.params(result_.best_params);
+  }
+  const auto n = in.pod<std::uint64_t>();
+  if (n > 1'000'000) detail::StateReader::fail("too many units");
+  for (std::uint64_t k = 0; k < n; ++k) result_.units.push_back(in.pod<UnitRecord>());
+  if (!in.done()) detail::StateReader::fail("trailing bytes");
 }
 
 }  // namespace tsd::learning

@@ -60,8 +60,8 @@ lines = [
     "",
     "### Table 3: training in the SLE",
     "",
-    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours: episodes | ours: wall time | scripted pusher |",
-    "| --- | --- | --- | --- | --- | --- | --- |",
+    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours: episodes | ours: wall time | scripted pusher | ours, every start | scripted, every start |",
+    "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
 ]
 for s in (6, 8, 12):
     with open(f"models/sle{s}/model.json") as f:
@@ -69,10 +69,17 @@ for s in (6, 8, 12):
     ev = load(f"table3_sle{s}")
     sc = load(f"table3_scripted{s}")
     tr = meta["training"]
+    ea = load(f"table3_sle{s}_all")
+    sa = load(f"table3_scripted{s}_all")
     lines.append(f"| {s} m | {PAPER3[s][0]} | {PAPER3[s][1]} | {ev['successes']}/{ev['trials']} | "
-                 f"{tr['episodes']} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} |")
+                 f"{tr['episodes']} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} | "
+                 f"{ea['successes']}/{ea['trials']} | {sa['successes']}/{sa['trials']} |")
 lines += ["", "Ours: `tsdtrain --eval models/sleL --sle L --trials 100 --seed 2023` (episodes the",
-          "training never saw); episodes and wall time from the model's `model.json`.", "",
+          "training never saw); episodes and wall time from the model's `model.json` (training",
+          "includes the scripted pusher's demonstrations and pre-training). The pallet starts with",
+          "its footprint at least 0.506 m from the walls, so the robot can drive round it; \"every",
+          "start\" (`tsdsim --start-gap 0.05`) lets it start against a wall, where some starts can",
+          "only be reached through a slot narrower than the robot (`docs/paper-mapping.md`).", "",
           "### Table 4: end-to-end DQN (no sub-goals)", "",
           f"Trained with `tsdtrain --map MAP --end-to-end --max-units {e2e_units}` ({e2e_units * 100} "
           "episodes of up to 3,000 steps), evaluated by `tsdtransport MAP --end-to-end --no-recovery`.",

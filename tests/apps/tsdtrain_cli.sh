@@ -46,7 +46,24 @@ check "training without --out: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --preset bogus
 check "--preset bogus: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --resume "$T/model"
-check "--resume (not yet): exit 64 with the reason" is_rc 64
+check "--resume with --sle/--out: exit 64" is_rc 64
+run "$TSDTRAIN" --resume "$T/model"
+check "--resume without a checkpoint: exit 66" is_rc 66
+check "--resume without a checkpoint: one line" one_line "no checkpoint"
+
+# Interrupted after a unit and resumed: the same model as a run never interrupted.
+timeout 300 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --quiet
+"$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --quiet & P=$!
+for _ in $(seq 1500); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
+kill "$P"; wait "$P" 2>/dev/null
+check "a checkpoint is written after a unit" test -f "$T/cut/checkpoint.tsd"
+cp -r "$T/cut" "$T/cut_corrupt"; head -c 1000 "$T/cut/checkpoint.tsd" >"$T/cut_corrupt/checkpoint.tsd"
+run "$TSDTRAIN" --resume "$T/cut_corrupt" --quiet
+check "a truncated checkpoint: exit 65" is_rc 65
+run "$TSDTRAIN" --resume "$T/cut" --quiet
+check "--resume: exit 0" is_rc 0
+check "--resume: the same weights as the uninterrupted run" cmp -s "$T/straight/weights.safetensors" "$T/cut/weights.safetensors"
+check "--resume: the checkpoint is removed at the end" test ! -e "$T/cut/checkpoint.tsd"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

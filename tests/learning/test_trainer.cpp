@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tsd/core/error.hpp"
 #include "tsd/learning/trainer.hpp"
 
 using namespace tsd;
@@ -102,4 +103,50 @@ TEST(Trainer, SameSeedSameTraining) {
   ASSERT_EQ(ra.units.size(), rb.units.size());
   EXPECT_EQ(ra.units[0].mean_loss, rb.units[0].mean_loss);
   EXPECT_EQ(ra.units[0].env_steps, rb.units[0].env_steps);
+}
+
+TEST(Trainer, ResumingFromACheckpointChangesNothing) {
+  // Three units straight, against two units, a checkpoint, and a fresh trainer going on from
+  // it: the same networks bit for bit, the same counters and units.
+  TrainConfig c = small();
+  c.success_threshold = 1.0;  // never stop early
+  c.max_units = 3;
+  c.n_step = 3;
+  c.demo_episodes = 3;
+  c.dqn.margin_weight = 1.0f;
+  c.weight_average = 0.01f;
+  const Demonstrator expert{{}, [] { return std::size_t{1}; }, {}};
+  Corridor a;
+  const TrainResult straight = Trainer(a, c, 4, expert).run();
+
+  Corridor b;
+  std::string saved;
+  {
+    TrainConfig first = c;
+    first.max_units = 2;
+    Trainer t(b, first, 4, expert);
+    t.run({}, [&saved](const Trainer& tr) { saved = tr.checkpoint(); });
+  }
+  Corridor d;
+  Trainer resumed(d, c, 4, expert);
+  resumed.restore(saved);
+  const TrainResult r = resumed.run();
+  ASSERT_EQ(r.units.size(), straight.units.size());
+  for (std::size_t u = 0; u < r.units.size(); ++u) {
+    EXPECT_EQ(r.units[u].mean_loss, straight.units[u].mean_loss) << u;
+    EXPECT_EQ(r.units[u].env_steps, straight.units[u].env_steps) << u;
+    EXPECT_EQ(r.units[u].updates, straight.units[u].updates) << u;
+    EXPECT_EQ(r.units[u].epsilon, straight.units[u].epsilon) << u;
+  }
+  for (std::size_t l = 0; l < r.best_params.weights.size(); ++l) {
+    EXPECT_EQ(r.best_params.weights[l], straight.best_params.weights[l]);
+  }
+
+  // Not a checkpoint, a truncated one, or another seed's: refused.
+  Corridor e;
+  Trainer other(e, c, 4, expert);
+  EXPECT_THROW(other.restore("garbage"), tsd::Error);
+  EXPECT_THROW(other.restore(saved.substr(0, saved.size() / 2)), tsd::Error);
+  Trainer wrong_seed(e, c, 5, expert);
+  EXPECT_THROW(wrong_seed.restore(saved), tsd::Error);
 }

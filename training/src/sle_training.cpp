@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
 #include "tsd/core/version.hpp"
+#include "tsd/geometry/map_io.hpp"
 #include "tsd/learning/presets.hpp"
 #include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
@@ -38,9 +41,25 @@ std::uint64_t evaluation_seed(std::uint64_t seed) {
 
 namespace {
 
+nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* task) {
+  nlohmann::json j;
+  j["sle_m"] = r.sle_m;
+  j["preset"] = r.preset;
+  j["seed"] = r.seed;
+  j["command"] = r.command;
+  j["final_eval_episodes"] = r.final_eval_episodes;
+  j["max_units"] = r.max_units;
+  if (task != nullptr) {
+    j["end_to_end"] = {{"map", task->map_name},
+                       {"start", {task->start.x, task->start.y}},
+                       {"goal", {task->goal.x, task->goal.y}}};
+  }
+  return j;
+}
+
 /// Trains in `env`, keeps the best unit, evaluates it on fresh seeds and writes the model.
 SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request, double sle_m,
-                            const std::string& extra_json,
+                            const std::string& extra_json, const nlohmann::json& request_json,
                             const std::function<void(const learning::TrainProgress&)>& on_episode) {
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
@@ -51,11 +70,19 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
       [&pusher](bool stalled) {
         if (stalled) pusher.back_off();
       }};
-  const auto t0 = std::chrono::steady_clock::now();
   learning::Trainer trainer(env, config, request.seed, expert);
+  const std::filesystem::path dir(request.out_dir);
+  const std::string ckpt = (dir / kCheckpointFile).string();
+  if (request.resume) trainer.restore(read_file(ckpt));
+  std::filesystem::create_directories(dir);
+  // After every unit: the checkpoint, and what run it belongs to.
+  auto save_checkpoint = [&](const learning::Trainer& t) {
+    write_files_atomic(
+        {{ckpt, t.checkpoint()}, {(dir / kCheckpointInfo).string(), request_json.dump(2) + "\n"}});
+  };
   SleTrainingOutcome out;
-  out.result = trainer.run(on_episode);
-  out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.result = trainer.run(on_episode, save_checkpoint);
+  out.train_s = trainer.elapsed_s();
 
   learning::Mlp best(config.dqn.network, request.seed);
   best.params() = out.result.best_params;
@@ -85,7 +112,9 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
       out.result.best_success, out.result.demo_transitions, out.result.takeovers,
       sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
-  write_file_atomic((std::filesystem::path(request.out_dir) / "training.csv").string(), csv);
+  write_file_atomic((dir / "training.csv").string(), csv);
+  std::filesystem::remove(ckpt);
+  std::filesystem::remove(dir / kCheckpointInfo);
   return out;
 }
 
@@ -95,7 +124,7 @@ SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
   auto env = sim::PushEnv::sle(request.sle_m, sim::EnvConfig{});
-  return train_in(*env, request, request.sle_m, "", on_episode);
+  return train_in(*env, request, request.sle_m, "", request_to_json(request, nullptr), on_episode);
 }
 
 SleTrainingOutcome train_end_to_end(
@@ -109,7 +138,47 @@ SleTrainingOutcome train_end_to_end(
   e2e["start"] = {task.start.x, task.start.y};
   e2e["goal"] = {task.goal.x, task.goal.y};
   e2e["episode_steps"] = kEndToEndSteps;
-  return train_in(*env, request, 0.0, "\"end_to_end\":" + e2e.dump() + ",", on_episode);
+  return train_in(*env, request, 0.0, "\"end_to_end\":" + e2e.dump() + ",",
+                  request_to_json(request, &task), on_episode);
+}
+
+SleTrainingOutcome resume_training(
+    const std::string& dir, const std::string& command,
+    const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  const std::string info_path = (std::filesystem::path(dir) / kCheckpointInfo).string();
+  if (!std::filesystem::exists(info_path)) {
+    throw Error(ErrorKind::kNoInput, dir,
+                "no checkpoint to resume (checkpoint.json is written after each unit)");
+  }
+  SleTrainingRequest req;
+  std::optional<EndToEndTask> task;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_file(info_path));
+    req.sle_m = j.at("sle_m").get<double>();
+    req.preset = j.at("preset").get<std::string>();
+    req.seed = j.at("seed").get<std::uint64_t>();
+    req.command = j.at("command").get<std::string>() + " && " + command;
+    req.final_eval_episodes = j.at("final_eval_episodes").get<int>();
+    req.max_units = j.at("max_units").get<int>();
+    if (j.contains("end_to_end")) {
+      const auto& e = j.at("end_to_end");
+      geometry::Map map = geometry::read_map_file(e.at("map").get<std::string>());
+      task = EndToEndTask{e.at("map").get<std::string>(),
+                          map.parts.front(),
+                          {e.at("start").at(0).get<double>(), e.at("start").at(1).get<double>()},
+                          {e.at("goal").at(0).get<double>(), e.at("goal").at(1).get<double>()}};
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorKind::kInvalidData, info_path, std::string("corrupt: ") + e.what());
+  }
+  req.out_dir = dir;
+  req.resume = true;
+  try {
+    return task ? train_end_to_end(req, *task, on_episode) : train_in_sle(req, on_episode);
+  } catch (const Error& e) {
+    if (e.subject().empty()) throw Error(e.kind(), dir, e.what());
+    throw;
+  }
 }
 
 sim::PolicyFactory model_policy(const std::string& model_dir) {

@@ -5,6 +5,11 @@
 
 namespace tsd::learning {
 
+namespace detail {
+class StateWriter;
+class StateReader;
+}  // namespace detail
+
 /// Adam's settings; the paper's Table 2 gives the learning rate (0.001).
 struct AdamConfig {
   float learning_rate = 1e-3f;
@@ -22,6 +27,9 @@ class Adam {
   long steps() const { return t_; }
   const MlpParams& first_moment() const { return m_; }
   const MlpParams& second_moment() const { return v_; }
+  /// Checkpoints: the moments and the step count.
+  void save(detail::StateWriter& out) const;
+  void load(detail::StateReader& in);
 
  private:
   AdamConfig config_;

@@ -42,6 +42,9 @@ class DqnLearner {
   const Mlp& target() const { return target_; }
   const DqnConfig& config() const { return config_; }
   long updates() const { return adam_.steps(); }
+  /// Checkpoints: both networks and the optimiser.
+  void save(detail::StateWriter& out) const;
+  void load(detail::StateReader& in);
 
  private:
   DqnConfig config_;

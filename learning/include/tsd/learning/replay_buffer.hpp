@@ -9,6 +9,11 @@
 
 namespace tsd::learning {
 
+namespace detail {
+class StateWriter;
+class StateReader;
+}  // namespace detail
+
 /// A sampled mini-batch, column j one transition.
 struct Batch {
   Eigen::MatrixXf obs;       ///< [obs × B]
@@ -35,6 +40,9 @@ class ReplayBuffer {
   /// Fills `out` with `batch` transitions drawn uniformly with replacement, flagged `demo`.
   /// Precondition: size() > 0.
   void sample(std::size_t batch, std::mt19937_64& rng, Batch& out, bool demo = false) const;
+  /// Checkpoints: the stored transitions and the write position.
+  void save(detail::StateWriter& out) const;
+  void load(detail::StateReader& in);
 
  private:
   std::size_t capacity_;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "tsd/core/environment.hpp"
@@ -26,6 +27,7 @@ struct TrainConfig {
   float epsilon_end = 0.1f;                  ///< [0.1]
   int epsilon_decay_episodes = 500;  ///< ε falls linearly to epsilon_end over this many episodes
   int max_units = 20;                ///< stop after this many units even below the threshold
+  int min_units = 1;  ///< ours: train at least this many units, keeping the best (paper: 1)
 
   // Beyond the paper (the fast preset):
   int n_step = 1;               ///< n of the n-step return (1: the paper's one-step target)
@@ -105,7 +107,21 @@ class Trainer {
  public:
   Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
           Demonstrator demonstrator = {});
-  TrainResult run(const std::function<void(const TrainProgress&)>& on_episode = {});
+  /// Runs (or, after restore(), continues) Algorithm 1 to its end. `on_unit` is called after
+  /// every unit, when checkpoint() would resume right there.
+  TrainResult run(const std::function<void(const TrainProgress&)>& on_episode = {},
+                  const std::function<void(const Trainer&)>& on_unit = {});
+  /// Everything run() needs to go on exactly as if never stopped: networks, optimiser, replay
+  /// and demonstration memories, random state, counters and the units so far. Valid between
+  /// units (in on_unit) and after run().
+  std::string checkpoint() const;
+  /// Restores checkpoint() of a trainer built with the same environment, config and seed.
+  /// Throws Error(kInvalidData) when `bytes` is not such a checkpoint.
+  void restore(const std::string& bytes);
+  /// Wall time of training so far, s, across restores (updated after every unit).
+  double elapsed_s() const { return elapsed_s_; }
+  /// Units measured so far.
+  const TrainResult& progress() const { return result_; }
   /// Greedy success rate over `episodes` episodes seeded seed_base, seed_base + 1, …
   double evaluate(int episodes, std::uint64_t seed_base);
   const DqnLearner& learner() const { return dqn_; }
@@ -133,6 +149,14 @@ class Trainer {
   Demonstrator demonstrator_;
   std::mt19937_64 rng_;
   Batch demo_batch_;
+  // Where run() is: restored by restore().
+  bool started_ = false;  ///< demonstrations collected and pre-training done
+  int next_unit_ = 1;
+  long episode_ = 0;
+  long env_steps_ = 0;
+  double elapsed_before_s_ = 0.0;  ///< wall time of the runs before a restore
+  double elapsed_s_ = 0.0;         ///< wall time up to the last unit
+  TrainResult result_;
 };
 
 }  // namespace tsd::learning

@@ -21,7 +21,13 @@ struct SleTrainingRequest {
   std::string command;            ///< the command line, recorded in model.json
   int final_eval_episodes = 100;  ///< fresh episodes for the recorded evaluation
   int max_units = 0;              ///< units at most (0: the preset's)
+  /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
+  bool resume = false;
 };
+
+/// The checkpoint files in a model directory being trained.
+inline constexpr const char* kCheckpointFile = "checkpoint.tsd";
+inline constexpr const char* kCheckpointInfo = "checkpoint.json";
 
 /// The end-to-end baseline (the paper's Table 4): training directly in a map, from its start
 /// towards its final goal, with no sub-goals.
@@ -53,6 +59,13 @@ SleTrainingOutcome train_in_sle(
 /// writes the model directory (sle_m 0, "end_to_end" in model.json). request.sle_m is unused.
 SleTrainingOutcome train_end_to_end(
     const SleTrainingRequest& request, const EndToEndTask& task,
+    const std::function<void(const learning::TrainProgress&)>& on_episode = {});
+
+/// Continues an interrupted `tsdtrain` run from the checkpoint in `dir` (its request is read
+/// from dir/checkpoint.json; `command` is appended to the recorded one). Error(kNoInput) when
+/// there is no checkpoint, Error(kInvalidData) when it is corrupt.
+SleTrainingOutcome resume_training(
+    const std::string& dir, const std::string& command,
     const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
 /// The greedy policy of a model directory, for rollouts (loads and checks it: Error(kInvalidData)
