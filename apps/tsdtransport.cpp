@@ -154,8 +154,10 @@ int main(int argc, char** argv) {
       // One leg from the start straight to the goal: the planner only checks the endpoints.
       plan_config.lmax_m = 1e6;
       plan_config.method = planning::Method::kAuto;
-      if (e2e_flag->count() > 0 && !leg_steps_given)
+      plan_config.turn_room_m = 0.0;
+      if (e2e_flag->count() > 0 && !leg_steps_given) {
         config.leg_step_limit = training::kEndToEndSteps;
+      }
     }
     auto plan_with = [&](const planning::PlannerConfig& c) {
       try {

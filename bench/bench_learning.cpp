@@ -7,19 +7,17 @@
 #include <random>
 
 #include "tsd/learning/dqn.hpp"
+#include "tsd/learning/presets.hpp"
 
 namespace {
 
 using namespace tsd::learning;
 
-constexpr int kBatch = 64;
+// The default (fast) preset's network, batch and loss.
+const int kBatch = static_cast<int>(fast_preset().batch);
 
 DqnConfig bench_config() {
-  DqnConfig c;
-  c.network = MlpShape{18, {128, 128, 128}, 8};
-  c.double_dqn = true;
-  c.huber = true;
-  return c;
+  return fast_preset().dqn;
 }
 
 /// Multiply-adds of one update: active forward and backward (weights and, past the first layer,
@@ -61,7 +59,7 @@ BENCHMARK(BM_DqnUpdate);
 
 void BM_Gemm(benchmark::State& state) {
   const double macs = update_macs(bench_config());
-  const int m = 128;
+  const int m = bench_config().network.hidden.front();
   const int n = kBatch;
   const int k = static_cast<int>(macs / (static_cast<double>(m) * n));
   const Eigen::MatrixXf a = Eigen::MatrixXf::Random(m, k);

@@ -14,7 +14,7 @@ TrainConfig paper_preset() {
 
 TrainConfig fast_preset() {
   TrainConfig c;
-  c.dqn.network = MlpShape{18, {128, 128, 128}, 8};
+  c.dqn.network = MlpShape{18, {256, 256, 256}, 8};
   c.dqn.adam.learning_rate = 5e-4f;
   c.dqn.gamma = 0.99f;
   c.dqn.double_dqn = true;

@@ -49,8 +49,9 @@ void ReplayBuffer::load(detail::StateReader& in) {
   }
   size_ = in.pod<std::uint64_t>();
   next_ = in.pod<std::uint64_t>();
-  if (size_ > capacity_ || next_ >= capacity_)
+  if (size_ > capacity_ || next_ >= capacity_) {
     detail::StateReader::fail("a replay memory overfull");
+  }
   in.vec(obs_, size_ * obs_size_);
   in.vec(next_obs_, size_ * obs_size_);
   in.vec(actions_, size_);

@@ -329,8 +329,9 @@ std::string Trainer::checkpoint() const {
 
 void Trainer::restore(const std::string& bytes) {
   detail::StateReader in(bytes);
-  if (in.pod<std::uint64_t>() != kCheckpointMagic)
+  if (in.pod<std::uint64_t>() != kCheckpointMagic) {
     detail::StateReader::fail("no checkpoint header");
+  }
   if (in.pod<std::uint64_t>() != seed_) detail::StateReader::fail("another seed");
   started_ = in.pod<std::uint8_t>() != 0;
   next_unit_ = in.pod<std::int32_t>();

@@ -120,8 +120,9 @@ std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
   history_.assign(static_cast<std::size_t>(config_.mdp.frames),
                   {world_->robot(), world_->pallet().p});
   frames_.clear();
-  for (const auto& [robot, pallet] : history_)
+  for (const auto& [robot, pallet] : history_) {
     frames_.push_back(frame_observation(robot, pallet, goal_));
+  }
   return stacked();
 }
 
@@ -129,8 +130,9 @@ std::vector<float> PushEnv::set_goal(Vec2 goal) {
   goal_ = goal;
   // Every stacked frame refers to the new goal (the poses are remembered, not just the frames).
   frames_.clear();
-  for (const auto& [robot, pallet] : history_)
+  for (const auto& [robot, pallet] : history_) {
     frames_.push_back(frame_observation(robot, pallet, goal_));
+  }
   return stacked();
 }
 
