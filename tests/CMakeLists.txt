@@ -69,3 +69,6 @@ add_test(NAME cli.tsdtransport
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtransport_cli.sh $<TARGET_FILE:tsdtransport>
           $<TARGET_FILE:make_test_model> ${TSD_MAPS_DIR})
 set_tests_properties(cli.tsdtransport PROPERTIES TIMEOUT 300)
+
+add_executable(make_maps apps/make_maps.cpp)
+target_link_libraries(make_maps PRIVATE tsd::geometry)

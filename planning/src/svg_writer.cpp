@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "tsd/core/xml.hpp"
 #include "tsd/planning/writers.hpp"
 
 namespace tsd::planning {
@@ -43,29 +44,7 @@ constexpr const char* kStart = "#2e7d32";
 constexpr const char* kGoal = "#c62828";
 
 std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return xml_escape(text);
 }
 
 // Map metres to canvas px: X = (x - minx)·s + ox, Y = (maxy - y)·s + oy.

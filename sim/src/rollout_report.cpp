@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "tsd/core/xml.hpp"
 #include "tsd/sim/rollout.hpp"
 
 namespace tsd::sim {
@@ -47,18 +48,7 @@ std::string trajectories_svg(const PushEnv& env, const RolloutSummary& s,
       "Arial, sans-serif\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n",
       w, h, w, h);
-  std::string title_text;
-  for (char c : title) {
-    if (c == '<') {
-      title_text += "&lt;";
-    } else if (c == '>') {
-      title_text += "&gt;";
-    } else if (c == '&') {
-      title_text += "&amp;";
-    } else {
-      title_text += c;
-    }
-  }
+  const std::string title_text = xml_escape(title);
   out +=
       fmt::format("<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
                   pad, title_text);

@@ -5,26 +5,11 @@
 
 #include <algorithm>
 
+#include "tsd/core/xml.hpp"
 #include "tsd/transport/report.hpp"
 
 namespace tsd::transport {
 namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '&') {
-      out += "&amp;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
 
 // Ten distinguishable colours (Tableau 10).
 constexpr const char* kColours[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
@@ -51,7 +36,7 @@ std::string trajectories_svg(const TransportTask& task, const TransportSummary& 
       "font-family=\"DejaVu Sans, Arial, sans-serif\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
       "<text x=\"{2:.1f}\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{3}</text>\n",
-      w, h, pad, escape(title));
+      w, h, pad, xml_escape(title));
   std::vector<const TrialRecord*> shown;
   for (const TrialRecord& r : s.records) {
     if (!r.pallet_path.empty() && shown.size() < 10) shown.push_back(&r);
