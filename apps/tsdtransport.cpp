@@ -52,7 +52,10 @@ int main(int argc, char** argv) {
   std::string policy_name;
   planning::PlannerConfig plan_config;
   transport::TransportConfig config;
+  // Defaults chosen by measurement (docs/results.md, Table 5): the paper's midpoints, 2 m legs,
+  // turn room, recovery.
   std::string method = "paper";
+  plan_config.lmax_m = 2.0;
   plan_config.turn_room_m = 0.5;
   std::size_t trials = 200;
   std::uint64_t seed = 1;

@@ -35,6 +35,31 @@ double update_macs(const DqnConfig& c) {
   return macs;
 }
 
+/// One update of `c` at batch `batch` on a filled replay memory.
+void run_update(benchmark::State& state, const DqnConfig& c, int batch_size) {
+  DqnLearner dqn(c, 1);
+  ReplayBuffer replay(4096, 18);
+  std::mt19937_64 rng(2);
+  std::vector<float> s(18);
+  std::vector<float> s2(18);
+  for (int i = 0; i < 4096; ++i) {
+    for (auto& v : s) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
+    for (auto& v : s2) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
+    replay.add(s, static_cast<int>(rng() % 8), 0.01f, s2, i % 100 == 0 ? 0.0f : 0.99f);
+  }
+  Batch batch;
+  replay.sample(static_cast<std::size_t>(batch_size), rng, batch);
+  for (auto _ : state) benchmark::DoNotOptimize(dqn.update(batch));
+  state.SetItemsProcessed(state.iterations());
+}
+
+/// The paper preset's update (Table 2: 4 × 256, batch 512), for what --preset paper costs.
+void BM_DqnUpdatePaper(benchmark::State& state) {
+  const TrainConfig p = paper_preset();
+  run_update(state, p.dqn, static_cast<int>(p.batch));
+}
+BENCHMARK(BM_DqnUpdatePaper)->Unit(benchmark::kMillisecond);
+
 void BM_DqnUpdate(benchmark::State& state) {
   const DqnConfig c = bench_config();
   DqnLearner dqn(c, 1);
