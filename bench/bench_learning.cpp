@@ -62,20 +62,7 @@ BENCHMARK(BM_DqnUpdatePaper)->Unit(benchmark::kMillisecond);
 
 void BM_DqnUpdate(benchmark::State& state) {
   const DqnConfig c = bench_config();
-  DqnLearner dqn(c, 1);
-  ReplayBuffer replay(4096, 18);
-  std::mt19937_64 rng(2);
-  std::vector<float> s(18);
-  std::vector<float> s2(18);
-  for (int i = 0; i < 4096; ++i) {
-    for (auto& v : s) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
-    for (auto& v : s2) v = static_cast<float>(rng() % 1000) / 500.0f - 1.0f;
-    replay.add(s, static_cast<int>(rng() % 8), 0.01f, s2, i % 100 == 0 ? 0.0f : 0.99f);
-  }
-  Batch batch;
-  replay.sample(kBatch, rng, batch);
-  for (auto _ : state) benchmark::DoNotOptimize(dqn.update(batch));
-  state.SetItemsProcessed(state.iterations());
+  run_update(state, c, kBatch);
   state.counters["GFLOP/s"] =
       benchmark::Counter(2 * update_macs(c) * static_cast<double>(state.iterations()) / 1e9,
                          benchmark::Counter::kIsRate);

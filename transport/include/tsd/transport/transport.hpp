@@ -54,7 +54,7 @@ struct TrialRecord {
   bool success = false;
   std::string reason;  ///< "success", "step_limit", "no_progress"
   int steps = 0;
-  int legs_done = 0;  ///< sub-goals reached
+  int legs_done = 0;   ///< sub-goals reached
   int recoveries = 0;  ///< over the whole trial
   double object_distance_m = 0.0;
   double robot_distance_m = 0.0;
