@@ -4,16 +4,8 @@
 set -u
 TSDSIM=${1:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
 MAPS=${2:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
-PY=/usr/bin/python3
-T=$(mktemp -d) || exit 70
-trap 'rm -rf "$T"' EXIT
-pass=0 fail=0 RC=0
-check() {
-  local what=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
-}
+source "$(dirname "$0")/cli_lib.sh"
 run() { timeout 120 "$TSDSIM" "$@" >"$T/out" 2>"$T/err"; RC=$?; }
-is_rc() { [ "$RC" -eq "$1" ]; }
 one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -q '^tsdsim: ' "$T/err" && grep -qF -- "$1" "$T/err"; }
 json_ok() { # the summary object with the contract's fields, trials N
   "$PY" - "$1" "$T/out" <<'PYEOF'
@@ -66,5 +58,4 @@ check "--help: exit 0" is_rc 0
 run --version
 check "--version: exit 0" is_rc 0
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

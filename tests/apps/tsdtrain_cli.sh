@@ -5,17 +5,7 @@
 # Usage: bash tsdtrain_cli.sh PATH_TO_TSDTRAIN PATH_TO_TSDSIM PATH_TO_MAKE_TEST_MODEL
 set -u
 TSDTRAIN=${1:?} TSDSIM=${2:?} MAKE=${3:?}
-PY=/usr/bin/python3
-T=$(mktemp -d) || exit 70
-trap 'rm -rf "$T"' EXIT
-pass=0 fail=0 RC=0
-check() {
-  local what=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
-}
-run() { timeout 120 "$@" >"$T/out" 2>"$T/err"; RC=$?; }
-is_rc() { [ "$RC" -eq "$1" ]; }
-one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -qF -- "$1" "$T/err"; }
+source "$(dirname "$0")/cli_lib.sh"
 
 "$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 3 --seed 2 --json
@@ -69,5 +59,4 @@ check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version
 check "--version: exit 0" is_rc 0
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -5,17 +5,7 @@
 # Usage: bash tsdtransport_cli.sh PATH_TO_TSDTRANSPORT PATH_TO_MAKE_TEST_MODEL MAPS_DIR
 set -u
 TSDT=${1:?} MAKE=${2:?} MAPS=${3:?}
-PY=/usr/bin/python3
-T=$(mktemp -d) || exit 70
-trap 'rm -rf "$T"' EXIT
-pass=0 fail=0 RC=0
-check() {
-  local what=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
-}
-run() { timeout 300 "$@" >"$T/out" 2>"$T/err"; RC=$?; }
-is_rc() { [ "$RC" -eq "$1" ]; }
-one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -qF -- "$1" "$T/err"; }
+source "$(dirname "$0")/cli_lib.sh"
 json_is() { "$PY" -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if ($1) else 1)" "$2"; }
 absent() { [ ! -e "$1" ]; }
 C=$MAPS/corridor.wkt
@@ -95,5 +85,4 @@ check "--help: exit 0" is_rc 0
 run "$TSDT" --version
 check "--version: exit 0" is_rc 0
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
