@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "tsd/core/error.hpp"
 #include "tsd/core/vec2.hpp"
 
 namespace tsd::apps {
@@ -21,6 +22,20 @@ void add_version_flag(CLI::App& app, const std::string& program);
 
 /// Parses "X,Y" (metres) for `flag`; throws Error(kUsage) naming the flag otherwise.
 Vec2 parse_point(const std::string& text, const std::string& flag);
+
+/// Runs `body`; an Error(kInvalidData) it throws without a subject (a problem with the map's own
+/// data, found deep in the library) is rethrown naming `path`, so its line says which file.
+template <typename Body>
+auto naming_file(const std::string& path, Body&& body) {
+  try {
+    return body();
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
+      throw Error(e.kind(), path, e.what());
+    }
+    throw;
+  }
+}
 
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,

@@ -52,17 +52,8 @@ int main(int argc, char** argv) {
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
     const geometry::Map map = geometry::read_map_file(map_path);
-    const planning::PlanResult result = [&] {
-      try {
-        return planning::plan_route(map, config, ends);
-      } catch (const Error& e) {
-        // A problem with the map's own data names the map.
-        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
-          throw Error(e.kind(), map_path, e.what());
-        }
-        throw;
-      }
-    }();
+    const planning::PlanResult result =
+        tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, config, ends); });
     if (!result.ok) {
       tsd::apps::print_error(program, map_path, result.message);
       return 1;

@@ -105,9 +105,8 @@ int main(int argc, char** argv) {
       app.add_option("--leg-steps", config.leg_step_limit,
                      "control steps one leg may take (default 1000; 3000 with --end-to-end)")
           ->check(CLI::Range(1, 10000000));
-  auto* e2e_flag = app.add_flag(
-      "--end-to-end", end_to_end,
-      "no sub-goals: push straight for the goal, one leg (the paper's Table 4 baseline)");
+  app.add_flag("--end-to-end", end_to_end,
+               "no sub-goals: push straight for the goal, one leg (the paper's Table 4 baseline)");
   app.add_flag("--no-recovery", no_recovery, "give up when a leg fails (the paper's behaviour)");
   app.add_flag("--quiet", quiet, "no progress output");
 
@@ -158,19 +157,12 @@ int main(int argc, char** argv) {
       plan_config.lmax_m = 1e6;
       plan_config.method = planning::Method::kAuto;
       plan_config.turn_room_m = 0.0;
-      if (e2e_flag->count() > 0 && !leg_steps_given) {
+      if (!leg_steps_given) {
         config.leg_step_limit = training::kEndToEndSteps;
       }
     }
     auto plan_with = [&](const planning::PlannerConfig& c) {
-      try {
-        return planning::plan_route(map, c, ends);
-      } catch (const Error& e) {
-        if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
-          throw Error(e.kind(), map_path, e.what());
-        }
-        throw;
-      }
+      return tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, c, ends); });
     };
     planning::PlanResult plan = plan_with(plan_config);
     if (!plan.ok && plan_config.method == planning::Method::kPaper && method_opt->count() == 0) {

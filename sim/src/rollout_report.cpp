@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "tsd/core/svg_path.hpp"
 #include "tsd/core/xml.hpp"
 #include "tsd/sim/rollout.hpp"
 
@@ -52,18 +53,10 @@ std::string trajectories_svg(const PushEnv& env, const RolloutSummary& s,
   out +=
       fmt::format("<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
                   pad, title_text);
-  std::string walls;
-  for (const Ring& r : env.walls()) {
-    walls += "M";
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      walls += fmt::format("{}{:.2f},{:.2f}", i ? " L" : "", X(r[i].x), Y(r[i].y));
-    }
-    walls += " Z ";
-  }
   out += fmt::format(
       "<path d=\"{}\" fill=\"#f4efe1\" fill-rule=\"evenodd\" stroke=\"#222\" "
       "stroke-width=\"2\"/>\n",
-      walls);
+      svg_rings_path(env.walls(), X, Y));
   for (const auto& e : s.episodes) {
     for (const auto& [path, colour, width] :
          {std::tuple{&e.robot_path, "#9aa7b8", 0.8},

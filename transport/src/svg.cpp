@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "tsd/core/svg_path.hpp"
 #include "tsd/core/xml.hpp"
 #include "tsd/transport/report.hpp"
 
@@ -41,25 +42,18 @@ std::string trajectories_svg(const TransportTask& task, const TransportSummary& 
   for (const TrialRecord& r : s.records) {
     if (!r.pallet_path.empty() && shown.size() < 10) shown.push_back(&r);
   }
+  std::vector<Ring> rings{task.workspace.outer};
+  rings.insert(rings.end(), task.workspace.holes.begin(), task.workspace.holes.end());
   for (int panel = 0; panel < 2; ++panel) {
     const double ox = pad + panel * (pw + pad);
     auto X = [&](double x) { return ox + (x - b.min.x) * scale; };
     auto Y = [&](double y) { return top + (b.max.y - y) * scale; };
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\">{}</text>\n", ox, top - 8,
                        panel == 0 ? "object (pallet centre)" : "robot");
-    std::string walls;
-    for (std::size_t ring = 0; ring < task.workspace.ring_count(); ++ring) {
-      const Ring& r = task.workspace.ring(ring);
-      walls += "M";
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        walls += fmt::format("{}{:.2f},{:.2f}", i ? " L" : "", X(r[i].x), Y(r[i].y));
-      }
-      walls += " Z ";
-    }
     out += fmt::format(
         "<path d=\"{}\" fill=\"#f4efe1\" fill-rule=\"evenodd\" stroke=\"#222\" "
         "stroke-width=\"1.5\"/>\n",
-        walls);
+        svg_rings_path(rings, X, Y));
     // The planned sub-goals (before any re-planning), numbered, and the route through them.
     std::string route = fmt::format("{:.1f},{:.1f} ", X(task.start.x), Y(task.start.y));
     for (const Vec2& g : task.subgoals) route += fmt::format("{:.1f},{:.1f} ", X(g.x), Y(g.y));
