@@ -56,12 +56,31 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
   const bool behind = along < -(contact - 0.08) && along > -(contact + config_.stage_gap_m + 0.1);
   const bool lined_up = std::abs(lateral) < config_.push_lateral_m &&
                         std::abs(heading_err) < config_.push_heading_rad;
-  pushing_ = behind && lined_up && (pushing_ || std::abs(heading_err) < 0.25);
+  const Vec2 stage = pallet.p - (contact + config_.stage_gap_m) * u;
+  if (restage_ && distance(robot.p, stage) < 0.1 && std::abs(heading_err) < 0.25) {
+    restage_ = false;
+  }
+  const bool was_pushing = pushing_;
+  pushing_ = !restage_ && behind && lined_up && (pushing_ || std::abs(heading_err) < 0.25);
+  if (pushing_ && !was_pushing) {
+    push_since_ = steps_;
+    push_from_m_ = d_goal;
+  }
+  if (pushing_ && steps_ - push_since_ >= config_.push_window_steps) {
+    if (push_from_m_ - d_goal < config_.push_progress_m) {
+      // Circling with the pallet rather than moving it: back off and line up again.
+      pushing_ = false;
+      restage_ = true;
+      backoff_until_ = steps_ + 3;
+      return kB;
+    }
+    push_since_ = steps_;
+    push_from_m_ = d_goal;
+  }
   if (pushing_) return drive_towards(robot, pallet.p + config_.aim_ahead_m * u);
 
   // Otherwise get to the staging point behind the pallet: round the pallet on a circle that
   // clears it whatever its heading, then straight in along the push line.
-  const Vec2 stage = pallet.p - (contact + config_.stage_gap_m) * u;
   if (distance(robot.p, stage) < 0.1) {
     if (std::abs(heading_err) < 0.2) return kF;
     return heading_err > 0 ? kLT : kRT;

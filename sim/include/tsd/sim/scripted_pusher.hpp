@@ -20,6 +20,10 @@ struct ScriptedPusherConfig {
   double push_heading_rad = 0.6;  ///< rad, largest heading error to keep pushing
   double straight_rad = 0.08;     ///< rad, heading error below which it drives straight
   double turn_in_place_rad = 0.6;  ///< rad, heading error above which it turns in place
+  /// Steps over which a push must bring the pallet push_progress_m nearer the goal; otherwise
+  /// it stops, backs off and lines up again (a push off the pallet's centre turns it in circles).
+  long push_window_steps = 25;
+  double push_progress_m = 0.1;  ///< m
 };
 
 /// The controller; keeps a little state (whether it is pushing). Deterministic.
@@ -35,8 +39,9 @@ class ScriptedPusher {
     reversed_ = !reversed_;
   }
   void reset() {
-    pushing_ = escaping_ = reversed_ = false;
-    steps_ = backoff_until_ = reverse_until_ = 0;
+    pushing_ = escaping_ = reversed_ = restage_ = false;
+    steps_ = backoff_until_ = reverse_until_ = push_since_ = 0;
+    push_from_m_ = 0.0;
     last_check_ = {};
   }
   /// The action (eq. 4 index) for the current poses and goal.
@@ -55,6 +60,9 @@ class ScriptedPusher {
   long backoff_until_ = 0;  ///< reverse until this step
   long reverse_until_ = 0;  ///< go round the other way until this step
   Pose last_check_;
+  bool restage_ = false;     ///< a push made no progress: go back to the staging point first
+  long push_since_ = 0;      ///< step at which the current progress window began
+  double push_from_m_ = 0.0;  ///< m, the pallet's distance to the goal then
 };
 
 }  // namespace tsd::sim
