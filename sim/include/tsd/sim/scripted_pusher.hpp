@@ -60,8 +60,8 @@ class ScriptedPusher {
   long backoff_until_ = 0;  ///< reverse until this step
   long reverse_until_ = 0;  ///< go round the other way until this step
   Pose last_check_;
-  bool restage_ = false;     ///< a push made no progress: go back to the staging point first
-  long push_since_ = 0;      ///< step at which the current progress window began
+  bool restage_ = false;      ///< a push made no progress: go back to the staging point first
+  long push_since_ = 0;       ///< step at which the current progress window began
   double push_from_m_ = 0.0;  ///< m, the pallet's distance to the goal then
 };
 
