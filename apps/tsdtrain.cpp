@@ -12,6 +12,19 @@
 #include "tsd/sim/rollout.hpp"
 #include "tsd/training/sle_training.hpp"
 
+namespace {
+
+/// One line per measured unit, logged as it ends (so a run in the background shows its course).
+std::string unit_line(const tsd::learning::UnitRecord& u) {
+  return fmt::format(
+      "unit {}: {} episodes, success {:.2f}{}, ε {:.2f}, loss {:.4f}\n", u.unit, u.episodes,
+      u.success_rate,
+      u.confirm_rate < 0 ? std::string() : fmt::format(" (confirmation {:.3f})", u.confirm_rate),
+      u.epsilon, u.mean_loss);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace tsd;
   const std::string program = "tsdtrain";
@@ -92,7 +105,11 @@ int main(int argc, char** argv) {
     req.max_units = max_units;
     req.command = command;
     const bool bar = !quiet && ::isatty(2);
-    const auto progress = [bar](const learning::TrainProgress& p) {
+    const auto progress = [bar, quiet](const learning::TrainProgress& p) {
+      if (p.unit_done != nullptr) {
+        if (!quiet) std::cerr << (bar ? "\n" : "") << unit_line(*p.unit_done);
+        return;
+      }
       if (!bar || p.episode % 5 != 0) return;
       const double left = p.elapsed_s / static_cast<double>(p.episode) *
                           static_cast<double>(p.max_episodes - p.episode);
@@ -121,14 +138,6 @@ int main(int argc, char** argv) {
     }
     if (bar) std::cerr << '\n';
     if (!quiet) {
-      for (const auto& u : out.result.units) {
-        std::cerr << fmt::format("unit {}: {} episodes, success {:.2f}{}, ε {:.2f}, loss {:.4f}\n",
-                                 u.unit, u.episodes, u.success_rate,
-                                 u.confirm_rate < 0
-                                     ? std::string()
-                                     : fmt::format(" (confirmation {:.3f})", u.confirm_rate),
-                                 u.epsilon, u.mean_loss);
-      }
       std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}; {:.0f} s\n",
                                out_dir, out.result.best_unit, out.result.best_success,
                                out.evaluation.successes, out.evaluation.trials, out.train_s);

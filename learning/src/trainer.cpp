@@ -175,6 +175,17 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
   TrainResult& result = result_;
   long& episode = episode_;
   long& env_steps = env_steps_;
+  const auto progress = [&](long episodes, float eps, double loss) {
+    TrainProgress p;
+    p.episode = episodes;
+    p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
+    p.epsilon = eps;
+    p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
+    p.recent_loss = loss;
+    p.env_steps = env_steps;
+    p.elapsed_s = elapsed();
+    return p;
+  };
   Batch batch;
   // Evaluation episodes use their own seeds, never seen in training.
   const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
@@ -247,15 +258,8 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       // Line 26: the target network every T_K episodes.
       if ((episode + 1) % config_.target_period_episodes == 0) dqn_.sync_target();
       if (on_episode) {
-        TrainProgress p;
-        p.episode = episode + 1;
-        p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
-        p.epsilon = eps;
-        p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
-        p.recent_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
-        p.env_steps = env_steps;
-        p.elapsed_s = elapsed();
-        on_episode(p);
+        on_episode(progress(episode + 1, eps,
+                            loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0));
       }
     }
     // Lines 27–33: measure; stop at the threshold, else another unit.
@@ -282,6 +286,11 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       result.best_success = rec.pooled_rate;
       result.best_unit = unit;
       result.best_params = measured().params();
+    }
+    if (on_episode) {
+      TrainProgress p = progress(episode, rec.epsilon, rec.mean_loss);
+      p.unit_done = &result.units.back();
+      on_episode(p);
     }
     next_unit_ = unit + 1;
     elapsed_s_ = elapsed();

@@ -89,6 +89,8 @@ struct TrainProgress {
   double recent_loss = 0.0;  ///< mean loss over this unit so far
   long env_steps = 0;
   double elapsed_s = 0.0;
+  /// Set (only) on the extra call made once a unit has been measured: its record.
+  const UnitRecord* unit_done = nullptr;
 };
 
 /// An expert that acts in the same environment (the scripted pusher), for demonstrations.
