@@ -38,7 +38,9 @@ TrainConfig fast_preset() {
   c.epsilon_start = 0.5f;
   c.epsilon_end = 0.05f;
   c.epsilon_decay_episodes = 300;
-  c.confirm_episodes = 500;  // a unit at the threshold must hold it on 500 more episodes
+  // A unit at the threshold must hold it on 1,000 more episodes (pooled over 1,100: ±0.004 at
+  // 0.98; with 500, an 8 m model stopped at 0.98 pooled held 0.971 on 1,000 fresh episodes).
+  c.confirm_episodes = 1000;
   c.max_units = 40;
   return c;
 }
