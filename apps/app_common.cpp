@@ -18,6 +18,14 @@ void add_version_flag(CLI::App& app, const std::string& program) {
   app.set_version_flag("--version", program + " " + version() + " (" + git_commit() + ")");
 }
 
+void add_act_epsilon_flag(CLI::App& app, double& value) {
+  value = -1.0;
+  app.add_option("--act-epsilon", value,
+                 "chance of a random action at each step when a model acts (default: the "
+                 "model's own act_epsilon; 0: greedy)")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
 Vec2 parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');
   auto number = [&](const std::string& s) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "tsd/core/error.hpp"
@@ -35,6 +36,14 @@ auto naming_file(const std::string& path, Body&& body) {
     }
     throw;
   }
+}
+
+/// Adds --act-epsilon (how a model acts) to `app`, stored in `value`; −1 (not given) means
+/// the model's own (model.json act_epsilon).
+void add_act_epsilon_flag(CLI::App& app, double& value);
+/// The --act-epsilon value as the model loaders take it: none when the flag was not given.
+inline std::optional<double> act_epsilon_override(double value) {
+  return value < 0 ? std::nullopt : std::optional<double>(value);
 }
 
 /// Prints one error line to stderr.

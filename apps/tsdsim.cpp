@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_option("--svg", svg_path, "draw the trajectories here");
   app.add_flag("--quiet", quiet, "no progress output");
+  double act_epsilon = -1;
+  tsd::apps::add_act_epsilon_flag(app, act_epsilon);
   sim::EnvConfig config;
   app.add_option("--start-gap", config.pallet_wall_gap_m,
                  "least gap between the pallet and the walls at the start, m (0.05: every start)")
@@ -49,6 +51,9 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kUsage, "", "give --sle L or --map MAP");
     }
     sim::PolicyFactory policy;
+    if (act_epsilon >= 0 && (policy_name == "random" || policy_name == "scripted")) {
+      throw Error(ErrorKind::kUsage, "--act-epsilon", "goes with a model policy");
+    }
     if (policy_name == "random") {
       policy = sim::random_policy();
     } else if (policy_name == "scripted") {
@@ -57,7 +62,7 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kNoInput, policy_name,
                   "no such model directory (policies: random, scripted, or a model)");
     } else {
-      policy = training::model_policy(policy_name);
+      policy = training::model_policy(policy_name, tsd::apps::act_epsilon_override(act_epsilon));
     }
     std::unique_ptr<sim::PushEnv> env;
     std::string where;

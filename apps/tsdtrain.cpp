@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_flag("--end-to-end", end_to_end,
                "train directly in a map towards its goal (the paper's Table 4)");
+  double act_epsilon = -1;
+  tsd::apps::add_act_epsilon_flag(app, act_epsilon);
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     std::string command;
@@ -83,10 +85,15 @@ int main(int argc, char** argv) {
     if (sle <= 0 && !end_to_end && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
     }
+    if (act_epsilon >= 0 && eval_dir.empty()) {
+      throw Error(ErrorKind::kUsage, "--act-epsilon",
+                  "goes with --eval (training acts as its preset says)");
+    }
     if (!eval_dir.empty()) {
       auto env = sim::PushEnv::sle(sle, sim::EnvConfig{});
-      const sim::RolloutSummary s =
-          sim::run_episodes(*env, training::model_policy(eval_dir), trials, seed, false);
+      const sim::RolloutSummary s = sim::run_episodes(
+          *env, training::model_policy(eval_dir, tsd::apps::act_epsilon_override(act_epsilon)),
+          trials, seed, false);
       if (json) std::cout << sim::summary_json(s) << '\n';
       if (!quiet && !json) {
         std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE\n", eval_dir,

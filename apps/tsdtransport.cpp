@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
   auto* policy_opt = app.add_option("--policy", policy_name, "scripted: the scripted pusher")
                          ->check(CLI::IsMember({"scripted"}));
   model_opt->excludes(policy_opt);
+  double act_epsilon = -1;
+  tsd::apps::add_act_epsilon_flag(app, act_epsilon);
   app.add_option("--lmax", plan_config.lmax_m, "L_max^w: longest leg between sub-goals, m")
       ->default_val(plan_config.lmax_m);
   auto* method_opt =
@@ -114,6 +116,9 @@ int main(int argc, char** argv) {
     if (model_opt->count() == 0 && policy_opt->count() == 0) {
       throw Error(ErrorKind::kUsage, "", "give --model DIR or --policy scripted");
     }
+    if (act_epsilon >= 0 && model_opt->count() == 0) {
+      throw Error(ErrorKind::kUsage, "--act-epsilon", "goes with --model");
+    }
     const transport::Shard shard = transport::parse_shard(shard_text);
     const bool leg_steps_given = leg_steps_opt->count() > 0;
     config.recovery = !no_recovery;
@@ -130,7 +135,8 @@ int main(int argc, char** argv) {
       if (!std::filesystem::exists(model_dir)) {
         throw Error(ErrorKind::kNoInput, model_dir, "no such model directory");
       }
-      policy = training::model_policy(model_dir);
+      policy = training::model_policy(model_dir, tsd::apps::act_epsilon_override(act_epsilon));
+      info.act_epsilon = act_epsilon >= 0 ? act_epsilon : training::model_act_epsilon(model_dir);
       info.sle_m = training::model_sle(model_dir);
       info.policy = model_dir;
       if (info.sle_m == 0 && !end_to_end) {

@@ -41,6 +41,7 @@ TrainConfig fast_preset() {
   // A unit at the threshold must hold it on 1,000 more episodes (pooled over 1,100: ±0.004 at
   // 0.98; with 500, an 8 m model stopped at 0.98 pooled held 0.971 on 1,000 fresh episodes).
   c.confirm_episodes = 1000;
+  c.eval_epsilon = 0.03f;  // measured: docs/results.md, "acting with ε"
   c.max_units = 40;
   return c;
 }

@@ -36,6 +36,9 @@ void TrainConfig::validate() const {
   at_least("stuck_window", stuck_window, 0);
   at_least("takeover_steps", takeover_steps, 1);
   at_least("confirm_episodes", confirm_episodes, 0);
+  if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
+    throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");
+  }
   if (!(weight_average >= 0 && weight_average < 1)) {
     throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
   }
@@ -72,12 +75,17 @@ float Trainer::epsilon(long episode) const {
 double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
   int successes = 0;
   for (int i = 0; i < episodes; ++i) {
-    std::vector<float> obs = env_.reset(seed_base + static_cast<std::uint64_t>(i));
+    const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
+    std::vector<float> obs = env_.reset(seed);
+    std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);  // never the training stream
     for (;;) {
       const Eigen::MatrixXf q = measured().predict(
           Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size())));
       Eigen::Index best = 0;
       q.col(0).maxCoeff(&best);
+      const double u = static_cast<double>(noise() >> 11) * 0x1.0p-53;
+      const auto random = static_cast<Eigen::Index>(noise() % env_.action_count());
+      if (u < config_.eval_epsilon) best = random;
       StepOutcome out = env_.step(static_cast<std::size_t>(best));
       if (out.terminated || out.truncated) {
         successes += out.reason == "success" ? 1 : 0;

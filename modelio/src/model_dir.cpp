@@ -78,6 +78,7 @@ void save_model(const std::string& dir, const learning::Mlp& net, const ModelInf
   j["command"] = info.command;
   j["seed"] = info.seed;
   j["commit"] = info.commit;
+  j["act_epsilon"] = info.act_epsilon;
   const json extra = json::parse(info.extra_json);
   for (const auto& [k, v] : extra.items()) j[k] = v;
   write_files_atomic(
@@ -109,9 +110,13 @@ LoadedModel load_model(const std::string& dir) {
     info.command = meta.value("command", "");
     info.seed = meta.value("seed", std::uint64_t{0});
     info.commit = meta.value("commit", "");
+    info.act_epsilon = meta.value("act_epsilon", 0.0);
+    if (!(info.act_epsilon >= 0.0 && info.act_epsilon <= 1.0)) {
+      corrupt(meta_path, "act_epsilon must be in [0, 1]");
+    }
     json extra = meta;
     for (const char* k : {"format", "format_version", "layout", "observation", "actions", "sle_m",
-                          "command", "seed", "commit"}) {
+                          "command", "seed", "commit", "act_epsilon"}) {
       extra.erase(k);
     }
     info.extra_json = extra.dump();

@@ -80,6 +80,20 @@ PolicyFactory random_policy() {
   };
 }
 
+PolicyFactory with_random_actions(PolicyFactory base, double epsilon) {
+  if (epsilon <= 0.0) return base;
+  return [base = std::move(base), epsilon](std::size_t index, std::uint64_t seed) -> Policy {
+    auto rng = std::make_shared<std::mt19937_64>(episode_seed(seed, 0xE951));
+    return [policy = base(index, seed), rng, epsilon](const PushEnv& env,
+                                                      const std::vector<float>& obs) {
+      const double u = static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
+      const std::size_t random = static_cast<std::size_t>((*rng)() % kActionCount);
+      // Both draws every step, so the choice does not shift the stream.
+      return u < epsilon ? random : policy(env, obs);
+    };
+  };
+}
+
 PolicyFactory scripted_policy() {
   return [](std::size_t, std::uint64_t) -> Policy {
     auto pusher = std::make_shared<std::optional<ScriptedPusher>>();

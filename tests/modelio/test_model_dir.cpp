@@ -26,6 +26,7 @@ ModelInfo info_of(const learning::Mlp& net) {
   i.command = "tsdtrain --sle 6 --out x";
   i.seed = 3;
   i.commit = "abc";
+  i.act_epsilon = 0.03;
   i.extra_json = R"({"evaluation":{"success_rate":1.0}})";
   return i;
 }
@@ -52,6 +53,7 @@ TEST(ModelDir, SaveThenLoadIsBitIdentical) {
   }
   EXPECT_EQ(m.info.sle_m, 6);
   EXPECT_EQ(m.info.seed, 3u);
+  EXPECT_EQ(m.info.act_epsilon, 0.03);
   EXPECT_NE(m.info.extra_json.find("success_rate"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
@@ -76,6 +78,12 @@ TEST(ModelDir, RefusesTruncatedCorruptAndMismatchedModels) {
   write_file_atomic(w, good);
   std::string meta = read_file(dir + "/model.json");
   meta.replace(meta.find("16"), 2, "32");
+  write_file_atomic(dir + "/model.json", meta);
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
+  meta.replace(meta.find("32"), 2, "16");
+  const std::string eps = "\"act_epsilon\": 0.03";
+  ASSERT_NE(meta.find(eps), std::string::npos) << meta;
+  meta.replace(meta.find(eps), eps.size(), "\"act_epsilon\": 1.5");  // not a probability
   write_file_atomic(dir + "/model.json", meta);
   EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
   write_file_atomic(dir + "/model.json", "{not json");

@@ -125,6 +125,26 @@ TEST(ScriptedPusher, SolvesTheSixMetreSle) {
   EXPECT_LE(random.successes, 10u);
 }
 
+TEST(Rollout, RandomActionsAtTheGivenRateSeededByTheEpisode) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  const PolicyFactory always_forward = [](std::size_t, std::uint64_t) -> Policy {
+    return [](const PushEnv&, const std::vector<float>&) { return std::size_t{kF}; };
+  };
+  auto count_other = [&](const PolicyFactory& f, std::uint64_t seed) {
+    Policy p = f(0, seed);
+    const std::vector<float> obs = env->reset(1);
+    int other = 0;
+    for (int i = 0; i < 8000; ++i) other += p(*env, obs) != kF ? 1 : 0;
+    return other;
+  };
+  EXPECT_EQ(count_other(with_random_actions(always_forward, 0.0), 3), 0);
+  const PolicyFactory noisy = with_random_actions(always_forward, 0.2);
+  const int other = count_other(noisy, 3);
+  EXPECT_NEAR(other / 8000.0, 0.2 * 7 / 8, 0.02);  // a random action is F one time in eight
+  EXPECT_EQ(count_other(noisy, 3), other);         // the episode's seed fixes the draws
+  EXPECT_NE(count_other(noisy, 4), other);
+}
+
 TEST(Rollout, SummaryJsonHasTheContractFields) {
   auto env = PushEnv::sle(6, EnvConfig{});
   const std::string j = summary_json(run_episodes(*env, scripted_policy(), 3, 5, false));

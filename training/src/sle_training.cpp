@@ -87,7 +87,9 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   learning::Mlp best(config.dqn.network, request.seed);
   best.params() = out.result.best_params;
   out.evaluation = sim::run_episodes(
-      env, greedy_policy(std::make_shared<const learning::Mlp>(best)),
+      env,
+      sim::with_random_actions(greedy_policy(std::make_shared<const learning::Mlp>(best)),
+                               config.eval_epsilon),
       static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false);
 
   std::string csv =
@@ -105,6 +107,7 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   info.command = request.command;
   info.seed = request.seed;
   info.commit = git_commit();
+  info.act_epsilon = config.eval_epsilon;
   info.extra_json = fmt::format(
       R"({{"preset":"{}",{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
       request.preset, extra_json, episodes, out.result.units.size(), out.train_s,
@@ -181,12 +184,19 @@ SleTrainingOutcome resume_training(
   }
 }
 
-sim::PolicyFactory model_policy(const std::string& model_dir) {
-  return greedy_policy(std::make_shared<const learning::Mlp>(modelio::load_model(model_dir).net));
+sim::PolicyFactory model_policy(const std::string& model_dir, std::optional<double> act_epsilon) {
+  modelio::LoadedModel model = modelio::load_model(model_dir);
+  return sim::with_random_actions(
+      greedy_policy(std::make_shared<const learning::Mlp>(std::move(model.net))),
+      act_epsilon.value_or(model.info.act_epsilon));
 }
 
 double model_sle(const std::string& model_dir) {
   return modelio::load_model(model_dir).info.sle_m;
+}
+
+double model_act_epsilon(const std::string& model_dir) {
+  return modelio::load_model(model_dir).info.act_epsilon;
 }
 
 }  // namespace tsd::training

@@ -25,6 +25,7 @@ Json run_json(const RunInfo& r) {
   j["map"] = r.map;
   j["policy"] = r.policy;
   j["sle_m"] = r.sle_m;
+  j["act_epsilon"] = r.act_epsilon;
   j["lmax_m"] = r.lmax_m;
   j["method"] = r.method;
   j["recovery"] = r.recovery;
@@ -91,6 +92,7 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.map = run.at("map").get<std::string>();
         info.policy = run.at("policy").get<std::string>();
         info.sle_m = run.at("sle_m").get<double>();
+        info.act_epsilon = run.value("act_epsilon", 0.0);
         info.lmax_m = run.at("lmax_m").get<double>();
         info.method = run.at("method").get<std::string>();
         info.recovery = run.at("recovery").get<bool>();

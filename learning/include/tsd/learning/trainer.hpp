@@ -51,6 +51,11 @@ struct TrainConfig {
   /// episodes, and training stops only if both together still reach it (a deterministic
   /// policy's rate over N_test episodes has a few per cent of noise). 0: stop at once (paper).
   int confirm_episodes = 0;
+  /// The measurements act with this chance of a uniformly random action instead of the greedy
+  /// one (the deterministic greedy policy can loop for ever on the spot or on an arc; DQN's
+  /// evaluations have used ε = 0.05 since Mnih et al. 2015). The model is shipped with it.
+  /// 0: greedy.
+  float eval_epsilon = 0.0f;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;

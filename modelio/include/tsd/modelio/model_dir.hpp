@@ -17,6 +17,10 @@ struct ModelInfo {
   std::string command;  ///< the tsdtrain command line that made it
   std::uint64_t seed = 0;
   std::string commit;  ///< git commit of the code that trained it
+  /// How the model acts: with this chance a uniformly random action instead of the greedy one
+  /// (it breaks the loops a deterministic policy can fall into). 0: greedy. Absent in older
+  /// model.json files: 0.
+  double act_epsilon = 0.0;
   std::string extra_json = "{}";
 };
 

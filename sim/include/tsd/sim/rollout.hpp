@@ -55,6 +55,10 @@ std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index);
 RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& policy, std::size_t episodes,
                             std::uint64_t seed, bool keep_paths);
 
+/// `base` with, at each step, chance `epsilon` of a uniformly random action instead; the draws
+/// are seeded by the episode's seed, so a run stays reproducible whatever else runs.
+PolicyFactory with_random_actions(PolicyFactory base, double epsilon);
+
 /// A policy that picks uniformly among the eight actions, seeded.
 PolicyFactory random_policy();
 /// The scripted pusher (it reads the full poses from the environment).

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "tsd/geometry/map.hpp"
@@ -68,12 +69,16 @@ SleTrainingOutcome resume_training(
     const std::string& dir, const std::string& command,
     const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
-/// The greedy policy of a model directory, for rollouts (loads and checks it: Error(kInvalidData)
-/// for a bad model, Error(kNoInput) for a missing one).
-sim::PolicyFactory model_policy(const std::string& model_dir);
+/// The policy of a model directory, for rollouts: greedy, with the chance of a random action its
+/// model.json records (act_epsilon) unless `act_epsilon` is given (0: greedy). Loads and checks
+/// it: Error(kInvalidData) for a bad model, Error(kNoInput) for a missing one.
+sim::PolicyFactory model_policy(const std::string& model_dir,
+                                std::optional<double> act_epsilon = std::nullopt);
 
 /// The SLE side a model directory was trained in, m (0 for an end-to-end model).
 double model_sle(const std::string& model_dir);
+/// The chance of a random action a model directory acts with (model.json act_epsilon).
+double model_act_epsilon(const std::string& model_dir);
 
 /// Seeds of evaluation episodes never used in training (a separate stream from `seed`).
 std::uint64_t evaluation_seed(std::uint64_t seed);

@@ -11,9 +11,10 @@ namespace tsd::transport {
 
 /// What was run, so merged shards can be checked to belong together.
 struct RunInfo {
-  std::string map;     ///< the map file as given
-  std::string policy;  ///< "scripted" or the model directory
-  double sle_m = 0;    ///< the model's SLE side (0 for the scripted pusher)
+  std::string map;         ///< the map file as given
+  std::string policy;      ///< "scripted" or the model directory
+  double sle_m = 0;        ///< the model's SLE side (0 for the scripted pusher)
+  double act_epsilon = 0;  ///< the model's chance of a random action (0: greedy, scripted)
   double lmax_m = 0;
   std::string method;
   bool recovery = true;
