@@ -84,12 +84,14 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   out.result = trainer.run(on_episode, save_checkpoint);
   out.train_s = trainer.elapsed_s();
 
+  // The acting ε as a decimal (0.03, not the float's 0.029999999329447746).
+  const double act_epsilon = std::stod(fmt::format("{}", config.eval_epsilon));
   learning::Mlp best(config.dqn.network, request.seed);
   best.params() = out.result.best_params;
   out.evaluation = sim::run_episodes(
       env,
       sim::with_random_actions(greedy_policy(std::make_shared<const learning::Mlp>(best)),
-                               config.eval_epsilon),
+                               act_epsilon),
       static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false);
 
   std::string csv =
@@ -107,7 +109,7 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   info.command = request.command;
   info.seed = request.seed;
   info.commit = git_commit();
-  info.act_epsilon = config.eval_epsilon;
+  info.act_epsilon = act_epsilon;
   info.extra_json = fmt::format(
       R"({{"preset":"{}",{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
       request.preset, extra_json, episodes, out.result.units.size(), out.train_s,
