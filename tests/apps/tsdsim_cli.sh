@@ -53,6 +53,9 @@ run --map "$T/bow.wkt" --policy scripted --episodes 2
 check "an invalid map: exit 65" is_rc 65
 run --sle 6 --policy scripted --episodes 2 --svg /nonexistent/dir/x.svg
 check "an unwritable --svg: exit 73" is_rc 73
+run --sle 6 --policy scripted --episodes 2 --act-epsilon 0.1
+check "--act-epsilon with the scripted pusher: exit 64" is_rc 64
+check "--act-epsilon with the scripted pusher: one line" one_line "--act-epsilon"
 run --help
 check "--help: exit 0" is_rc 0
 run --version

@@ -31,6 +31,10 @@ run "$TSDTRAIN" --eval "$T/none" --sle 6 --trials 2
 check "a missing model: exit 66" is_rc 66
 run "$TSDTRAIN" --eval "$T/model" --trials 2
 check "--eval without --sle: exit 64" is_rc 64
+run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 3 --seed 2 --act-epsilon 1 --json
+check "--eval --act-epsilon 1 (every action random): exit 0, no success" "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["trials"]==3 and d["successes"]==0 else 1)' "$T/out"
+run "$TSDTRAIN" --sle 6 --out "$T/x" --act-epsilon 0.1
+check "--act-epsilon without --eval: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6
 check "training without --out: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --preset bogus

@@ -46,6 +46,16 @@ check "--json - prints the JSON on stdout" json_is 'd["trials"]==2' "$T/out"
 "$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --json "$T/m1.json"
 check "a model runs: exit 0" is_rc 0
+check "the run records how the model acted (its own act_epsilon)" json_is 'd["run"]["act_epsilon"]==0' "$T/m1.json"
+run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 2 --leg-steps 50 --act-epsilon 0.5 --threads 1 --json "$T/e1.json"
+check "--act-epsilon 0.5: exit 0, recorded" json_is 'd["run"]["act_epsilon"]==0.5' "$T/e1.json"
+run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 2 --leg-steps 50 --act-epsilon 0.5 --threads 2 --json "$T/e2.json"
+check "random actions: the same trials on two threads" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"]==b["trial_results"] else 1)' "$T/e1.json" "$T/e2.json"
+check "random actions change the trials" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][0]!=b["trial_results"][0] else 1)' "$T/m1.json" "$T/e1.json"
+run "$TSDT" "$C" --policy scripted --trials 1 --act-epsilon 0.1
+check "--act-epsilon without a model: exit 64" is_rc 64
+run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --act-epsilon 1.5
+check "--act-epsilon 1.5: exit 64" is_rc 64
 run "$TSDT" "$C" --model "$T/model" --lmax 4 --trials 1 --json "$T/x.json"
 check "model SLE < 2 L_max: exit 64" is_rc 64
 check "model SLE < 2 L_max: one line with the reason" one_line "never saw such distances"
