@@ -117,10 +117,11 @@ for key, title in MAPS:
         o, r = travel(d)
         lines.append(f"| {title} | {l} m | {rate(d)} | {o} / {r} |")
 lines += ["", "What each change does alone (12 m model, L_max 2 m, `--method paper`):", "",
-          "| environment | neither (as the paper) | turn room only (`--no-recovery`) | recovery only (`--turn-room 0`) | both (ours) | both, model greedy (`--act-epsilon 0`) |",
-          "| --- | --- | --- | --- | --- | --- |"]
+          "| environment | neither (as the paper) | neither, model greedy (`--act-epsilon 0`) | turn room only (`--no-recovery`) | recovery only (`--turn-room 0`) | both (ours) | both, model greedy |",
+          "| --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
-    cells = [rate(load(f"t5_{key}_paper_12_2")), rate(load(f"abl_{key}_room_only")),
+    cells = [rate(load(f"t5_{key}_paper_12_2")), rate(load(f"abl_{key}_paper_greedy")),
+             rate(load(f"abl_{key}_room_only")),
              rate(load(f"abl_{key}_recovery_only")), rate(load(f"t5_{key}_ours_12_2")),
              rate(load(f"abl_{key}_greedy"))]
     lines.append(f"| {title} | " + " | ".join(cells) + " |")
