@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
           p.recent_loss, static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9),
           p.elapsed_s, left);
     };
+    if (!quiet && resume.empty()) {
+      std::cerr << "tsdtrain: config " << training::config_json(training::resolved_config(req))
+                << '\n';
+    }
     training::SleTrainingOutcome out;
     if (!resume.empty()) {
       out = training::resume_training(resume, command, progress);

@@ -46,7 +46,9 @@ check "--resume without a checkpoint: exit 66" is_rc 66
 check "--resume without a checkpoint: one line" one_line "no checkpoint"
 
 # Interrupted after a unit and resumed: the same model as a run never interrupted.
-timeout 300 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --quiet
+timeout 300 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 2>"$T/straight.err"
+check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"max_units":2,.*"unit_episodes":100' "$T/straight.err"
+check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
 "$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --quiet & P=$!
 for _ in $(seq 1500); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
 kill "$P"; wait "$P" 2>/dev/null

@@ -57,12 +57,65 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   return j;
 }
 
+}  // namespace
+
+learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
+  learning::TrainConfig config = learning::preset_named(request.preset);
+  if (request.max_units > 0) config.max_units = request.max_units;
+  return config;
+}
+
+std::string config_json(const learning::TrainConfig& c) {
+  const learning::DqnConfig& d = c.dqn;
+  // Floats as the decimals the presets write (5e-4, not 0.0005000000237487257).
+  auto dec = [](float v) { return std::stod(fmt::format("{}", v)); };
+  const nlohmann::json j = {{"network",
+                             {{"inputs", d.network.inputs},
+                              {"hidden", d.network.hidden},
+                              {"outputs", d.network.outputs}}},
+                            {"adam",
+                             {{"learning_rate", dec(d.adam.learning_rate)},
+                              {"beta1", dec(d.adam.beta1)},
+                              {"beta2", dec(d.adam.beta2)},
+                              {"epsilon", dec(d.adam.epsilon)}}},
+                            {"gamma", dec(d.gamma)},
+                            {"double_dqn", d.double_dqn},
+                            {"huber", d.huber},
+                            {"margin", dec(d.margin)},
+                            {"margin_weight", dec(d.margin_weight)},
+                            {"unit_episodes", c.unit_episodes},
+                            {"iterations_per_episode", c.iterations_per_episode},
+                            {"target_period_episodes", c.target_period_episodes},
+                            {"test_episodes", c.test_episodes},
+                            {"success_threshold", c.success_threshold},
+                            {"batch", c.batch},
+                            {"replay_capacity", c.replay_capacity},
+                            {"epsilon_start", dec(c.epsilon_start)},
+                            {"epsilon_end", dec(c.epsilon_end)},
+                            {"epsilon_decay_episodes", c.epsilon_decay_episodes},
+                            {"max_units", c.max_units},
+                            {"min_units", c.min_units},
+                            {"n_step", c.n_step},
+                            {"demo_episodes", c.demo_episodes},
+                            {"demo_fraction", c.demo_fraction},
+                            {"pretrain_updates", c.pretrain_updates},
+                            {"demo_capacity", c.demo_capacity},
+                            {"stuck_window", c.stuck_window},
+                            {"stuck_tolerance", dec(c.stuck_tolerance)},
+                            {"takeover_steps", c.takeover_steps},
+                            {"weight_average", dec(c.weight_average)},
+                            {"confirm_episodes", c.confirm_episodes},
+                            {"eval_epsilon", dec(c.eval_epsilon)}};
+  return j.dump();
+}
+
+namespace {
+
 /// Trains in `env`, keeps the best unit, evaluates it on fresh seeds and writes the model.
 SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request, double sle_m,
                             const std::string& extra_json, const nlohmann::json& request_json,
                             const std::function<void(const learning::TrainProgress&)>& on_episode) {
-  learning::TrainConfig config = learning::preset_named(request.preset);
-  if (request.max_units > 0) config.max_units = request.max_units;
+  const learning::TrainConfig config = resolved_config(request);
   sim::ScriptedPusher pusher(env.config().sim);
   learning::Demonstrator expert{
       [&pusher] { pusher.reset(); },

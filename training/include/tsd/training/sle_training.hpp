@@ -42,6 +42,11 @@ struct EndToEndTask {
 /// leg, so three times T_step.
 inline constexpr int kEndToEndSteps = 3000;
 
+/// The training configuration a request runs with: its preset, with its unit limit applied.
+learning::TrainConfig resolved_config(const SleTrainingRequest& request);
+/// Every field of `config`, as one JSON object (what tsdtrain logs at the start of a run).
+std::string config_json(const learning::TrainConfig& config);
+
 /// What happened, for the caller's summary.
 struct SleTrainingOutcome {
   learning::TrainResult result;
