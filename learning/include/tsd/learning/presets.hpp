@@ -12,10 +12,12 @@ namespace tsd::learning {
 /// demonstrations.
 TrainConfig paper_preset();
 
-/// Ours (docs/paper-mapping.md): 3 × 128, batch 64, α 5·10⁻⁴, Double DQN with Huber loss,
-/// 10-step returns, 100 scripted demonstrations kept in their own memory (25 % of each batch)
-/// with DQfD's large-margin loss, ε 0.5 → 0.05 over 300 episodes, units of 100 episodes,
-/// 100 updates per episode, the target every 4 episodes, 100 test episodes per unit.
+/// Ours (docs/paper-mapping.md): 3 × 256, batch 64, α 5·10⁻⁴, Double DQN with Huber loss,
+/// 10-step returns, 300 scripted demonstrations kept in their own memory (50 % of each batch)
+/// with DQfD's large-margin loss and 10,000 pre-training updates on them, the scripted pusher
+/// taking over a stalled agent, units measured on a weight average, ε 0.5 → 0.05 over 300
+/// episodes, units of 100 episodes, 100 updates per episode, the target every 4 episodes, 100
+/// test episodes per unit confirmed on 1,000 more, measured acting with ε 0.03.
 TrainConfig fast_preset();
 
 /// "paper" or "fast"; throws Error(kUsage) for anything else.

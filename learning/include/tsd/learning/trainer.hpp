@@ -19,7 +19,7 @@ struct TrainConfig {
   int unit_episodes = 500;           ///< N_ep [500]
   int iterations_per_episode = 200;  ///< N_iter [200]: gradient steps after each episode
   int target_period_episodes = 32;   ///< T_K [32]: θ′ ← θ every T_K episodes
-  int test_episodes = 30;            ///< N_test [30]: greedy episodes per success measurement
+  int test_episodes = 30;            ///< N_test [30]: episodes per measurement, at eval_epsilon
   double success_threshold = 0.98;   ///< P_success [0.98]
   std::size_t batch = 512;           ///< mini-batch [512]
   std::size_t replay_capacity = 10'000'000;  ///< |D| [10⁷]
