@@ -12,12 +12,10 @@ namespace tsd::learning {
 /// demonstrations.
 TrainConfig paper_preset();
 
-/// Ours (docs/paper-mapping.md): 3 × 256, batch 64, α 5·10⁻⁴, Double DQN with Huber loss,
-/// 10-step returns, 300 scripted demonstrations kept in their own memory (50 % of each batch)
-/// with DQfD's large-margin loss and 10,000 pre-training updates on them, the scripted pusher
-/// taking over a stalled agent, units measured on a weight average, ε 0.5 → 0.05 over 300
-/// episodes, units of 100 episodes, 100 updates per episode, the target every 4 episodes, 100
-/// test episodes per unit confirmed on 1,000 more, measured acting with ε 0.03.
+/// Ours: Double DQN with Huber loss and n-step returns, scripted demonstrations in their own
+/// memory with DQfD's large-margin loss, the scripted pusher taking over a stalled agent, units
+/// confirmed on more episodes and measured acting with a little ε. The values, each with its
+/// reason, are in presets.cpp; why each differs from the paper is in docs/paper-mapping.md.
 TrainConfig fast_preset();
 
 /// "paper" or "fast"; throws Error(kUsage) for anything else.
