@@ -10,6 +10,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No silent fusing of a * b + c: a product's rounding must not depend on whether the target has
+# FMA, so the same source gives the same bits on every CPU (the learner's kernels fuse where
+# they say so; docs/performance.md, "Vector units").
+add_compile_options(-ffp-contract=off)
 # GCC 12 warns falsely on std::string concatenation at -O3 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)

@@ -1,11 +1,14 @@
 // BM_DqnUpdate: gradient updates of the DQN at the default batch (items = updates).
-// BM_Gemm: one plain Eigen product with the same number of multiply-adds as one update, its
-// floor (items = such products).
+// BM_Gemm: one plain product in the learner's kernel with the same number of multiply-adds as
+// one update, its floor (items = such products); BM_GemmEigen: the same product through Eigen as
+// this build compiles it. BM_GreedyAction: the greedy action for one observation;
+// BM_WeightRead: reading every weight of that network once, its floor (items = networks read).
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "kernels.hpp"
 #include "tsd/learning/dqn.hpp"
 #include "tsd/learning/presets.hpp"
 
@@ -69,23 +72,63 @@ void BM_DqnUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_DqnUpdate);
 
+/// The update's dominant product, a hidden layer on the batch (256 × 256 by 256 × batch), and
+/// how many of them make one update's multiply-adds.
+struct GemmShape {
+  int m;
+  int n;
+  int k;
+  double per_update;
+};
+GemmShape gemm_shape() {
+  const int w = bench_config().network.hidden.front();
+  return {w, kBatch, w, update_macs(bench_config()) / (static_cast<double>(w) * w * kBatch)};
+}
+
 void BM_Gemm(benchmark::State& state) {
-  const double macs = update_macs(bench_config());
-  const int m = bench_config().network.hidden.front();
-  const int n = kBatch;
-  const int k = static_cast<int>(macs / (static_cast<double>(m) * n));
-  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(m, k);
-  const Eigen::MatrixXf b = Eigen::MatrixXf::Random(k, n);
-  Eigen::MatrixXf c(m, n);
+  const GemmShape s = gemm_shape();
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(s.m, s.k);
+  const Eigen::MatrixXf b = Eigen::MatrixXf::Random(s.k, s.n);
+  Eigen::MatrixXf c(s.m, s.n);
+  kernels::Gemm g;
+  g.m = s.m;
+  g.n = s.n;
+  g.k = s.k;
+  g.a = a.data();
+  g.lda = s.m;
+  g.b = b.data();
+  g.ldb = s.k;
+  g.c = c.data();
+  g.ldc = s.m;
+  for (auto _ : state) {
+    kernels::gemm(g);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(
+      static_cast<std::int64_t>(static_cast<double>(state.iterations()) / s.per_update));
+  state.SetLabel(kernels::isa_name(kernels::active_isa()));
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * s.m * s.n * s.k * static_cast<double>(state.iterations()) / 1e9,
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Gemm);
+
+void BM_GemmEigen(benchmark::State& state) {
+  const GemmShape s = gemm_shape();
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(s.m, s.k);
+  const Eigen::MatrixXf b = Eigen::MatrixXf::Random(s.k, s.n);
+  Eigen::MatrixXf c(s.m, s.n);
   for (auto _ : state) {
     c.noalias() = a * b;
     benchmark::DoNotOptimize(c.data());
   }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["GFLOP/s"] = benchmark::Counter(
-      2.0 * m * n * k * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(
+      static_cast<std::int64_t>(static_cast<double>(state.iterations()) / s.per_update));
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * s.m * s.n * s.k * static_cast<double>(state.iterations()) / 1e9,
+                         benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Gemm);
+BENCHMARK(BM_GemmEigen);
 
 void BM_GreedyAction(benchmark::State& state) {
   DqnLearner dqn(bench_config(), 1);
@@ -94,5 +137,24 @@ void BM_GreedyAction(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_GreedyAction);
+
+void BM_WeightRead(benchmark::State& state) {
+  const Mlp net(bench_config().network, 1);
+  std::vector<float> sums(256);
+  double bytes = 0;
+  for (const auto& w : net.params().weights) bytes += 4.0 * static_cast<double>(w.size());
+  for (auto _ : state) {
+    for (const auto& w : net.params().weights) {
+      sums.resize(static_cast<std::size_t>(w.rows()));
+      kernels::row_sums(static_cast<int>(w.rows()), static_cast<int>(w.cols()), w.data(),
+                        static_cast<int>(w.rows()), sums.data());
+    }
+    benchmark::DoNotOptimize(sums.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(
+      static_cast<std::int64_t>(bytes * static_cast<double>(state.iterations())));
+}
+BENCHMARK(BM_WeightRead);
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "kernels.hpp"
 #include "state_io.hpp"
 
 namespace tsd::learning {
@@ -11,16 +12,12 @@ Adam::Adam(const MlpParams& like, const AdamConfig& config)
 
 void Adam::step(MlpParams& params, const MlpParams& grads) {
   ++t_;
-  const float b1 = config_.beta1;
-  const float b2 = config_.beta2;
-  const float c1 = 1.0f - std::pow(b1, static_cast<float>(t_));
-  const float c2 = 1.0f - std::pow(b2, static_cast<float>(t_));
-  const float lr = config_.learning_rate;
-  const float eps = config_.epsilon;
-  auto update = [&](auto& p, const auto& g, auto& m, auto& v) {
-    m = b1 * m + (1.0f - b1) * g;
-    v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
-    p.array() -= lr * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
+  const float c1 = 1.0f - std::pow(config_.beta1, static_cast<float>(t_));
+  const float c2 = 1.0f - std::pow(config_.beta2, static_cast<float>(t_));
+  const kernels::AdamStep s{config_.beta1, config_.beta2, config_.learning_rate / c1,
+                            1.0f / std::sqrt(c2), config_.epsilon};
+  auto update = [&s](auto& p, const auto& g, auto& m, auto& v) {
+    kernels::adam(static_cast<int>(p.size()), p.data(), g.data(), m.data(), v.data(), s);
   };
   for (std::size_t l = 0; l < params.weights.size(); ++l) {
     update(params.weights[l], grads.weights[l], m_.weights[l], v_.weights[l]);

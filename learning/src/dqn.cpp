@@ -1,5 +1,6 @@
 #include "tsd/learning/dqn.hpp"
 
+#include "kernels.hpp"
 #include "state_io.hpp"
 
 namespace tsd::learning {
@@ -28,13 +29,17 @@ void DqnLearner::sync_target() {
 }
 
 int DqnLearner::greedy_action(const Eigen::VectorXf& obs) const {
-  const Eigen::MatrixXf q = active_.predict(obs);
-  Eigen::Index best = 0;
-  q.col(0).maxCoeff(&best);
-  return static_cast<int>(best);
+  return active_.greedy_action(
+      std::span<const float>(obs.data(), static_cast<std::size_t>(obs.size())));
+}
+
+void DqnLearner::set_threads(int threads) {
+  active_.set_threads(threads);
+  target_.set_threads(threads);
 }
 
 double DqnLearner::update(const Batch& batch) {
+  const kernels::FlushSubnormals flush;
   const Eigen::Index b = batch.obs.cols();
   const Eigen::MatrixXf q_next_target = target_.predict(batch.next_obs);
   Eigen::VectorXf next_value(b);
@@ -51,7 +56,8 @@ double DqnLearner::update(const Batch& batch) {
   const Eigen::VectorXf y = batch.rewards + batch.discount.cwiseProduct(next_value);
 
   const Eigen::MatrixXf& q = active_.forward(batch.obs);
-  Eigen::MatrixXf d_q = Eigen::MatrixXf::Zero(q.rows(), b);
+  Eigen::MatrixXf& d_q = d_q_;
+  d_q.setZero(q.rows(), b);
   double loss = 0.0;
   for (Eigen::Index j = 0; j < b; ++j) {
     const int a = batch.actions[static_cast<std::size_t>(j)];

@@ -1,9 +1,11 @@
 #include "tsd/learning/mlp.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <random>
 #include <string>
 
+#include "kernels.hpp"
 #include "tsd/core/error.hpp"
 
 namespace tsd::learning {
@@ -61,39 +63,129 @@ Mlp::Mlp(const MlpShape& shape, std::uint64_t seed) : shape_(shape) {
   }
 }
 
+namespace {
+
+/// out = layer(x): W·x + b, then ReLU unless it is the output layer.
+void layer_forward(const Eigen::MatrixXf& w, const Eigen::VectorXf& b, const float* x, int cols,
+                   bool relu, float* out, int threads) {
+  kernels::Gemm g;
+  g.m = static_cast<int>(w.rows());
+  g.n = cols;
+  g.k = static_cast<int>(w.cols());
+  g.a = w.data();
+  g.lda = g.m;
+  g.b = x;
+  g.ldb = g.k;
+  g.c = out;
+  g.ldc = g.m;
+  g.epilogue = relu ? kernels::Epilogue::kBiasRelu : kernels::Epilogue::kBias;
+  g.bias = b.data();
+  kernels::gemm(g, threads);
+}
+
+}  // namespace
+
 const Eigen::MatrixXf& Mlp::forward(const Eigen::MatrixXf& x) {
+  assert(x.rows() == shape_.inputs);
   const std::size_t layers = params_.weights.size();
+  const int cols = static_cast<int>(x.cols());
   activations_.resize(layers + 1);
   activations_[0] = x;
   for (std::size_t l = 0; l < layers; ++l) {
-    activations_[l + 1].noalias() = params_.weights[l] * activations_[l];
-    activations_[l + 1].colwise() += params_.biases[l];
-    if (l + 1 < layers) activations_[l + 1] = activations_[l + 1].cwiseMax(0.0f);
+    activations_[l + 1].resize(params_.weights[l].rows(), cols);
+    layer_forward(params_.weights[l], params_.biases[l], activations_[l].data(), cols,
+                  l + 1 < layers, activations_[l + 1].data(), threads_);
   }
   return activations_.back();
 }
 
 Eigen::MatrixXf Mlp::predict(const Eigen::MatrixXf& x) const {
-  Eigen::MatrixXf a = x;
+  assert(x.rows() == shape_.inputs);
   const std::size_t layers = params_.weights.size();
+  const int cols = static_cast<int>(x.cols());
+  Eigen::MatrixXf out(shape_.outputs, cols);
+  thread_local std::vector<float> ping;
+  thread_local std::vector<float> pong;
+  const float* in = x.data();
   for (std::size_t l = 0; l < layers; ++l) {
-    Eigen::MatrixXf z = params_.weights[l] * a;
-    z.colwise() += params_.biases[l];
-    a = l + 1 < layers ? Eigen::MatrixXf(z.cwiseMax(0.0f)) : z;
+    const bool last = l + 1 == layers;
+    float* dst = out.data();
+    if (!last) {
+      std::vector<float>& buf = l % 2 == 0 ? ping : pong;
+      buf.resize(static_cast<std::size_t>(params_.weights[l].rows()) * cols);
+      dst = buf.data();
+    }
+    layer_forward(params_.weights[l], params_.biases[l], in, cols, !last, dst, threads_);
+    in = dst;
   }
-  return a;
+  return out;
 }
 
-void Mlp::backward(const Eigen::MatrixXf& d_output, MlpParams& grads) const {
+int Mlp::greedy_action(std::span<const float> obs) const {
+  assert(static_cast<int>(obs.size()) == shape_.inputs);
   const std::size_t layers = params_.weights.size();
-  Eigen::MatrixXf delta = d_output;  // dLoss / d(pre-activation) of the current layer
+  thread_local std::vector<float> buf[2];
+  const float* in = obs.data();
+  for (std::size_t l = 0; l < layers; ++l) {
+    std::vector<float>& dst = buf[l % 2];
+    dst.resize(static_cast<std::size_t>(params_.weights[l].rows()));
+    layer_forward(params_.weights[l], params_.biases[l], in, 1, l + 1 < layers, dst.data(), 1);
+    in = dst.data();
+  }
+  int best = 0;
+  for (int a = 1; a < shape_.outputs; ++a) {
+    if (in[a] > in[best]) best = a;
+  }
+  return best;
+}
+
+void Mlp::backward(const Eigen::MatrixXf& d_output, MlpParams& grads) {
+  const std::size_t layers = params_.weights.size();
+  const int cols = static_cast<int>(d_output.cols());
+  assert(activations_.size() == layers + 1 && activations_[0].cols() == cols);
+  deltas_.resize(layers);
+  transposed_.resize(layers);
+  deltas_[layers - 1] = d_output;
   for (std::size_t l = layers; l-- > 0;) {
-    grads.weights[l].noalias() = delta * activations_[l].transpose();
-    grads.biases[l] = delta.rowwise().sum();
+    const Eigen::MatrixXf& w = params_.weights[l];
+    const Eigen::MatrixXf& delta = deltas_[l];  // dLoss / d(pre-activation) of layer l
+    const int out = static_cast<int>(w.rows());
+    const int in = static_cast<int>(w.cols());
+    // dW = δ · aᵀ, db = Σ over the batch of δ.
+    kernels::Gemm dw;
+    dw.m = out;
+    dw.n = in;
+    dw.k = cols;
+    dw.a = delta.data();
+    dw.lda = out;
+    dw.b = activations_[l].data();
+    dw.ldb = in;
+    dw.b_transposed = true;
+    dw.c = grads.weights[l].data();
+    dw.ldc = out;
+    kernels::gemm(dw, threads_);
+    kernels::row_sums(out, cols, delta.data(), out, grads.biases[l].data());
     if (l == 0) break;
-    Eigen::MatrixXf back = params_.weights[l].transpose() * delta;
-    // ReLU: the gradient passes where the layer's output was positive.
-    delta = back.cwiseProduct((activations_[l].array() > 0.0f).cast<float>().matrix());
+    // δ below = (Wᵀ · δ) where the layer's output was positive (ReLU's gradient).
+    Eigen::MatrixXf& wt = transposed_[l];
+    wt.resize(in, out);
+    kernels::transpose(out, in, w.data(), out, wt.data());
+    Eigen::MatrixXf& below = deltas_[l - 1];
+    below.resize(in, cols);
+    kernels::Gemm back;
+    back.m = in;
+    back.n = cols;
+    back.k = out;
+    back.a = wt.data();
+    back.lda = in;
+    back.b = delta.data();
+    back.ldb = out;
+    back.c = below.data();
+    back.ldc = in;
+    back.epilogue = kernels::Epilogue::kMask;
+    back.mask = activations_[l].data();
+    back.ldmask = in;
+    kernels::gemm(back, threads_);
   }
 }
 

@@ -36,6 +36,8 @@ class DqnLearner {
   void sync_target();
   /// argmax_a Q(s, a) for one observation (ties to the lowest action).
   int greedy_action(const Eigen::VectorXf& obs) const;
+  /// Threads for the update's products; the weights come out the same for any count.
+  void set_threads(int threads);
 
   const Mlp& active() const { return active_; }
   Mlp& active() { return active_; }
@@ -52,6 +54,7 @@ class DqnLearner {
   Mlp target_;
   Adam adam_;
   MlpParams grads_;
+  Eigen::MatrixXf d_q_;  ///< dLoss/dQ of the last batch
 };
 
 }  // namespace tsd::learning

@@ -1,9 +1,12 @@
 #pragma once
 // A multilayer perceptron with ReLU hidden layers and a linear output (the paper's Q-network:
-// 4 layers of 256), batched forward and backward passes written once, in Eigen.
+// 4 layers of 256), batched forward and backward passes written once. Parameters and batches
+// are Eigen matrices; the products run in the learner's own kernels (learning/src/kernels.hpp),
+// whose results do not depend on the CPU's vector width or the thread count.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace tsd::learning {
@@ -28,7 +31,8 @@ struct MlpParams {
   std::size_t count() const;  ///< number of scalars
 };
 
-/// The network. Not thread-safe (forward keeps the activations for backward).
+/// The network. forward() and backward() keep state (not thread-safe); predict() and
+/// greedy_action() may be called from several threads at once.
 class Mlp {
  public:
   /// He-initialised weights (normal, std √(2 / fan_in)) and zero biases, from `seed`.
@@ -43,14 +47,25 @@ class Mlp {
   const Eigen::MatrixXf& forward(const Eigen::MatrixXf& x);
   /// Outputs without keeping anything (for acting and for target networks).
   Eigen::MatrixXf predict(const Eigen::MatrixXf& x) const;
+  /// argmax_a of the outputs for one observation of shape().inputs entries, ties to the lowest
+  /// index (the greedy action); allocates nothing.
+  int greedy_action(std::span<const float> obs) const;
   /// Gradients of a loss with respect to every parameter, given dLoss/dOutput [outputs × batch]
   /// of the last forward(). Writes into `grads` (same layout as params()).
-  void backward(const Eigen::MatrixXf& d_output, MlpParams& grads) const;
+  void backward(const Eigen::MatrixXf& d_output, MlpParams& grads);
+  /// Threads for the batched products of forward(), predict() and backward() (default 1); the
+  /// results are the same for any count.
+  void set_threads(int threads) { threads_ = threads; }
 
  private:
   MlpShape shape_;
   MlpParams params_;
+  int threads_ = 1;
   std::vector<Eigen::MatrixXf> activations_;  ///< input, then every layer's output
+  // backward()'s work, one per layer so that no buffer changes size (a 256 KB reallocation
+  // costs its page faults on every update).
+  std::vector<Eigen::MatrixXf> deltas_;      ///< dLoss/d(pre-activation) of each layer
+  std::vector<Eigen::MatrixXf> transposed_;  ///< each layer's weights, transposed
 };
 
 }  // namespace tsd::learning
