@@ -213,9 +213,9 @@ void adam_avx512(int n, float* p, const float* g, float* m, float* v, const Adam
                                     _mm512_mul_ps(one_minus_b1, gi));
     const __m512 vi = _mm512_add_ps(_mm512_mul_ps(b2, _mm512_maskz_loadu_ps(mask, v + i)),
                                     _mm512_mul_ps(one_minus_b2, _mm512_mul_ps(gi, gi)));
-    const __m512 step =
-        _mm512_div_ps(_mm512_mul_ps(step_size, mi),
-                      _mm512_add_ps(_mm512_mul_ps(_mm512_sqrt_ps(vi), inv_sqrt_c2), eps));
+    const __m512 step = _mm512_div_ps(
+        _mm512_mul_ps(step_size, mi),
+        _mm512_add_ps(_mm512_mul_ps(_mm512_maskz_sqrt_ps(mask, vi), inv_sqrt_c2), eps));
     _mm512_mask_storeu_ps(m + i, mask, mi);
     _mm512_mask_storeu_ps(v + i, mask, vi);
     _mm512_mask_storeu_ps(p + i, mask, _mm512_sub_ps(_mm512_maskz_loadu_ps(mask, p + i), step));
