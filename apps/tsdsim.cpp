@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_option("--svg", svg_path, "draw the trajectories here");
   app.add_flag("--quiet", quiet, "no progress output");
+  int threads = 1;
+  app.add_option("--threads", threads, "episodes on this many threads (results never depend on it)")
+      ->check(CLI::Range(1, 256));
   double act_epsilon = -1;
   tsd::apps::add_act_epsilon_flag(app, act_epsilon);
   sim::EnvConfig config;
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
       where = map_path;
     }
     const sim::RolloutSummary summary =
-        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty());
+        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty(), threads);
     std::vector<OutputFile> outputs;
     if (!svg_path.empty()) {
       const std::string title =

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "fast"}));
   app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
   app.add_option("--threads", threads,
-                 "worker threads (training is single-threaded; results never depend on it)")
+                 "threads for the learner, demonstrations and measurements, or for --eval's "
+                 "episodes (results never depend on it)")
       ->check(CLI::Range(1, 256));
   app.add_option("--resume", resume, "continue from a checkpoint directory");
   app.add_option("--eval", eval_dir, "evaluate this model directory instead of training");
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
       auto env = sim::PushEnv::sle(sle, sim::EnvConfig{});
       const sim::RolloutSummary s = sim::run_episodes(
           *env, training::model_policy(eval_dir, tsd::apps::act_epsilon_override(act_epsilon)),
-          trials, seed, false);
+          trials, seed, false, threads);
       if (json) std::cout << sim::summary_json(s) << '\n';
       if (!quiet && !json) {
         std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE\n", eval_dir,
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
     req.out_dir = out_dir;
     req.max_units = max_units;
     req.command = command;
+    req.threads = threads;
     const bool bar = !quiet && ::isatty(2);
     const auto progress = [bar, quiet](const learning::TrainProgress& p) {
       if (p.unit_done != nullptr) {
@@ -134,7 +136,7 @@ int main(int argc, char** argv) {
     }
     training::SleTrainingOutcome out;
     if (!resume.empty()) {
-      out = training::resume_training(resume, command, progress);
+      out = training::resume_training(resume, command, threads, progress);
       out_dir = resume;
     } else if (end_to_end) {
       const geometry::Map map = geometry::read_map_file(map_path);

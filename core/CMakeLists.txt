@@ -8,8 +8,11 @@ add_custom_target(tsd_version_stamp
 add_library(tsd_core
   src/error.cpp
   src/atomic_file.cpp
+  src/parallel.cpp
   ${TSD_VERSION_CPP})
 add_dependencies(tsd_core tsd_version_stamp)
 add_library(tsd::core ALIAS tsd_core)
 target_include_directories(tsd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tsd_core PUBLIC fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(tsd_core PRIVATE Threads::Threads)

@@ -57,7 +57,7 @@ target_link_libraries(make_test_model PRIVATE tsd::modelio)
 add_test(NAME cli.tsdtrain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
           $<TARGET_FILE:make_test_model>)
-set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT 900)
 
 add_executable(transport_tests transport/test_transport.cpp)
 target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning tsd::training

@@ -16,8 +16,8 @@ void Adam::step(MlpParams& params, const MlpParams& grads) {
   const float c2 = 1.0f - std::pow(config_.beta2, static_cast<float>(t_));
   const kernels::AdamStep s{config_.beta1, config_.beta2, config_.learning_rate / c1,
                             1.0f / std::sqrt(c2), config_.epsilon};
-  auto update = [&s](auto& p, const auto& g, auto& m, auto& v) {
-    kernels::adam(static_cast<int>(p.size()), p.data(), g.data(), m.data(), v.data(), s);
+  auto update = [&](auto& p, const auto& g, auto& m, auto& v) {
+    kernels::adam(static_cast<int>(p.size()), p.data(), g.data(), m.data(), v.data(), s, threads_);
   };
   for (std::size_t l = 0; l < params.weights.size(); ++l) {
     update(params.weights[l], grads.weights[l], m_.weights[l], v_.weights[l]);

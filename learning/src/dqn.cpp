@@ -36,6 +36,7 @@ int DqnLearner::greedy_action(const Eigen::VectorXf& obs) const {
 void DqnLearner::set_threads(int threads) {
   active_.set_threads(threads);
   target_.set_threads(threads);
+  adam_.set_threads(threads);
 }
 
 double DqnLearner::update(const Batch& batch) {

@@ -145,8 +145,33 @@ void row_sums(int m, int n, const float* a, int lda, float* out) {
   table().row_sums(m, n, a, lda, out);
 }
 
-void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s) {
-  table().adam(n, p, g, m, v, s);
+void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s, int threads) {
+  const detail::Adam run = table().adam;
+  constexpr int kMinParallel = 1 << 14;
+  if (threads <= 1 || n < kMinParallel) {
+    run(n, p, g, m, v, s);
+    return;
+  }
+#if defined(__x86_64__)
+  const unsigned csr = _mm_getcsr();
+#endif
+#pragma omp parallel num_threads(threads)
+  {
+#if defined(__x86_64__)
+    const unsigned own_csr = _mm_getcsr();
+    _mm_setcsr(csr);
+#endif
+    const int id = omp_get_thread_num();
+    const int count = omp_get_num_threads();
+    // Whole 64-byte lines to each thread.
+    const int begin = static_cast<int>(static_cast<long>(n / 16) * id / count * 16);
+    const int end =
+        id + 1 == count ? n : static_cast<int>(static_cast<long>(n / 16) * (id + 1) / count * 16);
+    if (begin < end) run(end - begin, p + begin, g + begin, m + begin, v + begin, s);
+#if defined(__x86_64__)
+    _mm_setcsr(own_csr);
+#endif
+  }
 }
 
 void transpose(int m, int n, const float* a, int lda, float* out) {

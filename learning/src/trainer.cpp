@@ -9,6 +9,7 @@
 #include "n_step.hpp"
 #include "state_io.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/parallel.hpp"
 
 namespace tsd::learning {
 
@@ -50,18 +51,41 @@ void TrainConfig::validate() const {
   }
 }
 
-Trainer::Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
-                 Demonstrator demonstrator)
-    : env_(env),
+namespace {
+
+std::vector<TrainingEnv> first_env(const TrainingEnvMaker& make_env, int threads) {
+  if (threads < 1) {
+    throw Error(ErrorKind::kUsage, "--threads", "must be ≥ 1, got " + std::to_string(threads));
+  }
+  std::vector<TrainingEnv> envs;
+  envs.reserve(static_cast<std::size_t>(threads));
+  envs.push_back(make_env());
+  return envs;
+}
+
+}  // namespace
+
+Trainer::Trainer(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
+                 int threads)
+    : make_env_(make_env),
+      envs_(first_env(make_env, threads)),
+      env_(*envs_.front().env),
+      demonstrator_(envs_.front().demonstrator),
       config_(config),
       seed_(seed),
+      threads_(threads),
       dqn_(config.dqn, seed),
-      replay_(config.replay_capacity, env.observation_size()),
-      demos_(config.demo_episodes > 0 ? config.demo_capacity : 1, env.observation_size()),
+      replay_(config.replay_capacity, env_.observation_size()),
+      demos_(config.demo_episodes > 0 ? config.demo_capacity : 1, env_.observation_size()),
       average_(dqn_.active()),
-      demonstrator_(std::move(demonstrator)),
       rng_(seed ^ 0x5DEECE66DULL) {
   config_.validate();
+  dqn_.set_threads(threads);
+}
+
+TrainingEnv& Trainer::env_of(int worker) {
+  while (static_cast<int>(envs_.size()) <= worker) envs_.push_back(make_env_());
+  return envs_[static_cast<std::size_t>(worker)];
 }
 
 float Trainer::epsilon(long episode) const {
@@ -73,45 +97,69 @@ float Trainer::epsilon(long episode) const {
 }
 
 double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
-  int successes = 0;
-  for (int i = 0; i < episodes; ++i) {
+  // Every thread's environment exists before any runs (env_of grows a vector).
+  for (int w = 0; w < threads_; ++w) env_of(w);
+  std::vector<unsigned char> success(static_cast<std::size_t>(episodes), 0);
+  const Mlp& net = measured();
+  parallel_for(success.size(), threads_, [&](int worker, std::size_t i) {
+    Environment& env = *envs_[static_cast<std::size_t>(worker)].env;
     const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
-    std::vector<float> obs = env_.reset(seed);
+    std::vector<float> obs = env.reset(seed);
     std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);  // never the training stream
     for (;;) {
-      const Eigen::MatrixXf q = measured().predict(
-          Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size())));
-      Eigen::Index best = 0;
-      q.col(0).maxCoeff(&best);
+      auto best = static_cast<std::size_t>(net.greedy_action(obs));
       const double u = static_cast<double>(noise() >> 11) * 0x1.0p-53;
-      const auto random = static_cast<Eigen::Index>(noise() % env_.action_count());
+      const auto random = static_cast<std::size_t>(noise() % env.action_count());
       if (u < config_.eval_epsilon) best = random;
-      StepOutcome out = env_.step(static_cast<std::size_t>(best));
+      StepOutcome out = env.step(best);
       if (out.terminated || out.truncated) {
-        successes += out.reason == "success" ? 1 : 0;
+        success[i] = out.reason == "success" ? 1 : 0;
         break;
       }
       obs = std::move(out.observation);
     }
-  }
+  });
+  int successes = 0;
+  for (const unsigned char ok : success) successes += ok;
   return static_cast<double>(successes) / episodes;
 }
 
 long Trainer::collect_demonstrations() {
   if (config_.demo_episodes == 0 || !demonstrator_.act) return 0;
+  // The episodes' seeds in the order one thread would draw them; the episodes on every thread;
+  // their transitions into memory in episode order. So the memory is the same for any count.
+  std::vector<std::uint64_t> seeds(static_cast<std::size_t>(config_.demo_episodes));
+  for (auto& s : seeds) s = rng_();
+  struct Step {
+    std::vector<float> obs;
+    int action;
+    float reward;
+    std::vector<float> next_obs;
+    bool terminated;
+    bool truncated;
+  };
+  std::vector<std::vector<Step>> episodes(seeds.size());
+  for (int w = 0; w < threads_; ++w) env_of(w);
+  parallel_for(seeds.size(), threads_, [&](int worker, std::size_t e) {
+    TrainingEnv& slot = envs_[static_cast<std::size_t>(worker)];
+    std::vector<float> obs = slot.env->reset(seeds[e]);
+    if (slot.demonstrator.reset) slot.demonstrator.reset();
+    for (;;) {
+      const std::size_t a = slot.demonstrator.act();
+      StepOutcome out = slot.env->step(a);
+      const bool end = out.terminated || out.truncated;
+      episodes[e].push_back({obs, static_cast<int>(a), static_cast<float>(out.reward),
+                             out.observation, out.terminated, out.truncated});
+      if (end) break;
+      obs = std::move(out.observation);
+    }
+  });
   detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
   long n = 0;
-  for (int e = 0; e < config_.demo_episodes; ++e) {
-    std::vector<float> obs = env_.reset(rng_());
-    if (demonstrator_.reset) demonstrator_.reset();
-    for (;;) {
-      const std::size_t a = demonstrator_.act();
-      StepOutcome out = env_.step(a);
-      writer.push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
-                  out.terminated, out.truncated, demos_);
+  for (const auto& episode : episodes) {
+    for (const Step& t : episode) {
+      writer.push(t.obs, t.action, t.reward, t.next_obs, t.terminated, t.truncated, demos_);
       ++n;
-      if (out.terminated || out.truncated) break;
-      obs = std::move(out.observation);
     }
   }
   return n;
@@ -238,8 +286,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
         } else if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
           a = static_cast<std::size_t>(rng_() % env_.action_count());
         } else {
-          a = static_cast<std::size_t>(dqn_.greedy_action(Eigen::Map<const Eigen::VectorXf>(
-              obs.data(), static_cast<Eigen::Index>(obs.size()))));
+          a = static_cast<std::size_t>(dqn_.active().greedy_action(obs));
         }
         StepOutcome out = env_.step(a);
         ++env_steps;

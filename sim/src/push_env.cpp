@@ -56,6 +56,11 @@ std::unique_ptr<PushEnv> PushEnv::on_map(const geometry::PolygonData& polygon, V
   return std::unique_ptr<PushEnv>(new PushEnv(config, std::move(walls), goal, false, pallet_start));
 }
 
+std::unique_ptr<PushEnv> PushEnv::fresh() const {
+  return std::unique_ptr<PushEnv>(
+      new PushEnv(config_, walls_, goal_, random_pallet_, pallet_start_));
+}
+
 std::size_t PushEnv::observation_size() const {
   return 6 * static_cast<std::size_t>(config_.mdp.frames);
 }

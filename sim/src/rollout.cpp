@@ -1,10 +1,12 @@
 #include "tsd/sim/rollout.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <random>
 
+#include "tsd/core/parallel.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
 
 namespace tsd::sim {
@@ -16,38 +18,59 @@ std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index) {
   return z ^ (z >> 31);
 }
 
-RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std::size_t episodes,
-                            std::uint64_t seed, bool keep_paths) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RolloutSummary s;
-  s.seed = seed;
-  s.trials = episodes;
-  for (std::size_t i = 0; i < episodes; ++i) {
-    EpisodeRecord rec;
-    rec.seed = episode_seed(seed, i);
-    std::vector<float> obs = env.reset(rec.seed);
-    Policy policy = make_policy(i, rec.seed);
+namespace {
+
+EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& make_policy, std::size_t index,
+                          std::uint64_t seed, bool keep_paths) {
+  EpisodeRecord rec;
+  rec.seed = seed;
+  std::vector<float> obs = env.reset(rec.seed);
+  Policy policy = make_policy(index, rec.seed);
+  if (keep_paths) {
+    rec.robot_path.push_back(env.world().robot());
+    rec.pallet_path.push_back(env.world().pallet());
+  }
+  for (;;) {
+    StepOutcome out = env.step(policy(env, obs));
     if (keep_paths) {
       rec.robot_path.push_back(env.world().robot());
       rec.pallet_path.push_back(env.world().pallet());
     }
-    for (;;) {
-      StepOutcome out = env.step(policy(env, obs));
-      if (keep_paths) {
-        rec.robot_path.push_back(env.world().robot());
-        rec.pallet_path.push_back(env.world().pallet());
-      }
-      obs = std::move(out.observation);
-      if (out.terminated || out.truncated) {
-        rec.success = out.reason == "success";
-        rec.reason = out.reason;
-        break;
-      }
+    obs = std::move(out.observation);
+    if (out.terminated || out.truncated) {
+      rec.success = out.reason == "success";
+      rec.reason = out.reason;
+      break;
     }
-    rec.steps = env.steps();
-    rec.object_distance_m = env.object_travel_m();
-    rec.robot_distance_m = env.robot_travel_m();
-    rec.time_s = env.steps() * env.config().sim.control_period_s;
+  }
+  rec.steps = env.steps();
+  rec.object_distance_m = env.object_travel_m();
+  rec.robot_distance_m = env.robot_travel_m();
+  rec.time_s = env.steps() * env.config().sim.control_period_s;
+  return rec;
+}
+
+}  // namespace
+
+RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std::size_t episodes,
+                            std::uint64_t seed, bool keep_paths, int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RolloutSummary s;
+  s.seed = seed;
+  s.trials = episodes;
+  s.episodes.resize(episodes);
+  std::vector<std::unique_ptr<PushEnv>> others(static_cast<std::size_t>(std::max(threads, 1)));
+  parallel_for(episodes, std::max(threads, 1), [&](int worker, std::size_t i) {
+    PushEnv* e = &env;
+    if (worker > 0) {
+      auto& own = others[static_cast<std::size_t>(worker)];
+      if (!own) own = env.fresh();
+      e = own.get();
+    }
+    s.episodes[i] = run_episode(*e, make_policy, i, episode_seed(seed, i), keep_paths);
+  });
+  // Totals in episode order, so they do not depend on which thread ran what.
+  for (const EpisodeRecord& rec : s.episodes) {
     s.control_steps += static_cast<std::uint64_t>(rec.steps);
     if (rec.success) {
       ++s.successes;
@@ -57,7 +80,6 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
     } else {
       ++s.failures[rec.reason];
     }
-    s.episodes.push_back(std::move(rec));
   }
   if (s.successes > 0) {
     const auto k = static_cast<double>(s.successes);

@@ -26,6 +26,11 @@ cp "$T/out" "$T/first"
 run --sle 6 --policy scripted --episodes 20 --seed 3 --json
 check "same seed, same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
   <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
+run --sle 6 --policy scripted --episodes 20 --seed 3 --threads 2 --json
+check "--threads 2: the same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
+  <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
+run --sle 6 --policy scripted --episodes 2 --threads 0
+check "--threads 0: exit 64" is_rc 64
 run --sle 8 --policy random --episodes 5 --json --svg "$T/t.svg"
 check "random with --svg: exit 0" is_rc 0
 check "random: summary" json_ok 5

@@ -31,6 +31,14 @@ run "$TSDTRAIN" --eval "$T/none" --sle 6 --trials 2
 check "a missing model: exit 66" is_rc 66
 run "$TSDTRAIN" --eval "$T/model" --trials 2
 check "--eval without --sle: exit 64" is_rc 64
+run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 7 --seed 2 --json
+cp "$T/out" "$T/eval1.json"
+run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 7 --seed 2 --threads 3 --json
+check "--eval --threads 3: the same summary as one thread" "$PY" -c '
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+for d in (a, b): d.pop("wall_s"); d.pop("steps_per_s", None)
+sys.exit(0 if a == b else 1)' "$T/eval1.json" "$T/out"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 3 --seed 2 --act-epsilon 1 --json
 check "--eval --act-epsilon 1 (every action random): exit 0, no success" "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["trials"]==3 and d["successes"]==0 else 1)' "$T/out"
 run "$TSDTRAIN" --sle 6 --out "$T/x" --act-epsilon 0.1
@@ -45,8 +53,10 @@ run "$TSDTRAIN" --resume "$T/model"
 check "--resume without a checkpoint: exit 66" is_rc 66
 check "--resume without a checkpoint: one line" one_line "no checkpoint"
 
-# Interrupted after a unit and resumed: the same model as a run never interrupted.
-timeout 300 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 2>"$T/straight.err"
+# Interrupted after a unit and resumed: the same model as a run never interrupted. The straight
+# run uses two threads, the interrupted one one, so equal weights also show --threads changes
+# nothing (CONTRACTS.md).
+timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 2>"$T/straight.err"
 check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"max_units":2,.*"unit_episodes":100' "$T/straight.err"
 check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
 "$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --quiet & P=$!
@@ -58,7 +68,7 @@ run "$TSDTRAIN" --resume "$T/cut_corrupt" --quiet
 check "a truncated checkpoint: exit 65" is_rc 65
 run "$TSDTRAIN" --resume "$T/cut" --quiet
 check "--resume: exit 0" is_rc 0
-check "--resume: the same weights as the uninterrupted run" cmp -s "$T/straight/weights.safetensors" "$T/cut/weights.safetensors"
+check "--resume: the same weights as the uninterrupted run on 2 threads" cmp -s "$T/straight/weights.safetensors" "$T/cut/weights.safetensors"
 check "--resume: the checkpoint is removed at the end" test ! -e "$T/cut/checkpoint.tsd"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0

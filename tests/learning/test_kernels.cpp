@@ -150,35 +150,39 @@ TEST(Kernels, RowSumsAndTransposeAreExactOnEverySet) {
   }
 }
 
-TEST(Kernels, AdamGivesTheSameBitsOnEverySet) {
+TEST(Kernels, AdamGivesTheSameBitsOnEverySetAndThreadCount) {
   IsaGuard guard;
   std::mt19937_64 rng(9);
-  const int n = 1000 + 13;  // a ragged tail
+  const int n = 40000 + 13;  // split over threads, with a ragged tail
   const std::vector<float> g0 = random_floats(n, rng);
   const std::vector<float> p0 = random_floats(n, rng);
   const AdamStep step{0.9f, 0.999f, 1e-3f / 0.1f, 1.0f / std::sqrt(0.001f), 1e-8f};
   std::vector<float> want_p;
   std::vector<float> want_m;
   for (Isa isa : isas()) {
-    use_isa(isa);
-    std::vector<float> p = p0;
-    std::vector<float> m(n, 0.01f);
-    std::vector<float> v(n, 0.0004f);
-    for (int t = 0; t < 3; ++t) adam(n, p.data(), g0.data(), m.data(), v.data(), step);
-    if (want_p.empty()) {
-      want_p = p;
-      want_m = m;
-      // Against the formula in double: the same step to float rounding.
-      double md = 0.01, vd = 0.0004, pd = p0[5];
-      for (int t = 0; t < 3; ++t) {
-        md = 0.9 * md + 0.1 * g0[5];
-        vd = 0.999 * vd + 0.001 * g0[5] * g0[5];
-        pd -= step.step_size * md / (std::sqrt(vd) * step.inv_sqrt_c2 + 1e-8);
+    for (int threads : {1, 2, 3}) {
+      use_isa(isa);
+      std::vector<float> p = p0;
+      std::vector<float> m(n, 0.01f);
+      std::vector<float> v(n, 0.0004f);
+      for (int t = 0; t < 3; ++t) adam(n, p.data(), g0.data(), m.data(), v.data(), step, threads);
+      if (want_p.empty()) {
+        want_p = p;
+        want_m = m;
+        // Against the formula in double: the same step to float rounding.
+        double md = 0.01, vd = 0.0004, pd = p0[5];
+        for (int t = 0; t < 3; ++t) {
+          md = 0.9 * md + 0.1 * g0[5];
+          vd = 0.999 * vd + 0.001 * g0[5] * g0[5];
+          pd -= step.step_size * md / (std::sqrt(vd) * step.inv_sqrt_c2 + 1e-8);
+        }
+        EXPECT_NEAR(p[5], pd, 1e-5);
       }
-      EXPECT_NEAR(p[5], pd, 1e-5);
+      EXPECT_EQ(0, std::memcmp(p.data(), want_p.data(), n * sizeof(float)))
+          << isa_name(isa) << threads;
+      EXPECT_EQ(0, std::memcmp(m.data(), want_m.data(), n * sizeof(float)))
+          << isa_name(isa) << threads;
     }
-    EXPECT_EQ(0, std::memcmp(p.data(), want_p.data(), n * sizeof(float))) << isa_name(isa);
-    EXPECT_EQ(0, std::memcmp(m.data(), want_m.data(), n * sizeof(float))) << isa_name(isa);
   }
 }
 

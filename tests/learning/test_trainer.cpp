@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "tsd/core/error.hpp"
 #include "tsd/learning/trainer.hpp"
 
@@ -48,6 +50,11 @@ class Corridor : public Environment {
   int steps_ = 0;
 };
 
+/// Corridors for the trainer, with `expert` as their demonstrator.
+TrainingEnvMaker corridors(Demonstrator expert = {}) {
+  return [expert] { return TrainingEnv{std::make_unique<Corridor>(), expert}; };
+}
+
 TrainConfig small() {
   TrainConfig c;
   c.dqn.network = MlpShape{8, {32}, 3};
@@ -68,8 +75,7 @@ TrainConfig small() {
 }  // namespace
 
 TEST(Trainer, ReachesTheThresholdOnACorridor) {
-  Corridor env;
-  Trainer trainer(env, small(), 1);
+  Trainer trainer(corridors(), small(), 1);
   const double before = trainer.evaluate(8, 500);
   const TrainResult r = trainer.run();
   EXPECT_TRUE(r.reached_threshold);
@@ -79,14 +85,13 @@ TEST(Trainer, ReachesTheThresholdOnACorridor) {
 }
 
 TEST(Trainer, DemonstrationsAndNStepReturnsAlsoReachIt) {
-  Corridor env;
   TrainConfig c = small();
   c.n_step = 3;
   c.demo_episodes = 5;
   c.pretrain_updates = 200;
   c.dqn.margin_weight = 1.0f;
   Demonstrator expert{{}, [] { return std::size_t{1}; }, {}};  // always right
-  Trainer trainer(env, c, 2, expert);
+  Trainer trainer(corridors(expert), c, 2);
   const TrainResult r = trainer.run();
   EXPECT_TRUE(r.reached_threshold);
   EXPECT_GT(r.demo_transitions, 0);
@@ -94,15 +99,43 @@ TEST(Trainer, DemonstrationsAndNStepReturnsAlsoReachIt) {
 }
 
 TEST(Trainer, SameSeedSameTraining) {
-  Corridor a;
-  Corridor b;
   TrainConfig c = small();
   c.max_units = 1;
-  const TrainResult ra = Trainer(a, c, 9).run();
-  const TrainResult rb = Trainer(b, c, 9).run();
+  const TrainResult ra = Trainer(corridors(), c, 9).run();
+  const TrainResult rb = Trainer(corridors(), c, 9).run();
   ASSERT_EQ(ra.units.size(), rb.units.size());
   EXPECT_EQ(ra.units[0].mean_loss, rb.units[0].mean_loss);
   EXPECT_EQ(ra.units[0].env_steps, rb.units[0].env_steps);
+}
+
+// tsdtrain --threads N: the learner's products, the demonstrations and the measurements spread
+// over N threads, and the networks come out the same bit for bit.
+TEST(Trainer, AnyThreadCountGivesTheSameNetworks) {
+  TrainConfig c = small();
+  c.success_threshold = 1.0;
+  c.max_units = 2;
+  c.n_step = 3;
+  c.demo_episodes = 6;
+  c.pretrain_updates = 50;
+  c.dqn.margin_weight = 1.0f;
+  c.dqn.network = MlpShape{8, {300, 40}, 3};  // wide enough that the products are split
+  c.batch = 512;
+  c.test_episodes = 13;
+  const Demonstrator expert{{}, [] { return std::size_t{1}; }, {}};
+  const TrainResult one = Trainer(corridors(expert), c, 6, 1).run();
+  for (int threads : {2, 3}) {
+    const TrainResult many = Trainer(corridors(expert), c, 6, threads).run();
+    ASSERT_EQ(many.units.size(), one.units.size());
+    for (std::size_t u = 0; u < one.units.size(); ++u) {
+      EXPECT_EQ(many.units[u].mean_loss, one.units[u].mean_loss) << threads;
+      EXPECT_EQ(many.units[u].success_rate, one.units[u].success_rate) << threads;
+    }
+    EXPECT_EQ(many.demo_transitions, one.demo_transitions);
+    for (std::size_t l = 0; l < one.best_params.weights.size(); ++l) {
+      EXPECT_EQ(many.best_params.weights[l], one.best_params.weights[l]) << threads;
+      EXPECT_EQ(many.best_params.biases[l], one.best_params.biases[l]) << threads;
+    }
+  }
 }
 
 TEST(Trainer, ResumingFromACheckpointChangesNothing) {
@@ -116,19 +149,16 @@ TEST(Trainer, ResumingFromACheckpointChangesNothing) {
   c.dqn.margin_weight = 1.0f;
   c.weight_average = 0.01f;
   const Demonstrator expert{{}, [] { return std::size_t{1}; }, {}};
-  Corridor a;
-  const TrainResult straight = Trainer(a, c, 4, expert).run();
+  const TrainResult straight = Trainer(corridors(expert), c, 4).run();
 
-  Corridor b;
   std::string saved;
   {
     TrainConfig first = c;
     first.max_units = 2;
-    Trainer t(b, first, 4, expert);
+    Trainer t(corridors(expert), first, 4);
     t.run({}, [&saved](const Trainer& tr) { saved = tr.checkpoint(); });
   }
-  Corridor d;
-  Trainer resumed(d, c, 4, expert);
+  Trainer resumed(corridors(expert), c, 4);
   resumed.restore(saved);
   const TrainResult r = resumed.run();
   ASSERT_EQ(r.units.size(), straight.units.size());
@@ -143,10 +173,9 @@ TEST(Trainer, ResumingFromACheckpointChangesNothing) {
   }
 
   // Not a checkpoint, a truncated one, or another seed's: refused.
-  Corridor e;
-  Trainer other(e, c, 4, expert);
+  Trainer other(corridors(expert), c, 4);
   EXPECT_THROW(other.restore("garbage"), tsd::Error);
   EXPECT_THROW(other.restore(saved.substr(0, saved.size() / 2)), tsd::Error);
-  Trainer wrong_seed(e, c, 5, expert);
+  Trainer wrong_seed(corridors(expert), c, 5);
   EXPECT_THROW(wrong_seed.restore(saved), tsd::Error);
 }

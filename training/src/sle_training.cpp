@@ -35,6 +35,21 @@ sim::PolicyFactory greedy_policy(const std::shared_ptr<const learning::Mlp>& net
 
 }  // namespace
 
+learning::TrainingEnvMaker with_scripted_pusher(PushEnvMaker make_env) {
+  return [make_env = std::move(make_env)] {
+    std::unique_ptr<sim::PushEnv> env = make_env();
+    const sim::PushEnv* e = env.get();  // owned beside the demonstrator that reads it
+    auto pusher = std::make_shared<sim::ScriptedPusher>(e->config().sim);
+    learning::Demonstrator expert{
+        [pusher] { pusher->reset(); },
+        [pusher, e] { return pusher->act(e->world().robot(), e->world().pallet(), e->goal()); },
+        [pusher](bool stalled) {
+          if (stalled) pusher->back_off();
+        }};
+    return learning::TrainingEnv{std::move(env), std::move(expert)};
+  };
+}
+
 std::uint64_t evaluation_seed(std::uint64_t seed) {
   return sim::episode_seed(seed ^ 0xE7A1E7A1ULL, 0xFFFF);
 }
@@ -111,19 +126,14 @@ std::string config_json(const learning::TrainConfig& c) {
 
 namespace {
 
-/// Trains in `env`, keeps the best unit, evaluates it on fresh seeds and writes the model.
-SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request, double sle_m,
-                            const std::string& extra_json, const nlohmann::json& request_json,
+/// Trains in `make_env`'s environments, keeps the best unit, evaluates it on fresh seeds and
+/// writes the model.
+SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingRequest& request,
+                            double sle_m, const std::string& extra_json,
+                            const nlohmann::json& request_json,
                             const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const learning::TrainConfig config = resolved_config(request);
-  sim::ScriptedPusher pusher(env.config().sim);
-  learning::Demonstrator expert{
-      [&pusher] { pusher.reset(); },
-      [&pusher, &env] { return pusher.act(env.world().robot(), env.world().pallet(), env.goal()); },
-      [&pusher](bool stalled) {
-        if (stalled) pusher.back_off();
-      }};
-  learning::Trainer trainer(env, config, request.seed, expert);
+  learning::Trainer trainer(with_scripted_pusher(make_env), config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
   const std::string ckpt = (dir / kCheckpointFile).string();
   if (request.resume) trainer.restore(read_file(ckpt));
@@ -141,11 +151,13 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
   const double act_epsilon = std::stod(fmt::format("{}", config.eval_epsilon));
   learning::Mlp best(config.dqn.network, request.seed);
   best.params() = out.result.best_params;
+  const std::unique_ptr<sim::PushEnv> env = make_env();
   out.evaluation = sim::run_episodes(
-      env,
+      *env,
       sim::with_random_actions(greedy_policy(std::make_shared<const learning::Mlp>(best)),
                                act_epsilon),
-      static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false);
+      static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false,
+      request.threads);
 
   std::string csv =
       "unit,episodes,env_steps,updates,success_rate,confirm_rate,pooled_rate,epsilon,mean_loss\n";
@@ -181,8 +193,9 @@ SleTrainingOutcome train_in(sim::PushEnv& env, const SleTrainingRequest& request
 SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
-  auto env = sim::PushEnv::sle(request.sle_m, sim::EnvConfig{});
-  return train_in(*env, request, request.sle_m, "", request_to_json(request, nullptr), on_episode);
+  const double side = request.sle_m;
+  return train_in([side] { return sim::PushEnv::sle(side, sim::EnvConfig{}); }, request, side, "",
+                  request_to_json(request, nullptr), on_episode);
 }
 
 SleTrainingOutcome train_end_to_end(
@@ -190,18 +203,20 @@ SleTrainingOutcome train_end_to_end(
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
   sim::EnvConfig config;
   config.mdp.max_steps = kEndToEndSteps;
-  auto env = sim::PushEnv::on_map(task.workspace, task.start, task.goal, config);
+  auto make_env = [&task, config] {
+    return sim::PushEnv::on_map(task.workspace, task.start, task.goal, config);
+  };
   nlohmann::json e2e;
   e2e["map"] = task.map_name;
   e2e["start"] = {task.start.x, task.start.y};
   e2e["goal"] = {task.goal.x, task.goal.y};
   e2e["episode_steps"] = kEndToEndSteps;
-  return train_in(*env, request, 0.0, "\"end_to_end\":" + e2e.dump() + ",",
+  return train_in(make_env, request, 0.0, "\"end_to_end\":" + e2e.dump() + ",",
                   request_to_json(request, &task), on_episode);
 }
 
 SleTrainingOutcome resume_training(
-    const std::string& dir, const std::string& command,
+    const std::string& dir, const std::string& command, int threads,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const std::string info_path = (std::filesystem::path(dir) / kCheckpointInfo).string();
   if (!std::filesystem::exists(info_path)) {
@@ -231,6 +246,7 @@ SleTrainingOutcome resume_training(
   }
   req.out_dir = dir;
   req.resume = true;
+  req.threads = threads;
   try {
     return task ? train_end_to_end(req, *task, on_episode) : train_in_sle(req, on_episode);
   } catch (const Error& e) {

@@ -3,14 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <climits>
+#include <memory>
 #include <mutex>
 #include <random>
-#include <thread>
 
 #include "tsd/core/error.hpp"
+#include "tsd/core/parallel.hpp"
 
 namespace tsd::transport {
 
@@ -220,30 +220,16 @@ TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory&
   }
   sim::EnvConfig env_config = task.env;
   env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_lock;
-  auto worker = [&] {
-    try {
-      auto env =
-          sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
-      for (std::size_t j = next++; j < mine.size(); j = next++) {
-        const std::size_t t = mine[j];
-        s.records[j] = run_trial(*env, shared, policy, config, trial_seed(seed, t), t,
-                                 keep_paths && keep_paths(t));
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> hold(failure_lock);
-      if (!failure) failure = std::current_exception();
-      next = mine.size();
+  std::vector<std::unique_ptr<sim::PushEnv>> envs(static_cast<std::size_t>(threads));
+  parallel_for(mine.size(), threads, [&](int worker, std::size_t j) {
+    auto& env = envs[static_cast<std::size_t>(worker)];
+    if (!env) {
+      env = sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
     }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(mine.size())));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+    const std::size_t t = mine[j];
+    s.records[j] = run_trial(*env, shared, policy, config, trial_seed(seed, t), t,
+                             keep_paths && keep_paths(t));
+  });
   summarise(s);
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;

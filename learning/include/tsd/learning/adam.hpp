@@ -25,6 +25,8 @@ class Adam {
   /// One step: params −= lr · m̂ / (√v̂ + ε), with bias-corrected moments.
   void step(MlpParams& params, const MlpParams& grads);
   long steps() const { return t_; }
+  /// Threads for the step (the same parameters for any count).
+  void set_threads(int threads) { threads_ = threads; }
   const MlpParams& first_moment() const { return m_; }
   const MlpParams& second_moment() const { return v_; }
   /// Checkpoints: the moments and the step count.
@@ -36,6 +38,7 @@ class Adam {
   MlpParams m_;
   MlpParams v_;
   long t_ = 0;
+  int threads_ = 1;
 };
 
 }  // namespace tsd::learning

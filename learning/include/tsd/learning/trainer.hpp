@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -107,13 +108,25 @@ struct Demonstrator {
   std::function<void(bool stalled)> take_over;
 };
 
-/// Trains a DQN on `env` (Algorithm 1). Deterministic for a given seed: the episode seeds, the
-/// ε draws and the mini-batches all come from `seed`. `on_episode(progress)` is called
-/// after every training episode (for progress output) and may be empty.
+/// An environment to train or measure in, and the expert that acts in it (may be empty).
+struct TrainingEnv {
+  std::unique_ptr<Environment> env;
+  Demonstrator demonstrator;
+};
+/// Makes an independent TrainingEnv at each call: the trainer takes one to train in and one
+/// more for each further thread.
+using TrainingEnvMaker = std::function<TrainingEnv()>;
+
+/// Trains a DQN (Algorithm 1). Deterministic for a given seed: the episode seeds, the ε draws
+/// and the mini-batches all come from `seed`. `on_episode(progress)` is called after every
+/// training episode (for progress output) and may be empty.
 class Trainer {
  public:
-  Trainer(Environment& env, const TrainConfig& config, std::uint64_t seed,
-          Demonstrator demonstrator = {});
+  /// `threads` share the learner's products, the demonstrations and the measurements (each
+  /// thread in its own environment): the weights and every measurement are the same for any
+  /// count. Training episodes themselves run one after another, as Algorithm 1 has them.
+  Trainer(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
+          int threads = 1);
   /// Runs (or, after restore(), continues) Algorithm 1 to its end. `on_unit` is called after
   /// every unit, when checkpoint() would resume right there.
   TrainResult run(const std::function<void(const TrainProgress&)>& on_episode = {},
@@ -129,7 +142,8 @@ class Trainer {
   double elapsed_s() const { return elapsed_s_; }
   /// Units measured so far.
   const TrainResult& progress() const { return result_; }
-  /// Greedy success rate over `episodes` episodes seeded seed_base, seed_base + 1, …
+  /// Success rate of the measured network (greedy but for eval_epsilon) over `episodes`
+  /// episodes seeded seed_base, seed_base + 1, …, spread over the threads.
   double evaluate(int episodes, std::uint64_t seed_base);
   const DqnLearner& learner() const { return dqn_; }
 
@@ -146,14 +160,20 @@ class Trainer {
   bool stuck(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs,
              bool* stalled) const;
 
-  Environment& env_;
+  /// The environment of thread `worker` (0: the one training runs in).
+  TrainingEnv& env_of(int worker);
+
+  TrainingEnvMaker make_env_;
+  std::vector<TrainingEnv> envs_;  ///< one per thread, made when first needed
+  Environment& env_;               ///< envs_[0]'s: where training episodes run
+  Demonstrator& demonstrator_;     ///< envs_[0]'s
   TrainConfig config_;
   std::uint64_t seed_;
+  int threads_;
   DqnLearner dqn_;
   ReplayBuffer replay_;
   ReplayBuffer demos_;
   Mlp average_;  ///< the weight average (weight_average > 0)
-  Demonstrator demonstrator_;
   std::mt19937_64 rng_;
   Batch demo_batch_;
   // Where run() is: restored by restore().

@@ -44,6 +44,9 @@ class PushEnv : public Environment {
   static std::unique_ptr<PushEnv> on_map(const geometry::PolygonData& polygon, Vec2 pallet_start,
                                          Vec2 goal, const EnvConfig& config);
   ~PushEnv() override;
+  /// Another environment with the same walls, goal and configuration (for another thread); it
+  /// starts no episode.
+  std::unique_ptr<PushEnv> fresh() const;
 
   std::size_t observation_size() const override;
   std::size_t action_count() const override { return kActionCount; }

@@ -51,9 +51,11 @@ struct RolloutSummary {
 std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index);
 
 /// Runs `episodes` episodes of `env`, episode i from episode_seed(seed, i). Keeps every pose
-/// when `keep_paths`. Single-threaded and deterministic.
+/// when `keep_paths`. On `threads` threads (the others in env.fresh() copies), with the same
+/// summary for any count; `policy` must then be safe to call from several threads (every policy
+/// here is).
 RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& policy, std::size_t episodes,
-                            std::uint64_t seed, bool keep_paths);
+                            std::uint64_t seed, bool keep_paths, int threads = 1);
 
 /// `base` with, at each step, chance `epsilon` of a uniformly random action instead; the draws
 /// are seeded by the episode's seed, so a run stays reproducible whatever else runs.

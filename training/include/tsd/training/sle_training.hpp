@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -24,7 +25,15 @@ struct SleTrainingRequest {
   int max_units = 0;              ///< units at most (0: the preset's)
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
   bool resume = false;
+  /// Threads for the learner, the demonstrations and the measurements; the model is the same
+  /// for any count.
+  int threads = 1;
 };
+
+/// Makes a fresh pushing environment at each call (one per thread).
+using PushEnvMaker = std::function<std::unique_ptr<sim::PushEnv>()>;
+/// The trainer's environments: `make_env`'s, each with the scripted pusher as its demonstrator.
+learning::TrainingEnvMaker with_scripted_pusher(PushEnvMaker make_env);
 
 /// The checkpoint files in a model directory being trained.
 inline constexpr const char* kCheckpointFile = "checkpoint.tsd";
@@ -71,7 +80,7 @@ SleTrainingOutcome train_end_to_end(
 /// from dir/checkpoint.json; `command` is appended to the recorded one). Error(kNoInput) when
 /// there is no checkpoint, Error(kInvalidData) when it is corrupt.
 SleTrainingOutcome resume_training(
-    const std::string& dir, const std::string& command,
+    const std::string& dir, const std::string& command, int threads = 1,
     const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
 /// The policy of a model directory, for rollouts: greedy, with the chance of a random action its
