@@ -38,9 +38,10 @@ double update_macs(const DqnConfig& c) {
   return macs;
 }
 
-/// One update of `c` at batch `batch` on a filled replay memory.
-void run_update(benchmark::State& state, const DqnConfig& c, int batch_size) {
+/// One update of `c` at batch `batch` on a filled replay memory, on `threads` threads.
+void run_update(benchmark::State& state, const DqnConfig& c, int batch_size, int threads = 1) {
   DqnLearner dqn(c, 1);
+  dqn.set_threads(threads);
   ReplayBuffer replay(4096, 18);
   std::mt19937_64 rng(2);
   std::vector<float> s(18);
@@ -71,6 +72,21 @@ void BM_DqnUpdate(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DqnUpdate);
+
+/// Both presets' updates on several threads (tsdtrain --threads N), `range(0)` = preset (0 fast,
+/// 1 paper), `range(1)` = threads.
+void BM_DqnUpdateThreads(benchmark::State& state) {
+  const TrainConfig p = state.range(0) == 0 ? fast_preset() : paper_preset();
+  run_update(state, p.dqn, static_cast<int>(p.batch), static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_DqnUpdateThreads)
+    ->ArgNames({"paper", "threads"})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// The update's dominant product, a hidden layer on the batch (256 × 256 by 256 × batch), and
 /// how many of them make one update's multiply-adds.

@@ -145,11 +145,15 @@ void row_sums(int m, int n, const float* a, int lda, float* out) {
   table().row_sums(m, n, a, lda, out);
 }
 
-void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s, int threads) {
-  const detail::Adam run = table().adam;
-  constexpr int kMinParallel = 1 << 14;
-  if (threads <= 1 || n < kMinParallel) {
-    run(n, p, g, m, v, s);
+namespace {
+
+/// Calls fn(begin, end) on up to `threads` threads for contiguous shares of [0, n), each a
+/// whole number of 64-byte lines but the last (one thread below `min_n`). The workers round
+/// and flush as the caller does.
+template <typename Fn>
+void for_ranges(int n, int threads, int min_n, const Fn& fn) {
+  if (threads <= 1 || n < min_n) {
+    fn(0, n);
     return;
   }
 #if defined(__x86_64__)
@@ -163,15 +167,30 @@ void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s
 #endif
     const int id = omp_get_thread_num();
     const int count = omp_get_num_threads();
-    // Whole 64-byte lines to each thread.
-    const int begin = static_cast<int>(static_cast<long>(n / 16) * id / count * 16);
-    const int end =
-        id + 1 == count ? n : static_cast<int>(static_cast<long>(n / 16) * (id + 1) / count * 16);
-    if (begin < end) run(end - begin, p + begin, g + begin, m + begin, v + begin, s);
+    const long lines = n / 16;
+    const int begin = static_cast<int>(lines * id / count * 16);
+    const int end = id + 1 == count ? n : static_cast<int>(lines * (id + 1) / count * 16);
+    if (begin < end) fn(begin, end);
 #if defined(__x86_64__)
     _mm_setcsr(own_csr);
 #endif
   }
+}
+
+}  // namespace
+
+void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s, int threads) {
+  const detail::Adam run = table().adam;
+  for_ranges(n, threads, 1 << 14, [&](int begin, int end) {
+    run(end - begin, p + begin, g + begin, m + begin, v + begin, s);
+  });
+}
+
+void blend(int n, float* x, const float* y, float tau, int threads) {
+  const float keep = 1.0f - tau;
+  for_ranges(n, threads, 1 << 15, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) x[i] = keep * x[i] + tau * y[i];
+  });
 }
 
 void transpose(int m, int n, const float* a, int lda, float* out) {

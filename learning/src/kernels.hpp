@@ -76,8 +76,11 @@ struct AdamStep {
 /// m = β₁·m + (1 − β₁)·g; v = β₂·v + (1 − β₂)·(g·g); p = p − (step·m) / (√v · inv_sqrt_c2 + ε).
 /// (One division and one square root per parameter: they, not memory, bound the step.)
 /// Split over up to `threads` threads for large n; the result does not depend on `threads`.
-void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s,
-          int threads = 1);
+void adam(int n, float* p, const float* g, float* m, float* v, const AdamStep& s, int threads = 1);
+
+/// x = (1 − τ)·x + τ·y for i < n, as rounded operations in this order (a moving average of
+/// weights), split over up to `threads` threads for large n.
+void blend(int n, float* x, const float* y, float tau, int threads = 1);
 
 /// While alive, this thread's float arithmetic treats subnormal inputs and results as zero
 /// (x86 MXCSR DAZ and FTZ; nothing elsewhere). Adam's moments of a parameter whose gradient is 0

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "kernels.hpp"
 #include "n_step.hpp"
 #include "state_io.hpp"
 #include "tsd/core/error.hpp"
@@ -196,9 +197,12 @@ double Trainer::update(Batch& batch) {
     const float tau = config_.weight_average;
     MlpParams& avg = average_.params();
     const MlpParams& now = dqn_.active().params();
+    auto blend = [this, tau](auto& x, const auto& y) {
+      kernels::blend(static_cast<int>(x.size()), x.data(), y.data(), tau, threads_);
+    };
     for (std::size_t l = 0; l < avg.weights.size(); ++l) {
-      avg.weights[l] = (1 - tau) * avg.weights[l] + tau * now.weights[l];
-      avg.biases[l] = (1 - tau) * avg.biases[l] + tau * now.biases[l];
+      blend(avg.weights[l], now.weights[l]);
+      blend(avg.biases[l], now.biases[l]);
     }
   }
   return loss;

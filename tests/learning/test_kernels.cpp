@@ -186,6 +186,20 @@ TEST(Kernels, AdamGivesTheSameBitsOnEverySetAndThreadCount) {
   }
 }
 
+TEST(Kernels, BlendIsTheSameForEveryThreadCount) {
+  std::mt19937_64 rng(4);
+  const int n = 70000 + 5;
+  const std::vector<float> x0 = random_floats(n, rng);
+  const std::vector<float> y = random_floats(n, rng);
+  std::vector<float> want = x0;
+  for (int i = 0; i < n; ++i) want[i] = (1.0f - 0.01f) * want[i] + 0.01f * y[i];
+  for (int threads : {1, 2, 3}) {
+    std::vector<float> x = x0;
+    blend(n, x.data(), y.data(), 0.01f, threads);
+    EXPECT_EQ(0, std::memcmp(x.data(), want.data(), n * sizeof(float))) << threads;
+  }
+}
+
 // ReLU follows the scalar rule x > 0 ? x : 0 on every set: NaN, negatives and zeros give +0.
 TEST(Kernels, ReluAndMaskTreatNanAndNegativeZeroAsTheScalarRule) {
   IsaGuard guard;
