@@ -1,9 +1,11 @@
 // Writes maps the project never tuned on (a spiral, a zigzag with sharp bends, a room with
-// pillars) as WKT into a directory, for scripts/reproduce. Deterministic.
+// pillars) as WKT into a directory, for scripts/reproduce. Deterministic, and each file written
+// whole through a rename, so jobs running at once may write the same files.
 
-#include <fstream>
 #include <iostream>
 
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/error.hpp"
 #include "tsd/geometry/generators.hpp"
 #include "tsd/geometry/map_io.hpp"
 
@@ -19,13 +21,13 @@ int main(int argc, char** argv) {
       {"zigzag", make_zigzag(6, 7.0, 120.0, 3.0)},
       {"pillared_room", make_pillared_room(24.0, 16.0, 1.0, 4.0)},
   };
-  for (const auto& [name, map] : maps) {
-    std::ofstream out(dir + "/" + name + ".wkt");
-    out << to_wkt(map) << '\n';
-    if (!out) {
-      std::cerr << "make_maps: cannot write " << dir << "/" << name << ".wkt\n";
-      return 73;
+  try {
+    for (const auto& [name, map] : maps) {
+      tsd::write_file_atomic(dir + "/" + name + ".wkt", to_wkt(map) + "\n");
     }
+  } catch (const tsd::Error& e) {
+    std::cerr << "make_maps: " << e.subject() << ": " << e.what() << '\n';
+    return 73;
   }
   return 0;
 }
