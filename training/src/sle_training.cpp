@@ -24,11 +24,7 @@ namespace {
 sim::PolicyFactory greedy_policy(const std::shared_ptr<const learning::Mlp>& net) {
   return [net](std::size_t, std::uint64_t) -> sim::Policy {
     return [net](const sim::PushEnv&, const std::vector<float>& obs) {
-      const Eigen::MatrixXf q = net->predict(
-          Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size())));
-      Eigen::Index a = 0;
-      q.col(0).maxCoeff(&a);
-      return static_cast<std::size_t>(a);
+      return static_cast<std::size_t>(net->greedy_action(obs));
     };
   };
 }
