@@ -68,18 +68,19 @@ namespace {
 /// out = layer(x): W·x + b, then ReLU unless it is the output layer.
 void layer_forward(const Eigen::MatrixXf& w, const Eigen::VectorXf& b, const float* x, int cols,
                    bool relu, float* out, int threads) {
-  kernels::Gemm g;
-  g.m = static_cast<int>(w.rows());
-  g.n = cols;
-  g.k = static_cast<int>(w.cols());
-  g.a = w.data();
-  g.lda = g.m;
-  g.b = x;
-  g.ldb = g.k;
-  g.c = out;
-  g.ldc = g.m;
-  g.epilogue = relu ? kernels::Epilogue::kBiasRelu : kernels::Epilogue::kBias;
-  g.bias = b.data();
+  const int m = static_cast<int>(w.rows());
+  const int k = static_cast<int>(w.cols());
+  const kernels::Gemm g{.m = m,
+                        .n = cols,
+                        .k = k,
+                        .a = w.data(),
+                        .lda = m,
+                        .b = x,
+                        .ldb = k,
+                        .c = out,
+                        .ldc = m,
+                        .epilogue = relu ? kernels::Epilogue::kBiasRelu : kernels::Epilogue::kBias,
+                        .bias = b.data()};
   kernels::gemm(g, threads);
 }
 
@@ -152,17 +153,16 @@ void Mlp::backward(const Eigen::MatrixXf& d_output, MlpParams& grads) {
     const int out = static_cast<int>(w.rows());
     const int in = static_cast<int>(w.cols());
     // dW = δ · aᵀ, db = Σ over the batch of δ.
-    kernels::Gemm dw;
-    dw.m = out;
-    dw.n = in;
-    dw.k = cols;
-    dw.a = delta.data();
-    dw.lda = out;
-    dw.b = activations_[l].data();
-    dw.ldb = in;
-    dw.b_transposed = true;
-    dw.c = grads.weights[l].data();
-    dw.ldc = out;
+    const kernels::Gemm dw{.m = out,
+                           .n = in,
+                           .k = cols,
+                           .a = delta.data(),
+                           .lda = out,
+                           .b = activations_[l].data(),
+                           .ldb = in,
+                           .b_transposed = true,
+                           .c = grads.weights[l].data(),
+                           .ldc = out};
     kernels::gemm(dw, threads_);
     kernels::row_sums(out, cols, delta.data(), out, grads.biases[l].data());
     if (l == 0) break;
@@ -172,19 +172,18 @@ void Mlp::backward(const Eigen::MatrixXf& d_output, MlpParams& grads) {
     kernels::transpose(out, in, w.data(), out, wt.data());
     Eigen::MatrixXf& below = deltas_[l - 1];
     below.resize(in, cols);
-    kernels::Gemm back;
-    back.m = in;
-    back.n = cols;
-    back.k = out;
-    back.a = wt.data();
-    back.lda = in;
-    back.b = delta.data();
-    back.ldb = out;
-    back.c = below.data();
-    back.ldc = in;
-    back.epilogue = kernels::Epilogue::kMask;
-    back.mask = activations_[l].data();
-    back.ldmask = in;
+    const kernels::Gemm back{.m = in,
+                             .n = cols,
+                             .k = out,
+                             .a = wt.data(),
+                             .lda = in,
+                             .b = delta.data(),
+                             .ldb = out,
+                             .c = below.data(),
+                             .ldc = in,
+                             .epilogue = kernels::Epilogue::kMask,
+                             .mask = activations_[l].data(),
+                             .ldmask = in};
     kernels::gemm(back, threads_);
   }
 }
