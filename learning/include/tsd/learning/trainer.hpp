@@ -165,8 +165,8 @@ class Trainer {
 
   TrainingEnvMaker make_env_;
   std::vector<TrainingEnv> envs_;  ///< one per thread, made when first needed
-  Environment& env_;               ///< envs_[0]'s: where training episodes run
-  Demonstrator& demonstrator_;     ///< envs_[0]'s
+  Environment& env_;               ///< envs_[0]'s (it lives on the heap): where training runs
+  Demonstrator demonstrator_;      ///< a copy of envs_[0]'s (it acts in env_)
   TrainConfig config_;
   std::uint64_t seed_;
   int threads_;
