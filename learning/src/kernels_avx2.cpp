@@ -10,7 +10,7 @@ namespace tsd::learning::kernels::detail {
 
 namespace {
 
-constexpr int kLanes = 8;
+constexpr long kLanes = 8;  // long: lane offsets are pointer offsets
 
 template <int NR>
 inline void pack_b(const Gemm& g, int j0, float* pack) {

@@ -10,7 +10,7 @@ namespace tsd::learning::kernels::detail {
 
 namespace {
 
-constexpr int kLanes = 16;
+constexpr long kLanes = 16;  // long: lane offsets are pointer offsets
 
 /// pack[p · NR + j] = op(B)(p, j0 + j): the column block read once, contiguously.
 template <int NR>
