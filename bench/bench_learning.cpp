@@ -106,16 +106,15 @@ void BM_Gemm(benchmark::State& state) {
   const Eigen::MatrixXf a = Eigen::MatrixXf::Random(s.m, s.k);
   const Eigen::MatrixXf b = Eigen::MatrixXf::Random(s.k, s.n);
   Eigen::MatrixXf c(s.m, s.n);
-  kernels::Gemm g;
-  g.m = s.m;
-  g.n = s.n;
-  g.k = s.k;
-  g.a = a.data();
-  g.lda = s.m;
-  g.b = b.data();
-  g.ldb = s.k;
-  g.c = c.data();
-  g.ldc = s.m;
+  const kernels::Gemm g{.m = s.m,
+                        .n = s.n,
+                        .k = s.k,
+                        .a = a.data(),
+                        .lda = s.m,
+                        .b = b.data(),
+                        .ldb = s.k,
+                        .c = c.data(),
+                        .ldc = s.m};
   for (auto _ : state) {
     kernels::gemm(g);
     benchmark::DoNotOptimize(c.data());
@@ -128,6 +127,31 @@ void BM_Gemm(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Gemm);
+
+/// BM_Gemm's product split over `range(0)` threads as tsdtrain --threads splits it.
+void BM_GemmThreads(benchmark::State& state) {
+  const GemmShape s = gemm_shape();
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(s.m, s.k);
+  const Eigen::MatrixXf b = Eigen::MatrixXf::Random(s.k, s.n);
+  Eigen::MatrixXf c(s.m, s.n);
+  const kernels::Gemm g{.m = s.m,
+                        .n = s.n,
+                        .k = s.k,
+                        .a = a.data(),
+                        .lda = s.m,
+                        .b = b.data(),
+                        .ldb = s.k,
+                        .c = c.data(),
+                        .ldc = s.m};
+  for (auto _ : state) {
+    kernels::gemm(g, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * s.m * s.n * s.k * static_cast<double>(state.iterations()) / 1e9,
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GemmThreads)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
 
 void BM_GemmEigen(benchmark::State& state) {
   const GemmShape s = gemm_shape();
