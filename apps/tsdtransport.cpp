@@ -109,7 +109,9 @@ int main(int argc, char** argv) {
           ->check(CLI::Range(1, 10000000));
   app.add_flag("--end-to-end", end_to_end,
                "no sub-goals: push straight for the goal, one leg (the paper's Table 4 baseline)");
-  app.add_flag("--no-recovery", no_recovery, "give up when a leg fails (the paper's behaviour)");
+  app.add_flag(
+      "--no-recovery", no_recovery,
+      "give up when a leg fails, each leg running to its step limit (the paper's behaviour)");
   app.add_flag("--quiet", quiet, "no progress output");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {

@@ -114,13 +114,15 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   ASSERT_EQ(turning.failures.size(), 1u);
   EXPECT_EQ(turning.failures.at("no_progress"), 3u);
   EXPECT_EQ(turning.recoveries, 3u * static_cast<std::size_t>(c.max_recoveries));
-  // The paper's behaviour: no recovery, and a leg limit shorter than the stall window.
+  // The paper's behaviour: no recovery, and no stall rule either (the paper has none): a
+  // stalled leg runs to its step limit, past the stall window.
   c.recovery = false;
-  c.leg_step_limit = 30;
+  c.leg_step_limit = 100;
   const auto limited = run_trials(task, constant(sim::kLT), c, 2, 1, 1, {}, {});
+  ASSERT_EQ(limited.failures.size(), 1u);
   EXPECT_EQ(limited.failures.at("step_limit"), 2u);
   EXPECT_EQ(limited.recoveries, 0u);
-  for (const auto& r : limited.records) EXPECT_EQ(r.steps, 30);
+  for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
 }
 
 TEST(Transport, ShardSpecsAreChecked) {

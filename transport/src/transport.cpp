@@ -76,7 +76,9 @@ struct LegWatch {
       ++since_progress;
     }
     if (steps >= c.leg_step_limit) return "step_limit";
-    if (since_progress >= c.stall_steps) return "no_progress";
+    // Ours: a stall only decides when to recover. The paper gives no such rule, so without
+    // recovery a leg runs to its step limit.
+    if (c.recovery && since_progress >= c.stall_steps) return "no_progress";
     return "";
   }
 };

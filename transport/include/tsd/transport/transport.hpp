@@ -32,7 +32,8 @@ struct TransportTask {
 struct TransportConfig {
   /// Control steps one leg (sub-goal) may take, T_step of the paper's Table 2.
   int leg_step_limit = 1000;
-  /// Control steps without the pallet getting progress_m closer to its sub-goal that end a leg.
+  /// Control steps without the pallet getting progress_m closer to its sub-goal after which a
+  /// leg is recovered (ours: only with `recovery`; without it a leg runs to leg_step_limit).
   int stall_steps = 400;
   double progress_m = 0.1;  ///< m
   /// Going past the paper: when a leg fails, back off, turn a random amount (so a
