@@ -1,7 +1,8 @@
 # Eigen only: the learner knows nothing of Box2D, CGAL or the simulator (it sees tsd::Environment).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 add_library(tsd_learning
   src/kernels.cpp
+  src/team.cpp
   src/mlp.cpp
   src/adam.cpp
   src/replay_buffer.cpp
@@ -17,4 +18,4 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 add_library(tsd::learning ALIAS tsd_learning)
 target_include_directories(tsd_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tsd_learning PUBLIC tsd::core Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(tsd_learning PUBLIC tsd::core Eigen3::Eigen PRIVATE Threads::Threads)

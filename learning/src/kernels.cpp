@@ -1,6 +1,7 @@
 #include "kernels.hpp"
 
-#include <omp.h>
+#include "team.hpp"
+
 #if defined(__x86_64__)
 #include <xmmintrin.h>
 #endif
@@ -99,33 +100,19 @@ void gemm(const Gemm& g, int threads) {
   const detail::GemmColumns run = table().gemm_columns;
   const double macs = static_cast<double>(g.m) * g.n * g.k;
   const int blocks = (g.n + kColumnGrain - 1) / kColumnGrain;
-  const int t = std::min(threads, blocks);
-  thread_local std::vector<float> pack;
-  if (t <= 1 || macs < kMinParallelMacs) {
+  if (threads <= 1 || blocks <= 1 || macs < kMinParallelMacs) {
+    thread_local std::vector<float> pack;
     pack.resize(static_cast<std::size_t>(g.k) * 16 + 16);
     run(g, 0, g.n, pack.data());
     return;
   }
-#if defined(__x86_64__)
-  const unsigned csr = _mm_getcsr();  // the workers round and flush as the caller does
-#endif
-#pragma omp parallel num_threads(t)
-  {
-#if defined(__x86_64__)
-    const unsigned own_csr = _mm_getcsr();
-    _mm_setcsr(csr);
-#endif
-    thread_local std::vector<float> own;
-    own.resize(static_cast<std::size_t>(g.k) * 16 + 16);
-    const int id = omp_get_thread_num();
-    const int count = omp_get_num_threads();
-    const int begin = std::min(g.n, blocks * id / count * kColumnGrain);
-    const int end = std::min(g.n, blocks * (id + 1) / count * kColumnGrain);
-    if (begin < end) run(g, begin, end, own.data());
-#if defined(__x86_64__)
-    _mm_setcsr(own_csr);
-#endif
-  }
+  // One chunk per column block: whichever thread is free takes the next.
+  run_chunks(blocks, threads, [&](int chunk) {
+    thread_local std::vector<float> pack;
+    pack.resize(static_cast<std::size_t>(g.k) * 16 + 16);
+    const int begin = chunk * kColumnGrain;
+    run(g, begin, std::min(g.n, begin + kColumnGrain), pack.data());
+  });
 }
 
 FlushSubnormals::FlushSubnormals() {
@@ -156,25 +143,14 @@ void for_ranges(int n, int threads, int min_n, const Fn& fn) {
     fn(0, n);
     return;
   }
-#if defined(__x86_64__)
-  const unsigned csr = _mm_getcsr();
-#endif
-#pragma omp parallel num_threads(threads)
-  {
-#if defined(__x86_64__)
-    const unsigned own_csr = _mm_getcsr();
-    _mm_setcsr(csr);
-#endif
-    const int id = omp_get_thread_num();
-    const int count = omp_get_num_threads();
-    const long lines = n / 16;
-    const int begin = static_cast<int>(lines * id / count * 16);
-    const int end = id + 1 == count ? n : static_cast<int>(lines * (id + 1) / count * 16);
+  // Chunks of whole 64-byte lines (the last takes the rest), a few per thread.
+  const int chunks = 4 * threads;
+  const long lines = n / 16;
+  run_chunks(chunks, threads, [&](int c) {
+    const int begin = static_cast<int>(lines * c / chunks * 16);
+    const int end = c + 1 == chunks ? n : static_cast<int>(lines * (c + 1) / chunks * 16);
     if (begin < end) fn(begin, end);
-#if defined(__x86_64__)
-    _mm_setcsr(own_csr);
-#endif
-  }
+  });
 }
 
 }  // namespace

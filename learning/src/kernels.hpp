@@ -53,7 +53,7 @@ struct Gemm {
   int ldmask = 0;
 };
 
-/// Runs `g`, splitting its columns over up to `threads` threads (OpenMP) when it is large
+/// Runs `g`, its column blocks shared by up to `threads` threads (team.hpp) when it is large
 /// enough to gain; the result does not depend on `threads`.
 void gemm(const Gemm& g, int threads = 1);
 
