@@ -10,6 +10,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
 
 int main(int argc, char** argv) {
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
   int threads = 1;
   app.add_option("--threads", threads, "episodes on this many threads (results never depend on it)")
       ->check(CLI::Range(1, 256));
+  std::string world_path;
+  app.add_option("--world", world_path,
+                 "the robot and the object, a JSON world file (docs/world.md; default: the "
+                 "TurtleBot3 waffle and the 1.2 x 0.8 m pallet)");
   double act_epsilon = -1;
   tsd::apps::add_act_epsilon_flag(app, act_epsilon);
   sim::EnvConfig config;
@@ -53,6 +58,7 @@ int main(int argc, char** argv) {
     if (sle_opt->count() == 0 && map_opt->count() == 0) {
       throw Error(ErrorKind::kUsage, "", "give --sle L or --map MAP");
     }
+    if (!world_path.empty()) config.sim = sim::read_world_file(world_path);
     sim::PolicyFactory policy;
     if (act_epsilon >= 0 && (policy_name == "random" || policy_name == "scripted")) {
       throw Error(ErrorKind::kUsage, "--act-epsilon", "goes with a model policy");
@@ -66,6 +72,9 @@ int main(int argc, char** argv) {
                   "no such model directory (policies: random, scripted, or a model)");
     } else {
       policy = training::model_policy(policy_name, tsd::apps::act_epsilon_override(act_epsilon));
+      if (auto w = training::world_warning(policy_name, config.sim)) {
+        std::cerr << program << ": " << *w << '\n';
+      }
     }
     std::unique_ptr<sim::PushEnv> env;
     std::string where;

@@ -10,6 +10,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
 
 namespace {
@@ -66,16 +67,22 @@ int main(int argc, char** argv) {
                "train directly in a map towards its goal (the paper's Table 4)");
   double act_epsilon = -1;
   tsd::apps::add_act_epsilon_flag(app, act_epsilon);
+  std::string world_path;
+  app.add_option("--world", world_path,
+                 "the robot and the object, a JSON world file (docs/world.md; default: the "
+                 "TurtleBot3 waffle and the 1.2 x 0.8 m pallet), recorded in model.json");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    if (!resume.empty() &&
-        (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end || !eval_dir.empty())) {
+    if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
+                            !eval_dir.empty() || !world_path.empty())) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map or --eval with it");
+                  "--map, --world or --eval with it");
     }
+    const sim::SimConfig world =
+        world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
     if (resume.empty() && end_to_end != !map_path.empty()) {
       throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
     }
@@ -91,7 +98,11 @@ int main(int argc, char** argv) {
                   "goes with --eval (training acts as its preset says)");
     }
     if (!eval_dir.empty()) {
-      auto env = sim::PushEnv::sle(sle, sim::EnvConfig{});
+      sim::EnvConfig env_config;
+      env_config.sim = world;
+      auto env = sim::PushEnv::sle(sle, env_config);
+      if (auto w = training::world_warning(eval_dir, world))
+        std::cerr << program << ": " << *w << '\n';
       const sim::RolloutSummary s = sim::run_episodes(
           *env, training::model_policy(eval_dir, tsd::apps::act_epsilon_override(act_epsilon)),
           trials, seed, false, threads);
@@ -113,6 +124,7 @@ int main(int argc, char** argv) {
     req.max_units = max_units;
     req.command = command;
     req.threads = threads;
+    req.world = world;
     const bool bar = !quiet && ::isatty(2);
     const auto progress = [bar, quiet](const learning::TrainProgress& p) {
       if (p.unit_done != nullptr) {

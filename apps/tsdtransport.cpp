@@ -12,6 +12,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 
@@ -113,6 +114,10 @@ int main(int argc, char** argv) {
       "--no-recovery", no_recovery,
       "give up when a leg fails, each leg running to its step limit (the paper's behaviour)");
   app.add_flag("--quiet", quiet, "no progress output");
+  std::string world_path;
+  app.add_option("--world", world_path,
+                 "the robot and the object, a JSON world file (docs/world.md; default: the "
+                 "TurtleBot3 waffle and the 1.2 x 0.8 m pallet)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     if (model_opt->count() == 0 && policy_opt->count() == 0) {
@@ -130,6 +135,8 @@ int main(int argc, char** argv) {
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
 
+    const sim::SimConfig world =
+        world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
     // The policy first: a bad model is reported before any planning.
     sim::PolicyFactory policy;
     transport::RunInfo info;
@@ -138,6 +145,8 @@ int main(int argc, char** argv) {
         throw Error(ErrorKind::kNoInput, model_dir, "no such model directory");
       }
       policy = training::model_policy(model_dir, tsd::apps::act_epsilon_override(act_epsilon));
+      if (auto w = training::world_warning(model_dir, world))
+        std::cerr << program << ": " << *w << '\n';
       info.act_epsilon = act_epsilon >= 0 ? act_epsilon : training::model_act_epsilon(model_dir);
       info.sle_m = training::model_sle(model_dir);
       info.policy = model_dir;
@@ -193,6 +202,7 @@ int main(int argc, char** argv) {
     }
     const planning::Route& route = plan.route;
     transport::TransportTask task;
+    task.env.sim = world;
     task.workspace = route.workspace;
     task.start = route.start;
     task.subgoals = end_to_end ? std::vector<Vec2>{route.goal} : route.subgoals;

@@ -8,7 +8,8 @@ add_library(tsd_sim
   src/scripted_pusher.cpp
   src/rollout.cpp
   src/rollout_report.cpp
-  src/bare_scene.cpp)
+  src/bare_scene.cpp
+  src/world_file.cpp)
 add_library(tsd::sim ALIAS tsd_sim)
 target_include_directories(tsd_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

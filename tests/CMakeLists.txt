@@ -31,8 +31,9 @@ add_test(NAME cli.tsdplan
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdplan_cli.sh $<TARGET_FILE:tsdplan> ${TSD_MAPS_DIR})
 set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT 300)
 
-add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp)
+add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_world_file.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds")
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT 300)
 add_test(NAME cli.tsdsim
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdsim_cli.sh $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR})

@@ -28,6 +28,15 @@ void SimConfig::validate() const {
     throw Error(ErrorKind::kUsage, "substeps",
                 fmt::format("must be in [1, 1000], got {}", substeps));
   }
+  if (velocity_iterations < 1 || position_iterations < 1) {
+    throw Error(ErrorKind::kUsage, "iterations",
+                fmt::format("velocity and position iterations must be ≥ 1, got {} and {}",
+                            velocity_iterations, position_iterations));
+  }
+  if (!(restitution >= 0 && restitution <= 1)) {
+    throw Error(ErrorKind::kUsage, "restitution",
+                fmt::format("must be in [0, 1], got {}", restitution));
+  }
   if (!(pallet_ground_friction >= 0) || !(robot_pallet_friction >= 0) || !(wall_friction >= 0)) {
     throw Error(ErrorKind::kUsage, "friction", "friction coefficients must be ≥ 0");
   }

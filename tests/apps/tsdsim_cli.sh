@@ -61,6 +61,21 @@ check "an unwritable --svg: exit 73" is_rc 73
 run --sle 6 --policy scripted --episodes 2 --act-epsilon 0.1
 check "--act-epsilon with the scripted pusher: exit 64" is_rc 64
 check "--act-epsilon with the scripted pusher: one line" one_line "--act-epsilon"
+# --world: the robot and the object from a JSON file (docs/world.md).
+echo '{"object": {"mass_kg": 30}}' >"$T/heavy.json"
+run --sle 6 --policy scripted --episodes 20 --seed 3 --world "$T/heavy.json" --json
+check "--world: exit 0" is_rc 0
+check "--world: summary" json_ok 20
+check "--world: a heavier pallet is another run than the default one" "$PY" -c '
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+sys.exit(0 if a["control_steps"] != b["control_steps"] or a["mean_object_distance_m"] != b["mean_object_distance_m"] else 1)' "$T/first" "$T/out"
+echo '{"object": {"mass": 30}}' >"$T/typo.json"
+run --sle 6 --policy scripted --episodes 2 --world "$T/typo.json"
+check "--world with a typo: exit 65" is_rc 65
+check "--world with a typo: one line naming the field" one_line "unknown field 'object.mass'"
+run --sle 6 --policy scripted --episodes 2 --world "$T/none.json"
+check "--world missing: exit 66" is_rc 66
 run --help
 check "--help: exit 0" is_rc 0
 run --version

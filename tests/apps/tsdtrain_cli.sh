@@ -55,11 +55,14 @@ check "--resume without a checkpoint: one line" one_line "no checkpoint"
 
 # Interrupted after a unit and resumed: the same model as a run never interrupted. The straight
 # run uses two threads, the interrupted one one, so equal weights also show --threads changes
-# nothing (CONTRACTS.md).
-timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 2>"$T/straight.err"
+# nothing (CONTRACTS.md). Both train with a heavier pallet (--world), which the resumed run must
+# take from its checkpoint.
+echo '{"object": {"mass_kg": 20}}' >"$T/world.json"
+timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" 2>"$T/straight.err"
+check "model.json records the world" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["world"]["object"]["mass_kg"] == 20 else 1)' "$T/straight/model.json"
 check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"max_units":2,.*"unit_episodes":100' "$T/straight.err"
 check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
-"$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --quiet & P=$!
+"$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --world "$T/world.json" --quiet & P=$!
 for _ in $(seq 1500); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
 kill "$P"; wait "$P" 2>/dev/null
 check "a checkpoint is written after a unit" test -f "$T/cut/checkpoint.tsd"
@@ -70,6 +73,12 @@ run "$TSDTRAIN" --resume "$T/cut" --quiet
 check "--resume: exit 0" is_rc 0
 check "--resume: the same weights as the uninterrupted run on 2 threads" cmp -s "$T/straight/weights.safetensors" "$T/cut/weights.safetensors"
 check "--resume: the checkpoint is removed at the end" test ! -e "$T/cut/checkpoint.tsd"
+run "$TSDTRAIN" --resume "$T/cut" --world "$T/world.json"
+check "--resume with --world: exit 64" is_rc 64
+run "$TSDTRAIN" --eval "$T/straight" --sle 4 --trials 2 --world "$T/world.json" --json
+check "--eval in the model's own world: no warning" test ! -s "$T/err"
+run "$TSDTRAIN" --eval "$T/straight" --sle 4 --trials 2 --json
+check "--eval in another world: a warning naming the difference" grep -q "warning: trained in another world (object.mass_kg 20.0 → 15.0)" "$T/err"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

@@ -46,12 +46,21 @@ check "--json - prints the JSON on stdout" json_is 'd["trials"]==2' "$T/out"
 "$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --json "$T/m1.json"
 check "a model runs: exit 0" is_rc 0
+check "a model in its own world: no warning" bash -c '! grep -q warning "$1"' _ "$T/err"
 check "the run records how the model acted (its own act_epsilon)" json_is 'd["run"]["act_epsilon"]==0' "$T/m1.json"
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 2 --leg-steps 50 --act-epsilon 0.5 --threads 1 --json "$T/e1.json"
 check "--act-epsilon 0.5: exit 0, recorded" json_is 'd["run"]["act_epsilon"]==0.5' "$T/e1.json"
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 2 --leg-steps 50 --act-epsilon 0.5 --threads 2 --json "$T/e2.json"
 check "random actions: the same trials on two threads" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"]==b["trial_results"] else 1)' "$T/e1.json" "$T/e2.json"
 check "random actions change the trials" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][0]!=b["trial_results"][0] else 1)' "$T/m1.json" "$T/e1.json"
+echo '{"object": {"mass_kg": 25}, "contacts": {"wall_friction": 0.5}}' >"$T/world.json"
+run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --world "$T/world.json" --json "$T/w.json"
+check "--world: exit 0" is_rc 0
+check "a model in another world: a warning naming each difference" grep -q "warning: trained in another world (object.mass_kg 15.0 → 25.0, contacts.wall_friction 0.3 → 0.5)" "$T/err"
+check "a model in another world: another run" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][0]!=b["trial_results"][0] else 1)' "$T/m1.json" "$T/w.json"
+echo '[]' >"$T/notworld.json"
+run "$TSDT" "$C" --policy scripted --trials 1 --world "$T/notworld.json"
+check "a world that is not an object: exit 65" is_rc 65
 run "$TSDT" "$C" --policy scripted --trials 1 --act-epsilon 0.1
 check "--act-epsilon without a model: exit 64" is_rc 64
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --act-epsilon 1.5

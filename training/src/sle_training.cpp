@@ -1,6 +1,7 @@
 #include "tsd/training/sle_training.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "tsd/learning/presets.hpp"
 #include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
+#include "tsd/sim/world_file.hpp"
 
 namespace tsd::training {
 
@@ -60,6 +62,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["command"] = r.command;
   j["final_eval_episodes"] = r.final_eval_episodes;
   j["max_units"] = r.max_units;
+  j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
                        {"start", {task->start.x, task->start.y}},
@@ -172,9 +175,9 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   info.commit = git_commit();
   info.act_epsilon = act_epsilon;
   info.extra_json = fmt::format(
-      R"({{"preset":"{}",{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
-      request.preset, extra_json, episodes, out.result.units.size(), out.train_s,
-      out.result.reached_threshold ? "true" : "false", out.result.best_unit,
+      R"({{"preset":"{}","world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
+      request.preset, sim::world_json(request.world), extra_json, episodes, out.result.units.size(),
+      out.train_s, out.result.reached_threshold ? "true" : "false", out.result.best_unit,
       out.result.best_success, out.result.demo_transitions, out.result.takeovers,
       sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
@@ -190,7 +193,9 @@ SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const double side = request.sle_m;
-  return train_in([side] { return sim::PushEnv::sle(side, sim::EnvConfig{}); }, request, side, "",
+  sim::EnvConfig env;
+  env.sim = request.world;
+  return train_in([side, env] { return sim::PushEnv::sle(side, env); }, request, side, "",
                   request_to_json(request, nullptr), on_episode);
 }
 
@@ -198,6 +203,7 @@ SleTrainingOutcome train_end_to_end(
     const SleTrainingRequest& request, const EndToEndTask& task,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
   sim::EnvConfig config;
+  config.sim = request.world;
   config.mdp.max_steps = kEndToEndSteps;
   auto make_env = [&task, config] {
     return sim::PushEnv::on_map(task.workspace, task.start, task.goal, config);
@@ -229,6 +235,7 @@ SleTrainingOutcome resume_training(
     req.command = j.at("command").get<std::string>() + " && " + command;
     req.final_eval_episodes = j.at("final_eval_episodes").get<int>();
     req.max_units = j.at("max_units").get<int>();
+    if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");
       geometry::Map map = geometry::read_map_file(e.at("map").get<std::string>());
@@ -264,6 +271,23 @@ double model_sle(const std::string& model_dir) {
 
 double model_act_epsilon(const std::string& model_dir) {
   return modelio::load_model(model_dir).info.act_epsilon;
+}
+
+sim::SimConfig model_world(const std::string& model_dir) {
+  const modelio::LoadedModel model = modelio::load_model(model_dir);
+  const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
+  if (!extra.contains("world")) return sim::SimConfig{};
+  return sim::world_from_json(extra.at("world").dump(),
+                              (std::filesystem::path(model_dir) / "model.json").string());
+}
+
+std::optional<std::string> world_warning(const std::string& model_dir,
+                                         const sim::SimConfig& world) {
+  const std::vector<std::string> diff = sim::world_differences(model_world(model_dir), world);
+  if (diff.empty()) return std::nullopt;
+  return fmt::format(
+      "{}: warning: trained in another world ({}); what it learned need not carry over", model_dir,
+      fmt::join(diff, ", "));
 }
 
 }  // namespace tsd::training

@@ -7,10 +7,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tsd/geometry/map.hpp"
 #include "tsd/learning/trainer.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/sim/sim_config.hpp"
 
 namespace tsd::training {
 
@@ -28,6 +30,8 @@ struct SleTrainingRequest {
   /// Threads for the learner, the demonstrations and the measurements; the model is the same
   /// for any count.
   int threads = 1;
+  /// The robot and the object (`--world`), recorded in model.json.
+  sim::SimConfig world;
 };
 
 /// Makes a fresh pushing environment at each call (one per thread).
@@ -91,6 +95,13 @@ sim::PolicyFactory model_policy(const std::string& model_dir,
 
 /// The SLE side a model directory was trained in, m (0 for an end-to-end model).
 double model_sle(const std::string& model_dir);
+/// The world a model directory was trained in (model.json "world"; the defaults for a model
+/// that records none). Error(kInvalidData) when the recorded world is malformed.
+sim::SimConfig model_world(const std::string& model_dir);
+/// When `world` is not the one the model was trained in, the warning the programs print:
+/// "MODEL: warning: trained in another world (object.mass_kg 15 → 30, …); …". None when they
+/// agree.
+std::optional<std::string> world_warning(const std::string& model_dir, const sim::SimConfig& world);
 /// The chance of a random action a model directory acts with (model.json act_epsilon).
 double model_act_epsilon(const std::string& model_dir);
 
