@@ -105,6 +105,8 @@ class Team {
     std::uint32_t seen = signal_.load(std::memory_order_acquire);
     const unsigned own_csr = get_csr();
     for (;;) {
+      // A helper that starts after the team was told to stop has already seen the last signal.
+      if (stop_.load(std::memory_order_acquire)) return;
       int spins = 0;
       std::uint32_t now = 0;
       while ((now = signal_.load(std::memory_order_acquire)) == seen) {
