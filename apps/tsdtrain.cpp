@@ -48,8 +48,14 @@ int main(int argc, char** argv) {
   int max_units = 0;
   app.add_option("--sle", sle, "side of the square SLE, m")->check(CLI::Range(3.0, 100.0));
   app.add_option("--out", out_dir, "the model directory to write");
-  app.add_option("--preset", preset, "paper (Table 2) or fast (ours)")
-      ->check(CLI::IsMember({"paper", "fast"}));
+  app.add_option("--preset", preset,
+                 "paper (Table 2), fast (ours, learns from the scripted pusher's "
+                 "demonstrations) or rl (ours, reinforcement learning alone)")
+      ->check(CLI::IsMember({"paper", "fast", "rl"}));
+  std::vector<std::string> overrides;
+  app.add_option("--set", overrides,
+                 "NAME=VALUE: change one training field of the preset (names as model.json's "
+                 "\"config\"); repeatable");
   app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
   app.add_option("--threads", threads,
                  "threads for the learner, demonstrations and measurements, or for --eval's "
@@ -76,10 +82,10 @@ int main(int argc, char** argv) {
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
     if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
-                            !eval_dir.empty() || !world_path.empty())) {
+                            !eval_dir.empty() || !world_path.empty() || !overrides.empty())) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world or --eval with it");
+                  "--map, --world, --set or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
@@ -122,6 +128,7 @@ int main(int argc, char** argv) {
     req.seed = seed;
     req.out_dir = out_dir;
     req.max_units = max_units;
+    req.overrides = overrides;
     req.command = command;
     req.threads = threads;
     req.world = world;

@@ -8,7 +8,8 @@ add_library(tsd_learning
   src/replay_buffer.cpp
   src/dqn.cpp
   src/trainer.cpp
-  src/presets.cpp)
+  src/presets.cpp
+  src/config_fields.cpp)
 # The vector kernels: each file built for its instruction set and called only on a CPU that has
 # it (kernels.cpp chooses at run time), so one build runs everywhere and gives the same bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

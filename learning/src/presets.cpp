@@ -46,10 +46,28 @@ TrainConfig fast_preset() {
   return c;
 }
 
+TrainConfig rl_preset() {
+  // The fast preset's learner with no teacher: no demonstrations, no pre-training, no take-over.
+  TrainConfig c = fast_preset();
+  c.demo_episodes = 0;
+  c.pretrain_updates = 0;
+  c.stuck_window = 0;
+  c.dqn.margin_weight = 0.0f;
+  c.her_goals = 4;  // hindsight: each episode replayed aimed at 4 places the pallet reached
+  c.replay_capacity = 2'000'000;
+  c.epsilon_start = 1.0f;
+  c.epsilon_end = 0.05f;
+  c.epsilon_decay_episodes = 500;
+  c.eval_epsilon = 0.0f;  // measured, kept and shipped greedy
+  c.max_units = 20;       // the paper's 2,000 episodes (6 m)
+  return c;
+}
+
 TrainConfig preset_named(const std::string& name) {
   if (name == "paper") return paper_preset();
   if (name == "fast") return fast_preset();
-  throw Error(ErrorKind::kUsage, "--preset", "must be paper or fast, got '" + name + "'");
+  if (name == "rl") return rl_preset();
+  throw Error(ErrorKind::kUsage, "--preset", "must be paper, fast or rl, got '" + name + "'");
 }
 
 }  // namespace tsd::learning

@@ -38,6 +38,7 @@ void TrainConfig::validate() const {
   at_least("stuck_window", stuck_window, 0);
   at_least("takeover_steps", takeover_steps, 1);
   at_least("confirm_episodes", confirm_episodes, 0);
+  at_least("her_goals", her_goals, 0);
   if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");
   }
@@ -71,6 +72,7 @@ Trainer::Trainer(const TrainingEnvMaker& make_env, const TrainConfig& config, st
     : make_env_(make_env),
       envs_(first_env(make_env, threads)),
       env_(*envs_.front().env),
+      goal_env_(dynamic_cast<GoalEnvironment*>(envs_.front().env.get())),
       demonstrator_(envs_.front().demonstrator),
       config_(config),
       seed_(seed),
@@ -81,6 +83,10 @@ Trainer::Trainer(const TrainingEnvMaker& make_env, const TrainConfig& config, st
       average_(dqn_.active()),
       rng_(seed ^ 0x5DEECE66DULL) {
   config_.validate();
+  if (config_.her_goals > 0 && goal_env_ == nullptr) {
+    throw Error(ErrorKind::kUsage, "her_goals",
+                "hindsight replay needs an environment with a goal (GoalEnvironment)");
+  }
   dqn_.set_threads(threads);
 }
 
@@ -225,6 +231,147 @@ void Trainer::sample(Batch& batch) {
   }
 }
 
+void Trainer::prepare() {
+  result_.demo_transitions = collect_demonstrations();
+  // DQfD's pre-training: learn from the demonstrations alone first.
+  for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
+    update(batch_);
+    if ((i + 1) % 400 == 0) dqn_.sync_target();
+  }
+  dqn_.sync_target();  // lines 10–11: θ′ = θ
+  average_.params() = dqn_.active().params();
+  started_ = true;
+}
+
+std::size_t Trainer::explore(const std::vector<float>& obs, float eps) {
+  // Line 18: ε-greedy.
+  if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
+    return static_cast<std::size_t>(rng_() % env_.action_count());
+  }
+  return static_cast<std::size_t>(dqn_.active().greedy_action(obs));
+}
+
+bool Trainer::begin_takeover(const std::deque<std::vector<float>>& recent,
+                             const std::vector<float>& obs, detail::NStepWriter& agent) {
+  bool stalled = false;
+  if (!stuck(recent, obs, &stalled)) return false;
+  agent.cut(obs, replay_);  // the agent's returns end where the expert starts
+  if (demonstrator_.reset) demonstrator_.reset();
+  if (demonstrator_.take_over) demonstrator_.take_over(stalled);
+  ++result_.takeovers;
+  return true;
+}
+
+void Trainer::replay_hindsight(const std::vector<std::vector<double>>& states,
+                               const std::vector<int>& actions) {
+  // The steps the object had moved to from its start are the goals to choose from.
+  std::vector<std::size_t> reachable;
+  for (std::size_t t = 1; t < states.size(); ++t) {
+    if (!goal_env_->reached(states[0], goal_env_->achieved_goal(states[t]))) {
+      reachable.push_back(t);
+    }
+  }
+  if (reachable.empty()) return;
+  detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
+  for (int k = 0; k < config_.her_goals; ++k) {
+    const std::size_t last = reachable[rng_() % reachable.size()];
+    const std::vector<double> goal = goal_env_->achieved_goal(states[last]);
+    std::vector<float> obs = goal_env_->observe_start(states, goal);
+    // The episode up to the first step that reaches the goal (at `last` at the latest).
+    for (std::size_t t = 1; t <= last; ++t) {
+      Relabelled r = goal_env_->relabel(states, t, goal);
+      writer.push(obs, actions[t - 1], static_cast<float>(r.reward), r.observation, r.terminated,
+                  !r.terminated && t == last, replay_);
+      if (r.terminated) break;
+      obs = std::move(r.observation);
+    }
+  }
+}
+
+void Trainer::run_episode(float eps, detail::NStepWriter& agent, detail::NStepWriter& expert) {
+  std::vector<float> obs = env_.reset(rng_());  // lines 14–15
+  std::deque<std::vector<float>> recent;        // the last stuck_window observations
+  int takeover_left = 0;
+  // For hindsight: the states and the actions taken.
+  const bool hindsight = config_.her_goals > 0;
+  std::vector<std::vector<double>> states;
+  std::vector<int> actions;
+  if (hindsight) states.push_back(goal_env_->state());
+  for (;;) {  // line 17
+    if (takeover_left == 0 && begin_takeover(recent, obs, agent)) {
+      takeover_left = config_.takeover_steps;
+    }
+    const bool by_expert = takeover_left > 0;
+    const std::size_t a = by_expert ? demonstrator_.act() : explore(obs, eps);
+    StepOutcome out = env_.step(a);  // line 19
+    ++env_steps_;
+    if (hindsight) {
+      states.push_back(goal_env_->state());
+      actions.push_back(static_cast<int>(a));
+    }
+    // Lines 20–21: the transition into D (the expert's into the demonstrations).
+    (by_expert ? expert : agent)
+        .push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
+              out.terminated, out.truncated, by_expert ? demos_ : replay_);
+    if (by_expert && --takeover_left == 0) {
+      expert.cut(out.observation, demos_);
+      recent.clear();
+    }
+    if (out.terminated || out.truncated) {
+      if (hindsight) replay_hindsight(states, actions);
+      return;
+    }
+    if (config_.stuck_window > 0) {
+      recent.push_back(obs);
+      if (static_cast<int>(recent.size()) > config_.stuck_window) recent.pop_front();
+    }
+    obs = std::move(out.observation);
+  }
+}
+
+void Trainer::train_iterations(LossSum& loss) {
+  for (int it = 0; it < config_.iterations_per_episode; ++it) {
+    if (replay_.size() == 0 && demos_.size() == 0) return;
+    loss.sum += update(batch_);
+    ++loss.count;
+  }
+}
+
+const UnitRecord& Trainer::measure_unit(int unit, double mean_loss) {
+  // Evaluation episodes use their own seeds, never seen in training.
+  const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
+  UnitRecord rec;
+  rec.unit = unit;
+  rec.episodes = episode_;
+  rec.env_steps = env_steps_;
+  rec.updates = dqn_.updates();
+  rec.epsilon = epsilon(episode_);
+  rec.mean_loss = mean_loss;
+  rec.success_rate =
+      evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
+  rec.pooled_rate = rec.success_rate;
+  if (rec.success_rate >= config_.success_threshold && config_.confirm_episodes > 0) {
+    rec.confirm_rate =
+        evaluate(config_.confirm_episodes,
+                 eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
+    rec.pooled_rate =
+        (rec.success_rate * config_.test_episodes + rec.confirm_rate * config_.confirm_episodes) /
+        (config_.test_episodes + config_.confirm_episodes);
+  }
+  result_.units.push_back(rec);
+  if (rec.pooled_rate > result_.best_success) {
+    result_.best_success = rec.pooled_rate;
+    result_.best_unit = unit;
+    result_.best_params = measured().params();
+  }
+  return result_.units.back();
+}
+
+bool Trainer::should_stop() {
+  if (result_.best_success >= config_.success_threshold) result_.reached_threshold = true;
+  return result_.reached_threshold;
+}
+
 TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_episode,
                          const std::function<void(const Trainer&)>& on_unit) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -232,134 +379,46 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     return elapsed_before_s_ +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  TrainResult& result = result_;
-  long& episode = episode_;
-  long& env_steps = env_steps_;
   const auto progress = [&](long episodes, float eps, double loss) {
     TrainProgress p;
     p.episode = episodes;
     p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
     p.epsilon = eps;
-    p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
+    p.last_success = result_.units.empty() ? -1.0 : result_.units.back().success_rate;
     p.recent_loss = loss;
-    p.env_steps = env_steps;
+    p.env_steps = env_steps_;
     p.elapsed_s = elapsed();
     return p;
   };
-  Batch batch;
-  // Evaluation episodes use their own seeds, never seen in training.
-  const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
-  if (!started_) {
-    result.demo_transitions = collect_demonstrations();
-    // DQfD's pre-training: learn from the demonstrations alone first.
-    for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
-      update(batch);
-      if ((i + 1) % 400 == 0) dqn_.sync_target();
-    }
-    dqn_.sync_target();
-    average_.params() = dqn_.active().params();
-    started_ = true;
-  }
+  if (!started_) prepare();  // lines 9–11
   // Episodes end with their n-step windows flushed, so a unit boundary holds none.
-  detail::NStepWriter writer(config_.n_step, config_.dqn.gamma);
-  detail::NStepWriter expert_writer(config_.n_step, config_.dqn.gamma);
+  detail::NStepWriter agent(config_.n_step, config_.dqn.gamma);
+  detail::NStepWriter expert(config_.n_step, config_.dqn.gamma);
   const bool already_done =
-      result.reached_threshold && static_cast<int>(result.units.size()) >= config_.min_units;
+      result_.reached_threshold && static_cast<int>(result_.units.size()) >= config_.min_units;
   for (int unit = next_unit_; unit <= config_.max_units && !already_done; ++unit) {
-    double loss_sum = 0.0;
-    long loss_count = 0;
-    for (int e = 0; e < config_.unit_episodes; ++e, ++episode) {
-      // Lines 14–21: one episode with ε-greedy actions, every transition into D.
-      const float eps = epsilon(episode);
-      std::vector<float> obs = env_.reset(rng_());
-      std::deque<std::vector<float>> recent;  // the last stuck_window observations
-      int takeover_left = 0;
-      for (;;) {
-        std::size_t a = 0;
-        bool stalled = false;
-        if (takeover_left == 0 && stuck(recent, obs, &stalled)) {
-          writer.cut(obs, replay_);
-          if (demonstrator_.reset) demonstrator_.reset();
-          if (demonstrator_.take_over) demonstrator_.take_over(stalled);
-          takeover_left = config_.takeover_steps;
-          ++result.takeovers;
-        }
-        const bool expert = takeover_left > 0;
-        if (expert) {
-          a = demonstrator_.act();
-        } else if (static_cast<double>(rng_() >> 11) * 0x1.0p-53 < eps) {
-          a = static_cast<std::size_t>(rng_() % env_.action_count());
-        } else {
-          a = static_cast<std::size_t>(dqn_.active().greedy_action(obs));
-        }
-        StepOutcome out = env_.step(a);
-        ++env_steps;
-        (expert ? expert_writer : writer)
-            .push(obs, static_cast<int>(a), static_cast<float>(out.reward), out.observation,
-                  out.terminated, out.truncated, expert ? demos_ : replay_);
-        if (expert && --takeover_left == 0) {
-          expert_writer.cut(out.observation, demos_);
-          recent.clear();
-        }
-        if (out.terminated || out.truncated) break;
-        if (config_.stuck_window > 0) {
-          recent.push_back(obs);
-          if (static_cast<int>(recent.size()) > config_.stuck_window) recent.pop_front();
-        }
-        obs = std::move(out.observation);
-      }
-      // Lines 23–25: N_iter mini-batch updates.
-      for (int it = 0; it < config_.iterations_per_episode; ++it) {
-        if (replay_.size() == 0 && demos_.size() == 0) break;
-        loss_sum += update(batch);
-        ++loss_count;
-      }
-      // Line 26: the target network every T_K episodes.
-      if ((episode + 1) % config_.target_period_episodes == 0) dqn_.sync_target();
-      if (on_episode) {
-        on_episode(progress(episode + 1, eps,
-                            loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0));
-      }
+    LossSum loss;
+    for (int e = 0; e < config_.unit_episodes; ++e, ++episode_) {  // line 13
+      const float eps = epsilon(episode_);                         // line 16
+      run_episode(eps, agent, expert);                             // lines 14–21
+      train_iterations(loss);                                      // lines 23–25
+      if ((episode_ + 1) % config_.target_period_episodes == 0) dqn_.sync_target();  // line 26
+      if (on_episode) on_episode(progress(episode_ + 1, eps, loss.mean()));
     }
-    // Lines 27–33: measure; stop at the threshold, else another unit.
-    UnitRecord rec;
-    rec.unit = unit;
-    rec.episodes = episode;
-    rec.env_steps = env_steps;
-    rec.updates = dqn_.updates();
-    rec.epsilon = epsilon(episode);
-    rec.mean_loss = loss_count > 0 ? loss_sum / static_cast<double>(loss_count) : 0.0;
-    rec.success_rate =
-        evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
-    rec.pooled_rate = rec.success_rate;
-    if (rec.success_rate >= config_.success_threshold && config_.confirm_episodes > 0) {
-      rec.confirm_rate =
-          evaluate(config_.confirm_episodes,
-                   eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
-      rec.pooled_rate =
-          (rec.success_rate * config_.test_episodes + rec.confirm_rate * config_.confirm_episodes) /
-          (config_.test_episodes + config_.confirm_episodes);
-    }
-    result.units.push_back(rec);
-    if (rec.pooled_rate > result.best_success) {
-      result.best_success = rec.pooled_rate;
-      result.best_unit = unit;
-      result.best_params = measured().params();
-    }
+    const UnitRecord& rec = measure_unit(unit, loss.mean());  // lines 27–29
     if (on_episode) {
-      TrainProgress p = progress(episode, rec.epsilon, rec.mean_loss);
-      p.unit_done = &result.units.back();
+      TrainProgress p = progress(episode_, rec.epsilon, rec.mean_loss);
+      p.unit_done = &rec;
       on_episode(p);
     }
     next_unit_ = unit + 1;
     elapsed_s_ = elapsed();
-    const bool stop = result.best_success >= config_.success_threshold;
-    if (stop) result.reached_threshold = true;
+    const bool stop = should_stop();  // lines 30–33
     if (on_unit) on_unit(*this);
     if (stop && unit >= config_.min_units) break;
   }
   elapsed_s_ = elapsed();
-  return result;
+  return result_;
 }
 
 namespace {

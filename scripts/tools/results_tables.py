@@ -60,7 +60,7 @@ lines = [
     "",
     "### Table 3: training in the SLE",
     "",
-    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours, greedy | ours: episodes | ours: wall time | scripted pusher | ours, every start | scripted, every start |",
+    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours, greedy | ours: episodes the learner saw | ours: wall time | scripted pusher | ours, every start | scripted, every start |",
     "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
 ]
 for s in (6, 8, 12):
@@ -72,13 +72,21 @@ for s in (6, 8, 12):
     tr = meta["training"]
     ea = load(f"table3_sle{s}_all")
     sa = load(f"table3_scripted{s}_all")
+    # Every episode the learner saw: its own, and the scripted pusher's demonstrations.
+    seen = str(tr["episodes"])
+    demos = meta.get("config", {}).get("demo_episodes", 0)
+    if demos:
+        seen = (f"{tr['episodes'] + demos}: {tr['episodes']} own + {demos} demonstrated, "
+                f"{tr['takeovers']} take-overs")
     lines.append(f"| {s} m | {PAPER3[s][0]} | {PAPER3[s][1]} | {ev['successes']}/{ev['trials']} | "
-                 f"{eg['successes']}/{eg['trials']} | {tr['episodes']} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} | "
+                 f"{eg['successes']}/{eg['trials']} | {seen} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} | "
                  f"{ea['successes']}/{ea['trials']} | {sa['successes']}/{sa['trials']} |")
 lines += ["", "Ours: `tsdtrain --eval models/sleL --sle L --trials 100 --seed 2023` (episodes the",
           "training never saw), acting as the model records (a random action 3 % of the time,",
-          "`act_epsilon`); greedy: the same with `--act-epsilon 0`; episodes and wall time from the model's `model.json` (training",
-          "includes the scripted pusher's demonstrations and pre-training). The pallet starts with",
+          "`act_epsilon`); greedy: the same with `--act-epsilon 0`; episodes and wall time from the model's `model.json`. The",
+          "fast preset learns from demonstrations: before its own episodes it collects the scripted",
+          "pusher's, pre-trains on them alone (`pretrain_updates` in `model.json`), lets the pusher take over a stalled",
+          "agent (`models/README.md`); the paper's column counts plain DQN episodes. The pallet starts with",
           "its footprint at least 0.506 m from the walls, so the robot can drive round it; \"every",
           "start\" (`tsdsim --start-gap 0.05`) lets it start against a wall, where some starts can",
           "only be reached through a slot narrower than the robot (`docs/paper-mapping.md`).", "",

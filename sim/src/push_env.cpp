@@ -119,6 +119,8 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
 std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
   world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
   steps_ = 0;
+  object_near_ = false;
+  robot_near_ = false;
   object_travel_ = 0.0;
   robot_travel_ = 0.0;
   // Eq. (3): identical frames at reset.
@@ -185,6 +187,8 @@ StepOutcome PushEnv::step(std::size_t action) {
       m.wall_test == WallTest::kFootprint ? world_->pallet_wall_gap(kWallSearch) : 0.0, o1.p);
   const bool robot_near = near_wall(
       m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
+  object_near_ = object_near;
+  robot_near_ = robot_near;
   // Eq. (5), in its order: success, object at a wall, robot at a wall, else progress.
   if (d_og < m.eps_success_m) {
     out.reward = m.r_success;
@@ -209,6 +213,81 @@ StepOutcome PushEnv::step(std::size_t action) {
     out.reason = "step_limit";
   }
   out.observation = stacked();
+  return out;
+}
+
+std::vector<double> PushEnv::state() const {
+  const Pose r = world_->robot();
+  const Vec2 o = world_->pallet().p;
+  return {r.p.x, r.p.y, r.theta, o.x, o.y, object_near_ ? 1.0 : 0.0, robot_near_ ? 1.0 : 0.0};
+}
+
+namespace {
+
+Pose robot_of(const std::vector<double>& s) {
+  return {{s[0], s[1]}, s[2]};
+}
+Vec2 pallet_of(const std::vector<double>& s) {
+  return {s[3], s[4]};
+}
+Vec2 goal_of(std::span<const double> g) {
+  return {g[0], g[1]};
+}
+
+}  // namespace
+
+std::vector<double> PushEnv::achieved_goal(std::span<const double> state) const {
+  return {state[3], state[4]};
+}
+
+bool PushEnv::reached(std::span<const double> state, std::span<const double> goal) const {
+  return distance(Vec2{state[3], state[4]}, goal_of(goal)) < config_.mdp.eps_success_m;
+}
+
+std::vector<float> PushEnv::observe(std::span<const std::vector<double>> states, std::size_t t,
+                                    Vec2 goal) const {
+  const auto frames = static_cast<std::size_t>(config_.mdp.frames);
+  std::vector<float> out;
+  out.reserve(observation_size());
+  for (std::size_t k = 0; k < frames; ++k) {
+    const std::size_t i = t + k + 1 >= frames ? t + k + 1 - frames : 0;
+    const auto f = frame_observation(robot_of(states[i]), pallet_of(states[i]), goal);
+    out.insert(out.end(), f.begin(), f.end());
+  }
+  return out;
+}
+
+std::vector<float> PushEnv::observe_start(std::span<const std::vector<double>> states,
+                                          std::span<const double> goal) const {
+  return observe(states, 0, goal_of(goal));
+}
+
+Relabelled PushEnv::relabel(std::span<const std::vector<double>> states, std::size_t t,
+                            std::span<const double> goal) const {
+  const MdpConfig& m = config_.mdp;
+  const Vec2 g = goal_of(goal);
+  const std::vector<double>& before = states[t - 1];
+  const std::vector<double>& after = states[t];
+  const bool object_near = after[5] != 0.0;
+  const bool robot_near = after[6] != 0.0;
+  Relabelled out;
+  out.observation = observe(states, t, g);
+  // Eq. (5) as step() computes it, with `goal`.
+  const double d_og = distance(pallet_of(after), g);
+  if (d_og < m.eps_success_m) {
+    out.reward = m.r_success;
+    out.terminated = true;
+  } else if (object_near) {
+    out.reward = 2 * m.r_collision;
+  } else if (robot_near) {
+    out.reward = m.r_collision;
+  } else {
+    const double dd_og = distance(pallet_of(before), g) - d_og;
+    const double dd_ro = distance(robot_of(before).p, pallet_of(before)) -
+                         distance(robot_of(after).p, pallet_of(after));
+    out.reward = m.w1 * dd_og + m.w2 * dd_ro;
+  }
+  if (m.terminate_on_collision && (object_near || robot_near)) out.terminated = true;
   return out;
 }
 

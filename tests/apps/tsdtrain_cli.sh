@@ -47,6 +47,12 @@ run "$TSDTRAIN" --sle 6
 check "training without --out: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --preset bogus
 check "--preset bogus: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 6 --out "$T/x" --set no_such=1
+check "--set with an unknown field: exit 64" is_rc 64
+check "--set with an unknown field: one line naming it" one_line "no training field 'no_such'"
+run "$TSDTRAIN" --sle 6 --out "$T/x" --set batch=0
+check "--set batch=0: exit 64 naming the rule" one_line "batch: must be ≥ 1, got 0"
+check "--set batch=0: nothing written" test ! -e "$T/x"
 run "$TSDTRAIN" --sle 6 --out "$T/x" --resume "$T/model"
 check "--resume with --sle/--out: exit 64" is_rc 64
 run "$TSDTRAIN" --resume "$T/model"
@@ -58,11 +64,12 @@ check "--resume without a checkpoint: one line" one_line "no checkpoint"
 # nothing (CONTRACTS.md). Both train with a heavier pallet (--world), which the resumed run must
 # take from its checkpoint.
 echo '{"object": {"mass_kg": 20}}' >"$T/world.json"
-timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" 2>"$T/straight.err"
+timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" --set target_period_episodes=5 2>"$T/straight.err"
 check "model.json records the world" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["world"]["object"]["mass_kg"] == 20 else 1)' "$T/straight/model.json"
-check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"max_units":2,.*"unit_episodes":100' "$T/straight.err"
+check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"unit_episodes":100,.*"max_units":2' "$T/straight.err"
+check "model.json records a --set field in its config" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["config"]["target_period_episodes"] == 5 else 1)' "$T/straight/model.json"
 check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
-"$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --world "$T/world.json" --quiet & P=$!
+"$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --world "$T/world.json" --set target_period_episodes=5 --quiet & P=$!
 for _ in $(seq 1500); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
 kill "$P"; wait "$P" 2>/dev/null
 check "a checkpoint is written after a unit" test -f "$T/cut/checkpoint.tsd"

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
+#include <span>
 
 #include "tsd/core/error.hpp"
 #include "tsd/learning/trainer.hpp"
@@ -49,6 +51,83 @@ class Corridor : public Environment {
   int cell_ = 0;
   int steps_ = 0;
 };
+
+/// A line of cells 0 … 40 with the goal at 40 and the start in 0 … 2: only reaching the goal
+/// pays, and 60 steps of random walk essentially never get there, so plain DQN never sees a
+/// reward; the goal is in the observation, so hindsight can relabel. A state is [cell].
+class GoalLine : public Environment, public GoalEnvironment {
+ public:
+  static constexpr int kGoal = 40;
+  std::size_t observation_size() const override { return 3; }
+  std::size_t action_count() const override { return 3; }
+  std::vector<float> reset(std::uint64_t seed) override {
+    cell_ = static_cast<int>(seed % 3);
+    steps_ = 0;
+    return obs(cell_, kGoal);
+  }
+  StepOutcome step(std::size_t a) override {
+    cell_ = std::clamp(cell_ + (a == 0 ? -1 : a == 1 ? 1 : 0), 0, kGoal);
+    ++steps_;
+    StepOutcome out;
+    out.observation = obs(cell_, kGoal);
+    if (cell_ == kGoal) {
+      out.reward = 1.0;
+      out.terminated = true;
+      out.reason = "success";
+    } else if (steps_ >= 60) {
+      out.truncated = true;
+      out.reason = "step_limit";
+    }
+    return out;
+  }
+  std::vector<double> state() const override { return {static_cast<double>(cell_)}; }
+  std::vector<double> achieved_goal(std::span<const double> s) const override { return {s[0]}; }
+  bool reached(std::span<const double> s, std::span<const double> g) const override {
+    return s[0] == g[0];
+  }
+  Relabelled relabel(std::span<const std::vector<double>> states, std::size_t t,
+                     std::span<const double> g) const override {
+    const auto cell = static_cast<int>(states[t][0]);
+    const auto goal = static_cast<int>(g[0]);
+    return {obs(cell, goal), cell == goal ? 1.0 : 0.0, cell == goal};
+  }
+  std::vector<float> observe_start(std::span<const std::vector<double>> states,
+                                   std::span<const double> g) const override {
+    return obs(static_cast<int>(states[0][0]), static_cast<int>(g[0]));
+  }
+
+ private:
+  static std::vector<float> obs(int cell, int goal) {
+    return {cell / 40.0f, goal / 40.0f, (goal - cell) / 40.0f};
+  }
+  int cell_ = 0;
+  int steps_ = 0;
+};
+
+TrainConfig goal_line_config(int her_goals) {
+  TrainConfig c;
+  c.dqn.network = MlpShape{3, {32, 32}, 3};
+  c.dqn.gamma = 0.95f;
+  c.dqn.adam.learning_rate = 1e-3f;
+  c.dqn.double_dqn = true;
+  c.unit_episodes = 50;
+  c.iterations_per_episode = 20;
+  c.target_period_episodes = 4;
+  c.test_episodes = 6;
+  c.success_threshold = 1.0;
+  c.batch = 32;
+  c.replay_capacity = 50'000;
+  c.epsilon_start = 1.0f;
+  c.epsilon_end = 0.1f;
+  c.epsilon_decay_episodes = 100;
+  c.max_units = 8;
+  c.her_goals = her_goals;
+  return c;
+}
+
+TrainingEnvMaker goal_lines() {
+  return [] { return TrainingEnv{std::make_unique<GoalLine>(), {}}; };
+}
 
 /// Corridors for the trainer, with `expert` as their demonstrator.
 TrainingEnvMaker corridors(Demonstrator expert = {}) {
@@ -178,4 +257,20 @@ TEST(Trainer, ResumingFromACheckpointChangesNothing) {
   EXPECT_THROW(other.restore(saved.substr(0, saved.size() / 2)), tsd::Error);
   Trainer wrong_seed(corridors(expert), c, 5);
   EXPECT_THROW(wrong_seed.restore(saved), tsd::Error);
+}
+
+// Hindsight replay earns a skill whose reward plain DQN never sees: on the 40-cell line, DQN
+// with the same budget stays at 0 while with four hindsight goals per episode it learns to walk
+// to any goal, the far one included.
+TEST(Trainer, HindsightReplayReachesAGoalPlainDqnNeverSees) {
+  const TrainResult plain = Trainer(goal_lines(), goal_line_config(0), 3).run();
+  EXPECT_EQ(plain.best_success, 0.0);
+  const TrainResult her = Trainer(goal_lines(), goal_line_config(4), 3).run();
+  EXPECT_TRUE(her.reached_threshold) << "best " << her.best_success;
+}
+
+TEST(Trainer, HindsightNeedsAGoalEnvironment) {
+  TrainConfig c = small();
+  c.her_goals = 2;
+  EXPECT_THROW(Trainer(corridors(), c, 1), Error);
 }

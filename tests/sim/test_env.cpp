@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "tsd/sim/push_env.hpp"
 #include "tsd/sim/rollout.hpp"
@@ -153,4 +154,37 @@ TEST(Rollout, SummaryJsonHasTheContractFields) {
                           "\"mean_time_s\":", "\"failures\":{", "\"seed\":5", "\"wall_s\":"}) {
     EXPECT_NE(j.find(key), std::string::npos) << key << " in " << j;
   }
+}
+
+// Hindsight relabelling with the episode's own goal gives back, bit for bit, what every step
+// gave: the observation, the reward and the end; with another goal, eq. (5) for that goal.
+TEST(Env, RelabellingWithTheOwnGoalReproducesEveryStep) {
+  auto env = PushEnv::sle(6, EnvConfig{});
+  std::mt19937_64 rng(11);
+  for (std::uint64_t seed : {3, 4}) {
+    std::vector<std::vector<double>> states;
+    const std::vector<float> first = env->reset(seed);
+    states.push_back(env->state());
+    const std::vector<double> goal{env->goal().x, env->goal().y};
+    EXPECT_EQ(env->observe_start(states, goal), first);
+    bool any_wall = false;
+    for (std::size_t t = 1; t <= 600; ++t) {
+      // Mostly forward, so the pallet is pushed and walls are met.
+      const std::size_t a = rng() % 4 == 0 ? rng() % kActionCount : kF;
+      const StepOutcome out = env->step(a);
+      states.push_back(env->state());
+      any_wall = any_wall || states.back()[5] != 0.0 || states.back()[6] != 0.0;
+      const Relabelled r = env->relabel(states, t, goal);
+      ASSERT_EQ(r.observation, out.observation) << "seed " << seed << " step " << t;
+      ASSERT_EQ(r.reward, out.reward) << "seed " << seed << " step " << t;
+      ASSERT_EQ(r.terminated, out.terminated) << "seed " << seed << " step " << t;
+      if (out.terminated || out.truncated) break;
+    }
+    EXPECT_TRUE(any_wall) << "seed " << seed << ": the walls' terms were never exercised";
+  }
+  // Another goal: where the pallet is now is reached, and the observation points at it.
+  const std::vector<double> here = env->achieved_goal(env->state());
+  EXPECT_TRUE(env->reached(env->state(), here));
+  const std::vector<double> beside{here[0] + 0.31, here[1]};
+  EXPECT_FALSE(env->reached(env->state(), beside));
 }

@@ -13,6 +13,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/core/version.hpp"
 #include "tsd/geometry/map_io.hpp"
+#include "tsd/learning/config_fields.hpp"
 #include "tsd/learning/presets.hpp"
 #include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
@@ -62,6 +63,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["command"] = r.command;
   j["final_eval_episodes"] = r.final_eval_episodes;
   j["max_units"] = r.max_units;
+  j["overrides"] = r.overrides;
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -76,50 +78,22 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
 learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
+  for (const std::string& o : request.overrides) learning::set_field(config, o);
+  config.validate();
   return config;
 }
 
 std::string config_json(const learning::TrainConfig& c) {
-  const learning::DqnConfig& d = c.dqn;
-  // Floats as the decimals the presets write (5e-4, not 0.0005000000237487257).
-  auto dec = [](float v) { return std::stod(fmt::format("{}", v)); };
-  const nlohmann::json j = {{"network",
-                             {{"inputs", d.network.inputs},
-                              {"hidden", d.network.hidden},
-                              {"outputs", d.network.outputs}}},
-                            {"adam",
-                             {{"learning_rate", dec(d.adam.learning_rate)},
-                              {"beta1", dec(d.adam.beta1)},
-                              {"beta2", dec(d.adam.beta2)},
-                              {"epsilon", dec(d.adam.epsilon)}}},
-                            {"gamma", dec(d.gamma)},
-                            {"double_dqn", d.double_dqn},
-                            {"huber", d.huber},
-                            {"margin", dec(d.margin)},
-                            {"margin_weight", dec(d.margin_weight)},
-                            {"unit_episodes", c.unit_episodes},
-                            {"iterations_per_episode", c.iterations_per_episode},
-                            {"target_period_episodes", c.target_period_episodes},
-                            {"test_episodes", c.test_episodes},
-                            {"success_threshold", c.success_threshold},
-                            {"batch", c.batch},
-                            {"replay_capacity", c.replay_capacity},
-                            {"epsilon_start", dec(c.epsilon_start)},
-                            {"epsilon_end", dec(c.epsilon_end)},
-                            {"epsilon_decay_episodes", c.epsilon_decay_episodes},
-                            {"max_units", c.max_units},
-                            {"min_units", c.min_units},
-                            {"n_step", c.n_step},
-                            {"demo_episodes", c.demo_episodes},
-                            {"demo_fraction", c.demo_fraction},
-                            {"pretrain_updates", c.pretrain_updates},
-                            {"demo_capacity", c.demo_capacity},
-                            {"stuck_window", c.stuck_window},
-                            {"stuck_tolerance", dec(c.stuck_tolerance)},
-                            {"takeover_steps", c.takeover_steps},
-                            {"weight_average", dec(c.weight_average)},
-                            {"confirm_episodes", c.confirm_episodes},
-                            {"eval_epsilon", dec(c.eval_epsilon)}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  learning::for_each_field(c, [&j](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, float>) {
+      j[name] =
+          std::stod(fmt::format("{}", v));  // 5e-4 as the presets write it, not 0.000500000024
+    } else {
+      j[name] = v;
+    }
+  });
   return j.dump();
 }
 
@@ -132,7 +106,13 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
                             const nlohmann::json& request_json,
                             const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const learning::TrainConfig config = resolved_config(request);
-  learning::Trainer trainer(with_scripted_pusher(make_env), config, request.seed, request.threads);
+  // A preset with no demonstrations and no take-over trains with no scripted pusher at all.
+  const bool taught = config.demo_episodes > 0 || config.stuck_window > 0;
+  const learning::TrainingEnvMaker envs =
+      taught ? with_scripted_pusher(make_env) : learning::TrainingEnvMaker([make_env] {
+        return learning::TrainingEnv{make_env(), {}};
+      });
+  learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
   const std::string ckpt = (dir / kCheckpointFile).string();
   if (request.resume) trainer.restore(read_file(ckpt));
@@ -175,11 +155,11 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   info.commit = git_commit();
   info.act_epsilon = act_epsilon;
   info.extra_json = fmt::format(
-      R"({{"preset":"{}","world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
-      request.preset, sim::world_json(request.world), extra_json, episodes, out.result.units.size(),
-      out.train_s, out.result.reached_threshold ? "true" : "false", out.result.best_unit,
-      out.result.best_success, out.result.demo_transitions, out.result.takeovers,
-      sim::summary_json(out.evaluation));
+      R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
+      request.preset, config_json(config), sim::world_json(request.world), extra_json, episodes,
+      out.result.units.size(), out.train_s, out.result.reached_threshold ? "true" : "false",
+      out.result.best_unit, out.result.best_success, out.result.demo_transitions,
+      out.result.takeovers, sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
   write_file_atomic((dir / "training.csv").string(), csv);
   std::filesystem::remove(ckpt);
@@ -235,6 +215,7 @@ SleTrainingOutcome resume_training(
     req.command = j.at("command").get<std::string>() + " && " + command;
     req.final_eval_episodes = j.at("final_eval_episodes").get<int>();
     req.max_units = j.at("max_units").get<int>();
+    if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");

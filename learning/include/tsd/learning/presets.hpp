@@ -18,7 +18,12 @@ TrainConfig paper_preset();
 /// reason, are in presets.cpp; why each differs from the paper is in docs/paper-mapping.md.
 TrainConfig fast_preset();
 
-/// "paper" or "fast"; throws Error(kUsage) for anything else.
+/// Ours, reinforcement learning alone: the fast preset's learner (Double DQN, Huber loss,
+/// n-step returns) with hindsight experience replay and no teacher of any kind, measured and
+/// shipped greedy.
+TrainConfig rl_preset();
+
+/// "paper", "fast" or "rl"; throws Error(kUsage) for anything else.
 TrainConfig preset_named(const std::string& name);
 
 }  // namespace tsd::learning

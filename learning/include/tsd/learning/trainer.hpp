@@ -14,6 +14,10 @@
 
 namespace tsd::learning {
 
+namespace detail {
+class NStepWriter;
+}  // namespace detail
+
 /// Algorithm 1's parameters (the paper's Table 2 in brackets).
 struct TrainConfig {
   DqnConfig dqn;
@@ -44,6 +48,11 @@ struct TrainConfig {
   int stuck_window = 0;
   float stuck_tolerance = 0.01f;  ///< largest |Δ| of any observation entry that counts as "same"
   int takeover_steps = 40;
+  /// Hindsight experience replay (Andrychowicz et al. 2017, the "future" strategy): after each
+  /// episode, this many more copies of it go into D, each aimed at where the object was at a
+  /// random later step (one it had moved to from its start) and ending there with success.
+  /// Needs a GoalEnvironment. 0: never (the paper).
+  int her_goals = 0;
   /// τ of an exponential moving average of the active network's weights, updated after every
   /// gradient step; the units are then measured, and the best kept, on the average. 0: the
   /// active network itself (the paper).
@@ -148,6 +157,32 @@ class Trainer {
   const DqnLearner& learner() const { return dqn_; }
 
  private:
+  /// Running total of the losses of a unit's updates.
+  struct LossSum {
+    double sum = 0.0;
+    long count = 0;
+    double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
+  };
+  // Algorithm 1's phases, in its order.
+  /// Lines 9–11, and DQfD's demonstrations and pre-training when the preset asks.
+  void prepare();
+  /// Lines 14–21: one episode, ε-greedy (the expert driving while it has taken over), every
+  /// transition into D through `agent` (the expert's into the demonstrations through `expert`).
+  void run_episode(float eps, detail::NStepWriter& agent, detail::NStepWriter& expert);
+  /// Lines 23–25: N_iter mini-batch updates.
+  void train_iterations(LossSum& loss);
+  /// Lines 27–29: the unit's success rate (and confirmation), recorded; the best unit kept.
+  const UnitRecord& measure_unit(int unit, double mean_loss);
+  /// Lines 30–33: whether the threshold is reached.
+  bool should_stop();
+  /// The ε-greedy action (line 18).
+  std::size_t explore(const std::vector<float>& obs, float eps);
+  /// Hindsight: the episode's transitions again, with goals it reached on the way (her_goals).
+  void replay_hindsight(const std::vector<std::vector<double>>& states,
+                        const std::vector<int>& actions);
+  /// When the agent is stuck, hands the episode to the demonstrator (ours, the fast preset).
+  bool begin_takeover(const std::deque<std::vector<float>>& recent, const std::vector<float>& obs,
+                      detail::NStepWriter& agent);
   float epsilon(long episode) const;
   long collect_demonstrations();
   void sample(Batch& batch);
@@ -166,6 +201,7 @@ class Trainer {
   TrainingEnvMaker make_env_;
   std::vector<TrainingEnv> envs_;  ///< one per thread, made when first needed
   Environment& env_;               ///< envs_[0]'s (it lives on the heap): where training runs
+  GoalEnvironment* goal_env_;      ///< env_'s goal side, when it has one (else null)
   Demonstrator demonstrator_;      ///< a copy of envs_[0]'s (it acts in env_)
   TrainConfig config_;
   std::uint64_t seed_;
@@ -175,6 +211,7 @@ class Trainer {
   ReplayBuffer demos_;
   Mlp average_;  ///< the weight average (weight_average > 0)
   std::mt19937_64 rng_;
+  Batch batch_;
   Batch demo_batch_;
   // Where run() is: restored by restore().
   bool started_ = false;  ///< demonstrations collected and pre-training done

@@ -34,7 +34,7 @@ struct EpisodeStart {
 
 /// The pushing MDP in a Box2D world. reset(seed) rebuilds the world, so the same seed gives
 /// the same episode bit for bit. Not thread-safe; use one per thread.
-class PushEnv : public Environment {
+class PushEnv : public Environment, public GoalEnvironment {
  public:
   /// The standard learning environment: an L × L square centred on the goal at the origin;
   /// robot and pallet placed uniformly at random, not overlapping, inside it.
@@ -52,6 +52,17 @@ class PushEnv : public Environment {
   std::size_t action_count() const override { return kActionCount; }
   std::vector<float> reset(std::uint64_t seed) override;
   StepOutcome step(std::size_t action) override;
+
+  // GoalEnvironment: a state is [robot x, y, θ, pallet x, y, pallet at a wall, robot at a wall]
+  // (m, rad, 0/1), a goal the pallet's position. The wall flags are those the step found: the
+  // walls do not move with the goal.
+  std::vector<double> state() const override;
+  std::vector<double> achieved_goal(std::span<const double> state) const override;
+  bool reached(std::span<const double> state, std::span<const double> goal) const override;
+  Relabelled relabel(std::span<const std::vector<double>> states, std::size_t t,
+                     std::span<const double> goal) const override;
+  std::vector<float> observe_start(std::span<const std::vector<double>> states,
+                                   std::span<const double> goal) const override;
 
   /// Starts an episode from given poses instead of random ones.
   std::vector<float> reset_to(const EpisodeStart& start);
@@ -74,6 +85,9 @@ class PushEnv : public Environment {
   EpisodeStart sample_start(std::mt19937_64& rng);
   bool near_wall(double gap, Vec2 centre) const;
   std::vector<float> stacked() const;
+  /// Eqs. (2)–(3) at step t of `states` with `goal` (frames before the reset repeat it).
+  std::vector<float> observe(std::span<const std::vector<double>> states, std::size_t t,
+                             Vec2 goal) const;
 
   EnvConfig config_;
   std::vector<Ring> walls_;
@@ -85,6 +99,8 @@ class PushEnv : public Environment {
   std::deque<std::array<float, 6>> frames_;
   std::deque<std::pair<Pose, Vec2>> history_;  ///< robot pose and pallet position of each frame
   int steps_ = 0;
+  bool object_near_ = false;  ///< the last step's wall terms
+  bool robot_near_ = false;
   double object_travel_ = 0.0;
   double robot_travel_ = 0.0;
 };

@@ -19,12 +19,14 @@ namespace tsd::training {
 /// One training run.
 struct SleTrainingRequest {
   double sle_m = 6.0;           ///< m
-  std::string preset = "fast";  ///< "paper" or "fast"
+  std::string preset = "fast";  ///< "paper", "fast" or "rl"
   std::uint64_t seed = 1;
   std::string out_dir;            ///< the model directory to write
   std::string command;            ///< the command line, recorded in model.json
   int final_eval_episodes = 100;  ///< fresh episodes for the recorded evaluation
   int max_units = 0;              ///< units at most (0: the preset's)
+  /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
+  std::vector<std::string> overrides;
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
   bool resume = false;
   /// Threads for the learner, the demonstrations and the measurements; the model is the same
