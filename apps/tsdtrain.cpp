@@ -52,6 +52,11 @@ int main(int argc, char** argv) {
                  "paper (Table 2), fast (ours, learns from the scripted pusher's "
                  "demonstrations) or rl (ours, reinforcement learning alone)")
       ->check(CLI::IsMember({"paper", "fast", "rl"}));
+  int goal_chain = 1;
+  app.add_option("--goal-chain", goal_chain,
+                 "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
+                 "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
+      ->check(CLI::Range(1, 100));
   std::vector<std::string> overrides;
   app.add_option("--set", overrides,
                  "NAME=VALUE: change one training field of the preset (names as model.json's "
@@ -81,16 +86,20 @@ int main(int argc, char** argv) {
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
-                            !eval_dir.empty() || !world_path.empty() || !overrides.empty())) {
+    if (!resume.empty() &&
+        (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end || !eval_dir.empty() ||
+         !world_path.empty() || !overrides.empty() || goal_chain != 1)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world, --set or --eval with it");
+                  "--map, --world, --set, --goal-chain or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
     if (resume.empty() && end_to_end != !map_path.empty()) {
       throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
+    }
+    if (end_to_end && goal_chain != 1) {
+      throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
     }
     if (end_to_end && (sle > 0 || !eval_dir.empty())) {
       throw Error(ErrorKind::kUsage, "--end-to-end",
@@ -129,6 +138,7 @@ int main(int argc, char** argv) {
     req.out_dir = out_dir;
     req.max_units = max_units;
     req.overrides = overrides;
+    req.goal_chain = goal_chain;
     req.command = command;
     req.threads = threads;
     req.world = world;

@@ -26,10 +26,22 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
     : config_(config),
       walls_(std::move(walls)),
       goal_(goal),
+      first_goal_(goal),
       random_pallet_(random_pallet),
       pallet_start_(pallet_start) {
   config_.sim.validate();
   config_.mdp.validate();
+  if (config_.goal_chain < 1) {
+    throw Error(ErrorKind::kUsage, "goal_chain",
+                fmt::format("must be ≥ 1, got {}", config_.goal_chain));
+  }
+  if (!(config_.chain_leg_min_m > config_.mdp.eps_success_m) ||
+      !(config_.chain_leg_max_m >= config_.chain_leg_min_m)) {
+    throw Error(ErrorKind::kUsage, "chain_leg_min_m",
+                fmt::format("legs must run from more than ε_success to at least their least "
+                            "length, got {} to {} m",
+                            config_.chain_leg_min_m, config_.chain_leg_max_m));
+  }
   geometry::Map m;
   m.parts.push_back({walls_.front(), {}});
   bounds_ = geometry::bounding_box(m);
@@ -113,12 +125,40 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   // A fresh world per episode: Box2D's state (contacts, warm starts) never leaks across seeds.
   world_ =
       std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0}, Pose{bounds_.max, 0});
-  return reset_to(sample_start(rng));
+  if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it
+  const EpisodeStart start = sample_start(rng);
+  std::vector<float> obs = reset_to(start);
+  chain_rng_.seed(seed ^ 0xC4A1'4C4A'1ULL);
+  return obs;
+}
+
+Vec2 PushEnv::next_goal(Vec2 from) {
+  const SimConfig& s = config_.sim;
+  const double inset =
+      config_.pallet_wall_gap_m + 0.5 * std::hypot(s.pallet_length_m, s.pallet_width_m);
+  const Vec2 d = goal_ - from;
+  const double last = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : 0.0;
+  Vec2 g = goal_;
+  for (int attempt = 0; attempt < kPlacementTries; ++attempt) {
+    // After a hundred tries the turn may be any (a leg that ends near a wall).
+    const double turn = attempt < 100 ? config_.chain_turn_rad : kPi;
+    const double a = last + uniform(chain_rng_, -turn, turn);
+    const double r = uniform(chain_rng_, config_.chain_leg_min_m, config_.chain_leg_max_m);
+    g = goal_ + r * heading(a);
+    if (g.x > bounds_.min.x + inset && g.x < bounds_.max.x - inset && g.y > bounds_.min.y + inset &&
+        g.y < bounds_.max.y - inset && detail::inside(walls_, g)) {
+      return g;
+    }
+  }
+  return first_goal_;  // an arena too small for any leg: back to the start's goal
 }
 
 std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
   world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
   steps_ = 0;
+  goals_left_ = config_.goal_chain;
+  leg_from_ = start.pallet.p;
+  chain_rng_.seed(0xC4A1'4C4A'1ULL);
   object_near_ = false;
   robot_near_ = false;
   object_travel_ = 0.0;
@@ -157,9 +197,10 @@ bool PushEnv::near_wall(double gap, Vec2 centre) const {
     case WallTest::kFootprint:
       return gap < m.eps_margin_m;
     case WallTest::kPaperL1:
-      return std::abs(centre.x - goal_.x) + std::abs(centre.y - goal_.y) > limit;
+      return std::abs(centre.x - first_goal_.x) + std::abs(centre.y - first_goal_.y) > limit;
     case WallTest::kPaperLinf:
-      return std::max(std::abs(centre.x - goal_.x), std::abs(centre.y - goal_.y)) > limit;
+      return std::max(std::abs(centre.x - first_goal_.x), std::abs(centre.y - first_goal_.y)) >
+             limit;
   }
   return false;
 }
@@ -190,10 +231,15 @@ StepOutcome PushEnv::step(std::size_t action) {
   object_near_ = object_near;
   robot_near_ = robot_near;
   // Eq. (5), in its order: success, object at a wall, robot at a wall, else progress.
+  bool next_leg = false;
   if (d_og < m.eps_success_m) {
     out.reward = m.r_success;
-    out.terminated = true;
-    out.reason = "success";
+    if (--goals_left_ > 0) {
+      next_leg = true;  // the chain goes on: the next goal, and no end
+    } else {
+      out.terminated = true;
+      out.reason = "success";
+    }
   } else if (object_near) {
     out.reward = 2 * m.r_collision;
   } else if (robot_near) {
@@ -211,6 +257,12 @@ StepOutcome PushEnv::step(std::size_t action) {
   if (!out.terminated && steps_ >= m.max_steps) {
     out.truncated = true;
     out.reason = "step_limit";
+  }
+  if (next_leg) {
+    const Vec2 from = leg_from_;
+    leg_from_ = o1.p;
+    out.observation = set_goal(next_goal(from));
+    return out;
   }
   out.observation = stacked();
   return out;

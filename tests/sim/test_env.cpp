@@ -8,6 +8,7 @@
 
 #include "tsd/sim/push_env.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/sim/scripted_pusher.hpp"
 
 using namespace tsd;
 using namespace tsd::sim;
@@ -187,4 +188,43 @@ TEST(Env, RelabellingWithTheOwnGoalReproducesEveryStep) {
   EXPECT_TRUE(env->reached(env->state(), here));
   const std::vector<double> beside{here[0] + 0.31, here[1]};
   EXPECT_FALSE(env->reached(env->state(), beside));
+}
+
+// A chain of goals: each reached goal pays r_success without ending the episode, the next one
+// lies 1–2 m on and inside the walls, and the episode succeeds at the last.
+TEST(Env, AGoalChainGoesOnUntilItsLastGoal) {
+  EnvConfig c;
+  c.goal_chain = 3;
+  auto env = PushEnv::sle(12, c);
+  ScriptedPusher pusher(c.sim);
+  int chains_done = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    env->reset(seed);
+    pusher.reset();
+    std::vector<Vec2> goals{env->goal()};
+    for (;;) {
+      const StepOutcome out =
+          env->step(pusher.act(env->world().robot(), env->world().pallet(), env->goal()));
+      if (distance(env->goal(), goals.back()) > 0) {
+        EXPECT_EQ(out.reward, c.mdp.r_success);
+        EXPECT_FALSE(out.terminated);
+        const double leg = distance(goals.back(), env->goal());
+        EXPECT_GE(leg, c.chain_leg_min_m);
+        EXPECT_LE(leg, c.chain_leg_max_m);
+        EXPECT_LT(std::max(std::abs(env->goal().x), std::abs(env->goal().y)), 6.0 - 0.506);
+        goals.push_back(env->goal());
+      }
+      if (out.terminated || out.truncated) {
+        if (out.reason == "success") {
+          EXPECT_EQ(goals.size(), 3u) << seed;
+          ++chains_done;
+        }
+        break;
+      }
+    }
+    // The next episode starts at the first goal again.
+    env->reset(seed + 100);
+    EXPECT_EQ(distance(env->goal(), goals.front()), 0.0);
+  }
+  EXPECT_GE(chains_done, 3);
 }

@@ -64,6 +64,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["final_eval_episodes"] = r.final_eval_episodes;
   j["max_units"] = r.max_units;
   j["overrides"] = r.overrides;
+  j["goal_chain"] = r.goal_chain;
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -175,7 +176,9 @@ SleTrainingOutcome train_in_sle(
   const double side = request.sle_m;
   sim::EnvConfig env;
   env.sim = request.world;
-  return train_in([side, env] { return sim::PushEnv::sle(side, env); }, request, side, "",
+  env.goal_chain = request.goal_chain;
+  const std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
+  return train_in([side, env] { return sim::PushEnv::sle(side, env); }, request, side, extra,
                   request_to_json(request, nullptr), on_episode);
 }
 
@@ -216,6 +219,7 @@ SleTrainingOutcome resume_training(
     req.final_eval_episodes = j.at("final_eval_episodes").get<int>();
     req.max_units = j.at("max_units").get<int>();
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
+    if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");

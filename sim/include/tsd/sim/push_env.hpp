@@ -24,6 +24,16 @@ struct EnvConfig {
   /// and twice ε_margin, so it can drive all the way round the pallet (the paper does not say
   /// how it placed the object; docs/paper-mapping.md). place_gap_m allows every start.
   double pallet_wall_gap_m = 0.506;
+  /// Goals per SLE episode (ours, to learn to carry the pallet on through a turn as transport
+  /// does at a sub-goal): when the pallet reaches one (the reward r_success, the episode going
+  /// on), the next is drawn chain_leg_min_m to chain_leg_max_m on from it, turned from the last
+  /// leg's direction by up to chain_turn_rad either way, and at least pallet_wall_gap_m plus
+  /// the pallet's half diagonal inside the walls; the episode succeeds at the last. 1: the
+  /// paper's one goal.
+  int goal_chain = 1;
+  double chain_leg_min_m = 1.0;    ///< m
+  double chain_leg_max_m = 2.0;    ///< m, transport's default L_max
+  double chain_turn_rad = 1.5708;  ///< rad, 90°
 };
 
 /// An episode's start: the robot's and the pallet's poses.
@@ -84,6 +94,8 @@ class PushEnv : public Environment, public GoalEnvironment {
           Vec2 pallet_start);
   EpisodeStart sample_start(std::mt19937_64& rng);
   bool near_wall(double gap, Vec2 centre) const;
+  /// The chain's next goal after goal_ (the last leg ran from `from`).
+  Vec2 next_goal(Vec2 from);
   std::vector<float> stacked() const;
   /// Eqs. (2)–(3) at step t of `states` with `goal` (frames before the reset repeat it).
   std::vector<float> observe(std::span<const std::vector<double>> states, std::size_t t,
@@ -93,6 +105,10 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::vector<Ring> walls_;
   geometry::Box bounds_;
   Vec2 goal_;
+  Vec2 first_goal_;            ///< the goal every episode starts with
+  int goals_left_ = 1;         ///< of the chain, this one included
+  Vec2 leg_from_;              ///< where the pallet was when this leg began
+  std::mt19937_64 chain_rng_;  ///< the chain's goals, seeded by the episode
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;

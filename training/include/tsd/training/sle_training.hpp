@@ -25,6 +25,8 @@ struct SleTrainingRequest {
   std::string command;            ///< the command line, recorded in model.json
   int final_eval_episodes = 100;  ///< fresh episodes for the recorded evaluation
   int max_units = 0;              ///< units at most (0: the preset's)
+  /// Goals per SLE episode (`tsdtrain --goal-chain`, sim::EnvConfig::goal_chain; 1: the paper).
+  int goal_chain = 1;
   /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
   std::vector<std::string> overrides;
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
