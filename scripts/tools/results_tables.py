@@ -93,6 +93,12 @@ lines += ["", "Ours: `tsdtrain --eval models/sleL --sle L --trials 100 --seed 20
           "### Table 4: end-to-end DQN (no sub-goals)", "",
           f"Trained with `tsdtrain --map MAP --end-to-end --max-units {e2e_units}` ({e2e_units * 100} "
           "episodes of up to 3,000 steps), evaluated by `tsdtransport MAP --end-to-end --no-recovery`.",
+          "`scripts/reproduce` trains these models itself (`out/reproduce/e2e_MAP`, seed 1), so the table",
+          "re-runs from one command. The end-to-end agent observes what the SLE agent does (eqs. 2–3: the",
+          "pallet and the final goal, relative to the robot) and nothing of the walls, so it can only",
+          "push towards the goal in a straight line: where the route must turn round a wall (every map",
+          "but the corridor, where the straight line from start to goal keeps at least 1.0 m from every wall)",
+          "it pushes the pallet into that wall.",
           "",
           "| environment | paper: success | paper: object / robot travel | ours: success | ours: object / robot travel |",
           "| --- | --- | --- | --- | --- |"]

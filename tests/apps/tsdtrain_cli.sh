@@ -53,6 +53,12 @@ check "--set with an unknown field: one line naming it" one_line "no training fi
 run "$TSDTRAIN" --sle 6 --out "$T/x" --set batch=0
 check "--set batch=0: exit 64 naming the rule" one_line "batch: must be ≥ 1, got 0"
 check "--set batch=0: nothing written" test ! -e "$T/x"
+run "$TSDTRAIN" --sle 6 --out "$T/x" --goal-chain 0
+check "--goal-chain 0: exit 64" is_rc 64
+run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --goal-chain 2
+check "--goal-chain with --end-to-end: exit 64" one_line "is for the SLE"
+run "$TSDTRAIN" --resume "$T/model" --goal-chain 2
+check "--resume with --goal-chain: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --resume "$T/model"
 check "--resume with --sle/--out: exit 64" is_rc 64
 run "$TSDTRAIN" --resume "$T/model"
