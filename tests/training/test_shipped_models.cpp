@@ -1,9 +1,11 @@
-// The shipped models (models/sle6, sle8, sle12) still push: each is re-evaluated on a few seeded
+// The shipped models (models/sle6, sle8, sle12, and the reinforcement-learning-only sle6-rl and
+// sle12-rl) still push: each is re-evaluated on a few seeded
 // episodes of its SLE, so a change to the simulator, the observation or the model format that
 // breaks them is caught. Their full evaluation is in their model.json and docs/results.md.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,11 +18,16 @@ using namespace tsd;
 
 namespace {
 
-class ShippedModel : public ::testing::TestWithParam<int> {};
+struct Shipped {
+  const char* name;  ///< the directory in models/
+  int side;          ///< m
+};
+
+class ShippedModel : public ::testing::TestWithParam<Shipped> {};
 
 TEST_P(ShippedModel, PushesInItsSle) {
-  const int side = GetParam();
-  const std::string dir = std::string(TSD_MODELS_DIR) + "/sle" + std::to_string(side);
+  const int side = GetParam().side;
+  const std::string dir = std::string(TSD_MODELS_DIR) + "/" + GetParam().name;
   ASSERT_EQ(training::model_sle(dir), side);
   // model.json records how it was made.
   std::ifstream meta(dir + "/model.json");
@@ -34,7 +41,29 @@ TEST_P(ShippedModel, PushesInItsSle) {
   EXPECT_GE(s.successes, 18u) << dir;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ShippedModel, ::testing::Values(6, 8, 12),
-                         [](const auto& info) { return "sle" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
+                         ::testing::Values(Shipped{"sle6", 6}, Shipped{"sle8", 8},
+                                           Shipped{"sle12", 12}, Shipped{"sle6-rl", 6},
+                                           Shipped{"sle12-rl", 12}),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+// The reinforcement-learning-only models were trained with no teacher of any kind, and act
+// greedily.
+TEST(ShippedModel, RlModelsLearnedAlone) {
+  for (const char* name : {"sle6-rl", "sle12-rl"}) {
+    std::ifstream meta(std::string(TSD_MODELS_DIR) + "/" + name + "/model.json");
+    const nlohmann::json j = nlohmann::json::parse(meta);
+    EXPECT_EQ(j.at("preset"), "rl") << name;
+    EXPECT_EQ(j.at("act_epsilon").get<double>(), 0.0) << name;
+    EXPECT_EQ(j.at("training").at("demo_transitions").get<long>(), 0) << name;
+    EXPECT_EQ(j.at("training").at("takeovers").get<long>(), 0) << name;
+    EXPECT_EQ(j.at("config").at("demo_episodes").get<int>(), 0) << name;
+    EXPECT_EQ(j.at("config").at("pretrain_updates").get<int>(), 0) << name;
+  }
+}
 
 }  // namespace
