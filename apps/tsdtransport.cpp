@@ -113,6 +113,10 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--no-recovery", no_recovery,
       "give up when a leg fails, each leg running to its step limit (the paper's behaviour)");
+  app.add_option("--pass-radius", config.pass_radius_m,
+                 "a sub-goal before the last also counts as reached when the pallet is within "
+                 "this many metres of it and already past it (0: only eps_success, the paper)")
+      ->default_val(config.pass_radius_m);
   app.add_flag("--quiet", quiet, "no progress output");
   std::string world_path;
   app.add_option("--world", world_path,
@@ -230,6 +234,7 @@ int main(int argc, char** argv) {
     info.lmax_m = end_to_end ? 0.0 : plan_config.lmax_m;
     info.method = end_to_end ? "end-to-end" : method;
     info.recovery = config.recovery;
+    info.pass_radius_m = config.pass_radius_m;
     info.trials_total = trials;
     info.shard = shard;
     info.subgoals = route.subgoals.size();

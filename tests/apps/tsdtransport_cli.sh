@@ -76,6 +76,11 @@ run "$TSDT" "$C" --model "$T/none" --trials 1
 check "a missing model: exit 66" is_rc 66
 run "$TSDT" "$C" --policy scripted --trials 0
 check "--trials 0: exit 64" is_rc 64
+run "$TSDT" "$C" --policy scripted --trials 2 --pass-radius -1
+check "--pass-radius -1: exit 64" is_rc 64
+check "--pass-radius -1: one line naming it" one_line "--pass-radius"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --pass-radius 0.6 --json "$T/pass.json"
+check "--pass-radius 0.6: recorded in the run" json_is 'd["run"]["pass_radius_m"] == 0.6' "$T/pass.json"
 for bad in 2/2 x 1/0 -1/2; do
   run "$TSDT" "$C" --policy scripted --trials 2 --shard "$bad"
   check "--shard $bad: exit 64" is_rc 64

@@ -71,6 +71,33 @@ TEST(Transport, AShippedModelCrossesTheCorridor) {
   EXPECT_GE(s.successes, 4u);
 }
 
+// A way-point is passed only within the radius, beyond it along the next leg, and never the
+// last one; radius 0 is the paper's rule (only ε_success).
+TEST(Transport, SubgoalsArePassedOnlyBeyondThemWithinTheRadius) {
+  const std::vector<Vec2> route{{0, 0}, {2, 0}, {2, 2}};
+  EXPECT_TRUE(subgoal_passed(route, 0, {0.2, 0.5}, 0.6));    // beyond, 0.54 m off
+  EXPECT_FALSE(subgoal_passed(route, 0, {-0.2, 0.5}, 0.6));  // not yet there
+  EXPECT_FALSE(subgoal_passed(route, 0, {0.5, 0.5}, 0.6));   // 0.71 m off
+  EXPECT_FALSE(subgoal_passed(route, 0, {0.2, 0.5}, 0.0));   // the paper
+  EXPECT_TRUE(subgoal_passed(route, 1, {2.4, 0.1}, 0.6));    // the next leg goes +y
+  EXPECT_FALSE(subgoal_passed(route, 1, {2.4, -0.1}, 0.6));
+  EXPECT_FALSE(subgoal_passed(route, 2, {2.0, 2.1}, 0.6));  // the goal: ε_success only
+}
+
+// With the radius the scripted pusher still crosses the corridor, every sub-goal counted.
+TEST(Transport, PassingWayPointsKeepsTheCorridorCrossed) {
+  const TransportTask task = corridor_task();
+  TransportConfig pass;
+  pass.pass_radius_m = 0.6;
+  const TransportSummary a =
+      run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 7, 1, {}, {});
+  const TransportSummary b = run_trials(task, sim::scripted_policy(), pass, 4, 7, 1, {}, {});
+  EXPECT_GE(b.successes, a.successes);
+  for (const TrialRecord& r : b.records) {
+    if (r.success) EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
+  }
+}
+
 TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {
   const TransportTask task = corridor_task();
   const TransportConfig c;

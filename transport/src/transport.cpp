@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -26,6 +27,10 @@ void TransportConfig::validate() const {
   at_least("backoff_steps", backoff_steps, 0);
   at_least("max_turn_steps", max_turn_steps, 0);
   require_positive("progress_m", progress_m);
+  if (!std::isfinite(pass_radius_m) || pass_radius_m < 0) {
+    throw Error(ErrorKind::kUsage, "--pass-radius",
+                fmt::format("must be ≥ 0 m, got {}", pass_radius_m));
+  }
 }
 
 Shard parse_shard(const std::string& text) {
@@ -85,6 +90,16 @@ struct LegWatch {
 
 }  // namespace
 
+bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 pallet,
+                    double pass_radius_m) {
+  if (pass_radius_m <= 0 || k + 1 >= subgoals.size()) return false;
+  const Vec2 g = subgoals[k];
+  if (distance(pallet, g) >= pass_radius_m) return false;
+  const Vec2 leg = subgoals[k + 1] - g;
+  const Vec2 off = pallet - g;
+  return leg.x * off.x + leg.y * off.y > 0;
+}
+
 TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
                       const sim::PolicyFactory& make_policy, const TransportConfig& config,
                       std::uint64_t seed, std::size_t index, bool keep_paths) {
@@ -109,8 +124,10 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
     keep();
-    const double d = distance(env.world().pallet().p, rec.subgoals[k]);
-    if (d < env.config().mdp.eps_success_m) {
+    const Vec2 pallet = env.world().pallet().p;
+    const double d = distance(pallet, rec.subgoals[k]);
+    if (d < env.config().mdp.eps_success_m ||
+        subgoal_passed(rec.subgoals, k, pallet, config.pass_radius_m)) {
       // Algorithm 5, lines 7–10: the next sub-goal, or done.
       ++rec.legs_done;
       if (++k == rec.subgoals.size()) {

@@ -18,6 +18,7 @@ struct RunInfo {
   double lmax_m = 0;
   std::string method;
   bool recovery = true;
+  double pass_radius_m = 0;      ///< TransportConfig::pass_radius_m
   std::size_t trials_total = 0;  ///< trials of the whole run, every shard together
   Shard shard;
   std::size_t subgoals = 0;

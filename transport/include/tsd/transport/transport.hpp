@@ -43,10 +43,21 @@ struct TransportConfig {
   int max_recoveries = 3;  ///< per leg
   int backoff_steps = 10;  ///< control steps of reversing (0.06 m each) when recovering
   int max_turn_steps = 8;  ///< then up to this many steps of turning in place, either way
+  /// Going past the paper: a sub-goal before the last also counts as reached once the pallet
+  /// is within this distance of it and already beyond it, on the next leg's side of the line
+  /// through it square to that leg (a pallet that drifts past a way-point by 0.4 m goes on
+  /// instead of being brought back to it). 0: only ε_success, as the paper.
+  double pass_radius_m = 0.0;  ///< m
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
 };
+
+/// Whether the pallet, within pass_radius_m of sub-goal k, has gone past it: it lies on the
+/// next leg's side of the line through it square to that leg. Never for the last sub-goal, or
+/// with a radius of 0 (the paper).
+bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 pallet,
+                    double pass_radius_m);
 
 /// One trial.
 struct TrialRecord {
