@@ -48,10 +48,11 @@ int main(int argc, char** argv) {
   int max_units = 0;
   app.add_option("--sle", sle, "side of the square SLE, m")->check(CLI::Range(3.0, 100.0));
   app.add_option("--out", out_dir, "the model directory to write");
-  app.add_option("--preset", preset,
-                 "paper (Table 2), fast (ours, learns from the scripted pusher's "
-                 "demonstrations) or rl (ours, reinforcement learning alone)")
-      ->check(CLI::IsMember({"paper", "fast", "rl"}));
+  auto* preset_opt =
+      app.add_option("--preset", preset,
+                     "paper (Table 2), fast (ours, learns from the scripted pusher's "
+                     "demonstrations) or rl (ours, reinforcement learning alone)")
+          ->check(CLI::IsMember({"paper", "fast", "rl"}));
   int goal_chain = 1;
   app.add_option("--goal-chain", goal_chain,
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
@@ -107,6 +108,10 @@ int main(int argc, char** argv) {
     }
     if (sle <= 0 && !end_to_end && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
+    }
+    if (!eval_dir.empty() && (!overrides.empty() || goal_chain != 1 || preset_opt->count() > 0)) {
+      throw Error(ErrorKind::kUsage, "--eval",
+                  "evaluates a model as it is: --set, --goal-chain and --preset are for training");
     }
     if (act_epsilon >= 0 && eval_dir.empty()) {
       throw Error(ErrorKind::kUsage, "--act-epsilon",

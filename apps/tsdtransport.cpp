@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
     const transport::Shard shard = transport::parse_shard(shard_text);
     const bool leg_steps_given = leg_steps_opt->count() > 0;
     config.recovery = !no_recovery;
+    config.validate();  // before the model is read and the route planned
     plan_config.method = method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
     plan_config.validate();
     planning::Endpoints ends;

@@ -44,7 +44,9 @@ void parse_into(const std::string& name, const std::string& text, T& field) {
       refuse(name, text, "must be true or false");
     }
   } else if constexpr (std::is_floating_point_v<T>) {
-    field = static_cast<T>(parse_real(name, text));
+    const double v = parse_real(name, text);
+    if (!std::isfinite(static_cast<T>(v))) refuse(name, text, "is out of range");
+    field = static_cast<T>(v);
   } else if constexpr (std::is_integral_v<T>) {
     field = parse_int<T>(name, text);
   } else {  // std::vector<int>: widths joined by commas

@@ -1,6 +1,8 @@
 #include "tsd/learning/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -39,6 +41,24 @@ void TrainConfig::validate() const {
   at_least("takeover_steps", takeover_steps, 1);
   at_least("confirm_episodes", confirm_episodes, 0);
   at_least("her_goals", her_goals, 0);
+  at_least("demo_capacity", static_cast<long>(std::min<std::size_t>(demo_capacity, LONG_MAX)), 1);
+  auto within = [](const char* name, double v, double lo, double hi, bool hi_open) {
+    if (!(v >= lo && (hi_open ? v < hi : v <= hi))) {
+      throw Error(ErrorKind::kUsage, name,
+                  "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                      (hi_open ? ")" : "]") + ", got " + std::to_string(v));
+    }
+  };
+  within("gamma", dqn.gamma, 0.0, 1.0, false);
+  within("adam.beta1", dqn.adam.beta1, 0.0, 1.0, true);
+  within("adam.beta2", dqn.adam.beta2, 0.0, 1.0, true);
+  if (!(dqn.adam.learning_rate > 0) || !std::isfinite(dqn.adam.learning_rate)) {
+    throw Error(ErrorKind::kUsage, "adam.learning_rate", "must be > 0");
+  }
+  if (!(dqn.adam.epsilon > 0) || !std::isfinite(dqn.adam.epsilon)) {
+    throw Error(ErrorKind::kUsage, "adam.epsilon", "must be > 0");
+  }
+  dqn.network.validate();
   if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");
   }

@@ -150,7 +150,7 @@ def speed(d):
 
 lines += ["", "### The reinforcement-learning-only 12 m model in transport", "",
           "`models/sle12-rl` (`--preset rl --goal-chain 3`: no demonstrations, no take-over; greedy) beside",
-          "the shipped `models/sle12` (demonstrations). "as the paper" as above, both greedy; "ours"",
+          "the shipped `models/sle12` (demonstrations). \"as the paper\" as above, both greedy; \"ours\"",
           "`tsdtransport`'s defaults at L_max 2 m (each model acting as it records: `sle12` with 3 %",
           "random actions, `sle12-rl` greedily). Pallet speed: the pallet's travel over the time, over",
           "successful trials.", "",

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "footprint.hpp"
 #include "tsd/core/error.hpp"
 
@@ -45,6 +48,20 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
   geometry::Map m;
   m.parts.push_back({walls_.front(), {}});
   bounds_ = geometry::bounding_box(m);
+  if (config_.goal_chain > 1) {
+    // A leg of the least length must fit from the first goal inside the inset.
+    const double inset = config_.pallet_wall_gap_m +
+                         0.5 * std::hypot(config_.sim.pallet_length_m, config_.sim.pallet_width_m);
+    const double room = std::min({goal_.x - bounds_.min.x, bounds_.max.x - goal_.x,
+                                  goal_.y - bounds_.min.y, bounds_.max.y - goal_.y}) -
+                        inset;
+    if (room < config_.chain_leg_min_m) {
+      throw Error(ErrorKind::kUsage, "goal_chain",
+                  fmt::format("a chain needs {:.2f} m of room round the first goal for its legs, "
+                              "the pallet and its wall gap; this arena leaves {:.2f} m",
+                              config_.chain_leg_min_m + inset, room + inset));
+    }
+  }
 }
 
 PushEnv::~PushEnv() = default;
@@ -69,8 +86,10 @@ std::unique_ptr<PushEnv> PushEnv::on_map(const geometry::PolygonData& polygon, V
 }
 
 std::unique_ptr<PushEnv> PushEnv::fresh() const {
+  // A chain's episodes start at its first goal, wherever this one's chain has got to.
+  const Vec2 goal = config_.goal_chain > 1 ? first_goal_ : goal_;
   return std::unique_ptr<PushEnv>(
-      new PushEnv(config_, walls_, goal_, random_pallet_, pallet_start_));
+      new PushEnv(config_, walls_, goal, random_pallet_, pallet_start_));
 }
 
 std::size_t PushEnv::observation_size() const {
@@ -125,7 +144,7 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   // A fresh world per episode: Box2D's state (contacts, warm starts) never leaks across seeds.
   world_ =
       std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0}, Pose{bounds_.max, 0});
-  if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it
+  if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it; placement needs it
   const EpisodeStart start = sample_start(rng);
   std::vector<float> obs = reset_to(start);
   chain_rng_.seed(seed ^ 0xC4A1'4C4A'1ULL);
@@ -156,6 +175,7 @@ Vec2 PushEnv::next_goal(Vec2 from) {
 std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
   world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
   steps_ = 0;
+  if (config_.goal_chain > 1) goal_ = first_goal_;
   goals_left_ = config_.goal_chain;
   leg_from_ = start.pallet.p;
   chain_rng_.seed(0xC4A1'4C4A'1ULL);

@@ -59,14 +59,12 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
   s.seed = seed;
   s.trials = episodes;
   s.episodes.resize(episodes);
+  // Every other thread's environment is made before any episode runs: `env` changes (its goal
+  // moves along a chain) once episodes run in it.
   std::vector<std::unique_ptr<PushEnv>> others(static_cast<std::size_t>(std::max(threads, 1)));
+  for (std::size_t w = 1; w < others.size() && w < episodes; ++w) others[w] = env.fresh();
   parallel_for(episodes, std::max(threads, 1), [&](int worker, std::size_t i) {
-    PushEnv* e = &env;
-    if (worker > 0) {
-      auto& own = others[static_cast<std::size_t>(worker)];
-      if (!own) own = env.fresh();
-      e = own.get();
-    }
+    PushEnv* e = worker > 0 ? others[static_cast<std::size_t>(worker)].get() : &env;
     s.episodes[i] = run_episode(*e, make_policy, i, episode_seed(seed, i), keep_paths);
   });
   // Totals in episode order, so they do not depend on which thread ran what.

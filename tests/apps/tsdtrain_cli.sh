@@ -53,6 +53,8 @@ check "--set with an unknown field: one line naming it" one_line "no training fi
 run "$TSDTRAIN" --sle 6 --out "$T/x" --set batch=0
 check "--set batch=0: exit 64 naming the rule" one_line "batch: must be ≥ 1, got 0"
 check "--set batch=0: nothing written" test ! -e "$T/x"
+run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 2 --set her_goals=1
+check "--eval with --set: exit 64" one_line "evaluates a model as it is"
 run "$TSDTRAIN" --sle 6 --out "$T/x" --goal-chain 0
 check "--goal-chain 0: exit 64" is_rc 64
 run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --goal-chain 2

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "tsd/core/error.hpp"
 #include "tsd/sim/push_env.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
@@ -222,9 +223,24 @@ TEST(Env, AGoalChainGoesOnUntilItsLastGoal) {
         break;
       }
     }
-    // The next episode starts at the first goal again.
+    // Another thread's environment, made mid-chain, starts at the first goal too; and so does
+    // the next episode.
+    EXPECT_EQ(distance(env->fresh()->goal(), goals.front()), 0.0);
     env->reset(seed + 100);
     EXPECT_EQ(distance(env->goal(), goals.front()), 0.0);
   }
   EXPECT_GE(chains_done, 3);
+}
+
+// An arena with no room for a chain's legs is refused, naming the setting.
+TEST(Env, AGoalChainNeedsRoomForItsLegs) {
+  EnvConfig c;
+  c.goal_chain = 3;
+  try {
+    PushEnv::sle(4, c);
+    ADD_FAILURE() << "a 4 m SLE leaves 0.77 m round the goal, less than a 1 m leg";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "goal_chain");
+  }
+  EXPECT_NO_THROW(PushEnv::sle(6, c));
 }

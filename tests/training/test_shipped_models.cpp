@@ -22,6 +22,7 @@ struct Shipped {
   const char* name;  ///< the directory in models/
   int side;          ///< m
 };
+void PrintTo(const Shipped& s, std::ostream* os) { *os << s.name; }
 
 class ShippedModel : public ::testing::TestWithParam<Shipped> {};
 

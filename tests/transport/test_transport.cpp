@@ -71,17 +71,24 @@ TEST(Transport, AShippedModelCrossesTheCorridor) {
   EXPECT_GE(s.successes, 4u);
 }
 
-// A way-point is passed only within the radius, beyond it along the next leg, and never the
-// last one; radius 0 is the paper's rule (only ε_success).
+// A way-point is passed only within the radius, beyond it along the leg that led to it and on
+// the next leg's side, and never the last one; radius 0 is the paper's rule (only ε_success).
 TEST(Transport, SubgoalsArePassedOnlyBeyondThemWithinTheRadius) {
+  // From (−2, 0) to (0, 0), then +x to (2, 0), then +y to (2, 2).
   const std::vector<Vec2> route{{0, 0}, {2, 0}, {2, 2}};
-  EXPECT_TRUE(subgoal_passed(route, 0, {0.2, 0.5}, 0.6));    // beyond, 0.54 m off
-  EXPECT_FALSE(subgoal_passed(route, 0, {-0.2, 0.5}, 0.6));  // not yet there
-  EXPECT_FALSE(subgoal_passed(route, 0, {0.5, 0.5}, 0.6));   // 0.71 m off
-  EXPECT_FALSE(subgoal_passed(route, 0, {0.2, 0.5}, 0.0));   // the paper
-  EXPECT_TRUE(subgoal_passed(route, 1, {2.4, 0.1}, 0.6));    // the next leg goes +y
-  EXPECT_FALSE(subgoal_passed(route, 1, {2.4, -0.1}, 0.6));
-  EXPECT_FALSE(subgoal_passed(route, 2, {2.0, 2.1}, 0.6));  // the goal: ε_success only
+  const Vec2 start{-2, 0};
+  EXPECT_TRUE(subgoal_passed(route, 0, start, {0.2, 0.5}, 0.6));     // beyond, 0.54 m off
+  EXPECT_FALSE(subgoal_passed(route, 0, start, {-0.2, 0.5}, 0.6));   // not yet there
+  EXPECT_FALSE(subgoal_passed(route, 0, start, {0.5, 0.5}, 0.6));    // 0.71 m off
+  EXPECT_FALSE(subgoal_passed(route, 0, start, {0.2, 0.5}, 0.0));    // the paper
+  EXPECT_TRUE(subgoal_passed(route, 1, route[0], {2.1, 0.1}, 0.6));  // past the turn
+  EXPECT_FALSE(subgoal_passed(route, 1, route[0], {2.4, -0.1}, 0.6));
+  EXPECT_FALSE(subgoal_passed(route, 1, route[0], {1.9, 0.1}, 0.6));  // short of the turn
+  EXPECT_FALSE(subgoal_passed(route, 2, route[1], {2.0, 2.1}, 0.6));  // the goal: ε_success only
+  // A hairpin: the next leg goes back the way it came, so a pallet still approaching the
+  // way-point is on the next leg's side; it must not count.
+  const std::vector<Vec2> hairpin{{2, 0}, {0, 0.5}};
+  EXPECT_FALSE(subgoal_passed(hairpin, 0, {0, 0}, {1.7, 0.1}, 0.6));
 }
 
 // With the radius the scripted pusher still crosses the corridor, every sub-goal counted.
@@ -94,7 +101,9 @@ TEST(Transport, PassingWayPointsKeepsTheCorridorCrossed) {
   const TransportSummary b = run_trials(task, sim::scripted_policy(), pass, 4, 7, 1, {}, {});
   EXPECT_GE(b.successes, a.successes);
   for (const TrialRecord& r : b.records) {
-    if (r.success) EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
+    if (r.success) {
+      EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
+    }
   }
 }
 

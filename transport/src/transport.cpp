@@ -90,14 +90,16 @@ struct LegWatch {
 
 }  // namespace
 
-bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 pallet,
+bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 from, Vec2 pallet,
                     double pass_radius_m) {
   if (pass_radius_m <= 0 || k + 1 >= subgoals.size()) return false;
   const Vec2 g = subgoals[k];
   if (distance(pallet, g) >= pass_radius_m) return false;
-  const Vec2 leg = subgoals[k + 1] - g;
+  auto dot = [](Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; };
   const Vec2 off = pallet - g;
-  return leg.x * off.x + leg.y * off.y > 0;
+  // Beyond the way-point along the leg that led to it, and on the next leg's side of it (at a
+  // turn sharper than 90° the second alone would cut the corner).
+  return dot(g - from, off) > 0 && dot(subgoals[k + 1] - g, off) > 0;
 }
 
 TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
@@ -127,7 +129,8 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
     if (d < env.config().mdp.eps_success_m ||
-        subgoal_passed(rec.subgoals, k, pallet, config.pass_radius_m)) {
+        subgoal_passed(rec.subgoals, k, k > 0 ? rec.subgoals[k - 1] : task.start, pallet,
+                       config.pass_radius_m)) {
       // Algorithm 5, lines 7–10: the next sub-goal, or done.
       ++rec.legs_done;
       if (++k == rec.subgoals.size()) {

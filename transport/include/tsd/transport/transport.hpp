@@ -53,10 +53,11 @@ struct TransportConfig {
   void validate() const;
 };
 
-/// Whether the pallet, within pass_radius_m of sub-goal k, has gone past it: it lies on the
-/// next leg's side of the line through it square to that leg. Never for the last sub-goal, or
-/// with a radius of 0 (the paper).
-bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 pallet,
+/// Whether the pallet, within pass_radius_m of sub-goal k, has gone past it: beyond it along
+/// the leg from `from` (the previous sub-goal, or the start), and on the next leg's side of
+/// the line through it square to that leg. Never for the last sub-goal, or with a radius of 0
+/// (the paper).
+bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 from, Vec2 pallet,
                     double pass_radius_m);
 
 /// One trial.
