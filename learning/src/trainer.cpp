@@ -52,12 +52,8 @@ void TrainConfig::validate() const {
   within("gamma", dqn.gamma, 0.0, 1.0, false);
   within("adam.beta1", dqn.adam.beta1, 0.0, 1.0, true);
   within("adam.beta2", dqn.adam.beta2, 0.0, 1.0, true);
-  if (!(dqn.adam.learning_rate > 0) || !std::isfinite(dqn.adam.learning_rate)) {
-    throw Error(ErrorKind::kUsage, "adam.learning_rate", "must be > 0");
-  }
-  if (!(dqn.adam.epsilon > 0) || !std::isfinite(dqn.adam.epsilon)) {
-    throw Error(ErrorKind::kUsage, "adam.epsilon", "must be > 0");
-  }
+  require_positive("adam.learning_rate", dqn.adam.learning_rate);
+  require_positive("adam.epsilon", dqn.adam.epsilon);
   dqn.network.validate();
   if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");

@@ -40,6 +40,19 @@ Command command_of(std::size_t a, const MdpConfig& mdp) {
   return {kTable[a][0] * v, -kTable[a][1] * w};
 }
 
+StepReward step_reward(Vec2 robot0, Vec2 object0, Vec2 robot1, Vec2 object1, Vec2 goal,
+                       bool object_near_wall, bool robot_near_wall, const MdpConfig& m) {
+  // In eq. (5)'s order: success, object at a wall, robot at a wall, else progress.
+  const double d_og = distance(object1, goal);
+  if (d_og < m.eps_success_m) return {m.r_success, true};
+  if (object_near_wall) return {2 * m.r_collision, false};
+  if (robot_near_wall) return {m.r_collision, false};
+  // Δd: how much closer this step brought the object to the goal and the robot to the object.
+  const double dd_og = distance(object0, goal) - d_og;
+  const double dd_ro = distance(robot0, object0) - distance(robot1, object1);
+  return {m.w1 * dd_og + m.w2 * dd_ro, false};
+}
+
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal) {
   const Vec2 to_o = to_local(object - robot.p, robot.theta);
   const Vec2 to_g = to_local(goal - robot.p, robot.theta);

@@ -243,32 +243,22 @@ StepOutcome PushEnv::step(std::size_t action) {
   history_.emplace_back(r1, o1.p);
 
   StepOutcome out;
-  const double d_og = distance(o1.p, goal_);
   const bool object_near = near_wall(
       m.wall_test == WallTest::kFootprint ? world_->pallet_wall_gap(kWallSearch) : 0.0, o1.p);
   const bool robot_near = near_wall(
       m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
   object_near_ = object_near;
   robot_near_ = robot_near;
-  // Eq. (5), in its order: success, object at a wall, robot at a wall, else progress.
+  const StepReward r = step_reward(r0.p, o0.p, r1.p, o1.p, goal_, object_near, robot_near, m);
+  out.reward = r.reward;
   bool next_leg = false;
-  if (d_og < m.eps_success_m) {
-    out.reward = m.r_success;
+  if (r.reached) {
     if (--goals_left_ > 0) {
       next_leg = true;  // the chain goes on: the next goal, and no end
     } else {
       out.terminated = true;
       out.reason = "success";
     }
-  } else if (object_near) {
-    out.reward = 2 * m.r_collision;
-  } else if (robot_near) {
-    out.reward = m.r_collision;
-  } else {
-    // Δd: how much closer this step brought the object to the goal and the robot to the object.
-    const double dd_og = distance(o0.p, goal_) - d_og;
-    const double dd_ro = distance(r0.p, o0.p) - distance(r1.p, o1.p);
-    out.reward = m.w1 * dd_og + m.w2 * dd_ro;
   }
   if (!out.terminated && m.terminate_on_collision && (object_near || robot_near)) {
     out.terminated = true;
@@ -344,21 +334,10 @@ Relabelled PushEnv::relabel(std::span<const std::vector<double>> states, std::si
   const bool robot_near = after[6] != 0.0;
   Relabelled out;
   out.observation = observe(states, t, g);
-  // Eq. (5) as step() computes it, with `goal`.
-  const double d_og = distance(pallet_of(after), g);
-  if (d_og < m.eps_success_m) {
-    out.reward = m.r_success;
-    out.terminated = true;
-  } else if (object_near) {
-    out.reward = 2 * m.r_collision;
-  } else if (robot_near) {
-    out.reward = m.r_collision;
-  } else {
-    const double dd_og = distance(pallet_of(before), g) - d_og;
-    const double dd_ro = distance(robot_of(before).p, pallet_of(before)) -
-                         distance(robot_of(after).p, pallet_of(after));
-    out.reward = m.w1 * dd_og + m.w2 * dd_ro;
-  }
+  const StepReward r = step_reward(robot_of(before).p, pallet_of(before), robot_of(after).p,
+                                   pallet_of(after), g, object_near, robot_near, m);
+  out.reward = r.reward;
+  out.terminated = r.reached;
   if (m.terminate_on_collision && (object_near || robot_near)) out.terminated = true;
   return out;
 }

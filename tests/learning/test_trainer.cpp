@@ -16,6 +16,23 @@ using namespace tsd::learning;
 
 namespace {
 
+/// One step of a walk on cells 0 … last (actions left, right, stay): success on reaching
+/// `last`, truncated after `limit` steps. The caller fills in the observation.
+StepOutcome walk(int& cell, int& steps, std::size_t a, int last, int limit) {
+  cell = std::clamp(cell + (a == 0 ? -1 : a == 1 ? 1 : 0), 0, last);
+  ++steps;
+  StepOutcome out;
+  if (cell == last) {
+    out.reward = 1.0;
+    out.terminated = true;
+    out.reason = "success";
+  } else if (steps >= limit) {
+    out.truncated = true;
+    out.reason = "step_limit";
+  }
+  return out;
+}
+
 /// Cells 0 … 7, start at a seeded cell in 0 … 3, goal 7; actions left/right/stay; 30 steps.
 class Corridor : public Environment {
  public:
@@ -27,18 +44,8 @@ class Corridor : public Environment {
     return obs();
   }
   StepOutcome step(std::size_t a) override {
-    cell_ = std::clamp(cell_ + (a == 0 ? -1 : a == 1 ? 1 : 0), 0, 7);
-    ++steps_;
-    StepOutcome out;
+    StepOutcome out = walk(cell_, steps_, a, 7, 30);
     out.observation = obs();
-    if (cell_ == 7) {
-      out.reward = 1.0;
-      out.terminated = true;
-      out.reason = "success";
-    } else if (steps_ >= 30) {
-      out.truncated = true;
-      out.reason = "step_limit";
-    }
     return out;
   }
 
@@ -66,18 +73,8 @@ class GoalLine : public Environment, public GoalEnvironment {
     return obs(cell_, kGoal);
   }
   StepOutcome step(std::size_t a) override {
-    cell_ = std::clamp(cell_ + (a == 0 ? -1 : a == 1 ? 1 : 0), 0, kGoal);
-    ++steps_;
-    StepOutcome out;
+    StepOutcome out = walk(cell_, steps_, a, kGoal, 60);
     out.observation = obs(cell_, kGoal);
-    if (cell_ == kGoal) {
-      out.reward = 1.0;
-      out.terminated = true;
-      out.reason = "success";
-    } else if (steps_ >= 60) {
-      out.truncated = true;
-      out.reason = "step_limit";
-    }
     return out;
   }
   std::vector<double> state() const override { return {static_cast<double>(cell_)}; }

@@ -55,6 +55,16 @@ struct Command {
 };
 Command command_of(std::size_t a, const MdpConfig& mdp);
 
+/// Eq. (5) for one step from (robot0, object0) to (robot1, object1), positions in m, towards
+/// `goal`, with the wall terms already decided; `reached`: the object is within ε_success of
+/// the goal (the success term).
+struct StepReward {
+  double reward = 0.0;
+  bool reached = false;
+};
+StepReward step_reward(Vec2 robot0, Vec2 object0, Vec2 robot1, Vec2 object1, Vec2 goal,
+                       bool object_near_wall, bool robot_near_wall, const MdpConfig& mdp);
+
 /// Eq. (2): [d(r,o), d(r,g), cos θ(r,o), sin θ(r,o), cos θ(r,g), sin θ(r,g)], distances in m,
 /// bearings in the robot's frame (0 = straight ahead, positive to the left).
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal);
