@@ -58,6 +58,16 @@ int main(int argc, char** argv) {
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
                  "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
       ->check(CLI::Range(1, 100));
+  int courses = 0;
+  app.add_option("--courses", courses,
+                 "ours: also train on N random corridors (2-5 legs, 2.5-4 m wide) along the route "
+                 "tsdtransport would push through each (0: the SLE alone, the paper)")
+      ->check(CLI::Range(0, 100000));
+  double course_fraction = 0.5;
+  auto* fraction_opt = app.add_option("--course-fraction", course_fraction,
+                                      "share of the episodes run on a course, with --courses")
+                           ->check(CLI::Range(0.0, 1.0))
+                           ->default_val(course_fraction);
   std::vector<std::string> overrides;
   app.add_option("--set", overrides,
                  "NAME=VALUE: change one training field of the preset (names as model.json's "
@@ -87,12 +97,12 @@ int main(int argc, char** argv) {
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    if (!resume.empty() &&
-        (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end || !eval_dir.empty() ||
-         !world_path.empty() || !overrides.empty() || goal_chain != 1)) {
+    if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
+                            !eval_dir.empty() || !world_path.empty() || !overrides.empty() ||
+                            goal_chain != 1 || courses != 0 || fraction_opt->count() > 0)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world, --set, --goal-chain or --eval with it");
+                  "--map, --world, --set, --goal-chain, --courses or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
@@ -102,6 +112,12 @@ int main(int argc, char** argv) {
     if (end_to_end && goal_chain != 1) {
       throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
     }
+    if (end_to_end && courses != 0) {
+      throw Error(ErrorKind::kUsage, "--courses", "trains beside the SLE, not --end-to-end");
+    }
+    if (fraction_opt->count() > 0 && courses == 0) {
+      throw Error(ErrorKind::kUsage, "--course-fraction", "goes with --courses N");
+    }
     if (end_to_end && (sle > 0 || !eval_dir.empty())) {
       throw Error(ErrorKind::kUsage, "--end-to-end",
                   "trains in a map: no --sle; evaluate with tsdtransport --end-to-end");
@@ -109,9 +125,11 @@ int main(int argc, char** argv) {
     if (sle <= 0 && !end_to_end && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
     }
-    if (!eval_dir.empty() && (!overrides.empty() || goal_chain != 1 || preset_opt->count() > 0)) {
+    if (!eval_dir.empty() &&
+        (!overrides.empty() || goal_chain != 1 || preset_opt->count() > 0 || courses != 0)) {
       throw Error(ErrorKind::kUsage, "--eval",
-                  "evaluates a model as it is: --set, --goal-chain and --preset are for training");
+                  "evaluates a model as it is: --set, --goal-chain, --courses and --preset are "
+                  "for training");
     }
     if (act_epsilon >= 0 && eval_dir.empty()) {
       throw Error(ErrorKind::kUsage, "--act-epsilon",
@@ -144,6 +162,8 @@ int main(int argc, char** argv) {
     req.max_units = max_units;
     req.overrides = overrides;
     req.goal_chain = goal_chain;
+    req.courses.count = courses;
+    req.course_fraction = course_fraction;
     req.command = command;
     req.threads = threads;
     req.world = world;

@@ -21,6 +21,20 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kWallSearch = 0.5;
 /// Placement attempts before an arena is declared too small.
 constexpr int kPlacementTries = 10000;
+/// On a course: attempts per drawn leg, and legs drawn before giving up.
+constexpr int kCourseTries = 200;
+constexpr int kCourseDraws = 100;
+
+geometry::Box bounds_of(const std::vector<Ring>& walls) {
+  geometry::Map m;
+  m.parts.push_back({walls.front(), {}});
+  return geometry::bounding_box(m);
+}
+
+/// Uniform index in [0, n), n ≥ 1.
+std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
+  return std::min(n - 1, static_cast<std::size_t>(uniform(rng, 0.0, static_cast<double>(n))));
+}
 
 }  // namespace
 
@@ -45,9 +59,17 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
                             "length, got {} to {} m",
                             config_.chain_leg_min_m, config_.chain_leg_max_m));
   }
-  geometry::Map m;
-  m.parts.push_back({walls_.front(), {}});
-  bounds_ = geometry::bounding_box(m);
+  if (!(config_.course_fraction >= 0 && config_.course_fraction <= 1)) {
+    throw Error(ErrorKind::kUsage, "course_fraction",
+                fmt::format("must be in [0, 1], got {}", config_.course_fraction));
+  }
+  if (!std::isfinite(config_.course_pallet_wall_gap_m) || config_.course_pallet_wall_gap_m < 0) {
+    throw Error(ErrorKind::kUsage, "course_pallet_wall_gap_m",
+                fmt::format("must be ≥ 0 m, got {}", config_.course_pallet_wall_gap_m));
+  }
+  bounds_ = bounds_of(walls_);
+  arena_walls_ = walls_;
+  arena_bounds_ = bounds_;
   if (config_.goal_chain > 1) {
     // A leg of the least length must fit from the first goal inside the inset.
     const double inset = config_.pallet_wall_gap_m +
@@ -88,27 +110,52 @@ std::unique_ptr<PushEnv> PushEnv::on_map(const geometry::PolygonData& polygon, V
 std::unique_ptr<PushEnv> PushEnv::fresh() const {
   // A chain's episodes start at its first goal, wherever this one's chain has got to.
   const Vec2 goal = config_.goal_chain > 1 ? first_goal_ : goal_;
-  return std::unique_ptr<PushEnv>(
-      new PushEnv(config_, walls_, goal, random_pallet_, pallet_start_));
+  std::unique_ptr<PushEnv> e(
+      new PushEnv(config_, arena_walls_, goal, random_pallet_, pallet_start_));
+  e->courses_ = courses_;
+  return e;
+}
+
+void PushEnv::set_courses(std::shared_ptr<const std::vector<Course>> courses) {
+  if (courses && !courses->empty()) {
+    if (config_.mdp.wall_test != WallTest::kFootprint) {
+      throw Error(ErrorKind::kUsage, "courses",
+                  "the paper's wall tests are the SLE's; courses need the footprint test");
+    }
+    for (std::size_t i = 0; i < courses->size(); ++i) {
+      const Course& c = (*courses)[i];
+      if (c.walls.empty() || c.walls.front().size() < 3 || c.route.size() < 2) {
+        throw Error(ErrorKind::kUsage, fmt::format("course {}", i),
+                    fmt::format("needs an outer ring and at least two route points, got {} "
+                                "rings and {} points",
+                                c.walls.size(), c.route.size()));
+      }
+    }
+  } else {
+    courses.reset();
+  }
+  courses_ = std::move(courses);
 }
 
 std::size_t PushEnv::observation_size() const {
   return 6 * static_cast<std::size_t>(config_.mdp.frames);
 }
 
-EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
+std::optional<EpisodeStart> PushEnv::sample_start(std::mt19937_64& rng, int tries,
+                                                  bool random_pallet, Vec2 pallet_at,
+                                                  double pallet_gap) {
   const SimConfig& s = config_.sim;
   const double gap = config_.place_gap_m;
-  for (int attempt = 0; attempt < kPlacementTries; ++attempt) {
-    Pose pallet{pallet_start_, uniform(rng, -kPi, kPi)};
-    if (random_pallet_) {
+  for (int attempt = 0; attempt < tries; ++attempt) {
+    Pose pallet{pallet_at, uniform(rng, -kPi, kPi)};
+    if (random_pallet) {
       pallet.p = {uniform(rng, bounds_.min.x, bounds_.max.x),
                   uniform(rng, bounds_.min.y, bounds_.max.y)};
     }
     Pose robot{
         {uniform(rng, bounds_.min.x, bounds_.max.x), uniform(rng, bounds_.min.y, bounds_.max.y)},
         uniform(rng, -kPi, kPi)};
-    if (!random_pallet_) {
+    if (!random_pallet) {
       // Near the pallet: within 1.5 m of its edge.
       const double r = uniform(rng, 0.0, 1.5) + s.pallet_length_m / 2 + s.robot_length_m;
       const double a = uniform(rng, -kPi, kPi);
@@ -127,28 +174,68 @@ EpisodeStart PushEnv::sample_start(std::mt19937_64& rng) {
         s.robot_length_m / 2 + config_.room_behind_m;
     const Pose pusher{pallet.p - behind * u, std::atan2(u.y, u.x)};
     world_->place(pusher, pallet);
-    const double pallet_gap = std::max(gap, config_.pallet_wall_gap_m);
     if (world_->robot_wall_gap(kWallSearch) < gap ||
         world_->pallet_wall_gap(std::max(kWallSearch, pallet_gap + 0.01)) < pallet_gap) {
       continue;
     }
     world_->place(robot, pallet);
     if (world_->robot_wall_gap(kWallSearch) < gap) continue;
-    return {robot, pallet};
+    return EpisodeStart{robot, pallet};
   }
-  throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
+  return std::nullopt;
+}
+
+EpisodeStart PushEnv::start_on_course(std::mt19937_64& rng) {
+  const double pallet_gap = std::max(config_.place_gap_m, config_.course_pallet_wall_gap_m);
+  for (int draw = 0; draw < kCourseDraws; ++draw) {
+    const Course& c = (*courses_)[uniform_index(rng, courses_->size())];
+    const std::size_t j = uniform_index(rng, c.route.size() - 1);
+    walls_ = c.walls;
+    walls_are_arena_ = false;
+    bounds_ = bounds_of(walls_);
+    course_ = &c;
+    course_goal_ = j + 1;
+    goal_ = c.route[course_goal_];
+    world_ = std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0},
+                                         Pose{bounds_.max, 0});
+    if (auto start = sample_start(rng, kCourseTries, false, c.route[j], pallet_gap)) return *start;
+  }
+  throw Error(ErrorKind::kUsage, "courses",
+              fmt::format("no room to place the robot and the pallet on {} legs drawn from the "
+                          "courses",
+                          kCourseDraws));
 }
 
 std::vector<float> PushEnv::reset(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
+  episode_courses_ = courses_;  // the course in use lives as long as its episode
+  // (Without courses no number is drawn here: the paper's episodes stay as they were.)
+  if (courses_ && uniform(rng, 0.0, 1.0) < config_.course_fraction) {
+    const EpisodeStart start = start_on_course(rng);
+    return begin(start);
+  }
+  use_arena();
   // A fresh world per episode: Box2D's state (contacts, warm starts) never leaks across seeds.
   world_ =
       std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0}, Pose{bounds_.max, 0});
   if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it; placement needs it
-  const EpisodeStart start = sample_start(rng);
-  std::vector<float> obs = reset_to(start);
+  const std::optional<EpisodeStart> start =
+      sample_start(rng, kPlacementTries, random_pallet_, pallet_start_,
+                   std::max(config_.place_gap_m, config_.pallet_wall_gap_m));
+  if (!start) {
+    throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
+  }
+  std::vector<float> obs = reset_to(*start);
   chain_rng_.seed(seed ^ 0xC4A1'4C4A'1ULL);
   return obs;
+}
+
+void PushEnv::use_arena() {
+  course_ = nullptr;
+  if (walls_are_arena_) return;
+  walls_ = arena_walls_;
+  bounds_ = arena_bounds_;
+  walls_are_arena_ = true;
 }
 
 Vec2 PushEnv::next_goal(Vec2 from) {
@@ -173,10 +260,18 @@ Vec2 PushEnv::next_goal(Vec2 from) {
 }
 
 std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
+  use_arena();
+  if (config_.goal_chain > 1) goal_ = first_goal_;
+  return begin(start);
+}
+
+std::vector<float> PushEnv::begin(const EpisodeStart& start) {
   world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
   steps_ = 0;
-  if (config_.goal_chain > 1) goal_ = first_goal_;
-  goals_left_ = config_.goal_chain;
+  goals_left_ =
+      course_ != nullptr
+          ? std::min(config_.goal_chain, static_cast<int>(course_->route.size() - course_goal_))
+          : config_.goal_chain;
   leg_from_ = start.pallet.p;
   chain_rng_.seed(0xC4A1'4C4A'1ULL);
   object_near_ = false;
@@ -271,7 +366,8 @@ StepOutcome PushEnv::step(std::size_t action) {
   if (next_leg) {
     const Vec2 from = leg_from_;
     leg_from_ = o1.p;
-    out.observation = set_goal(next_goal(from));
+    out.observation =
+        set_goal(course_ != nullptr ? course_->route[++course_goal_] : next_goal(from));
     return out;
   }
   out.observation = stacked();

@@ -55,6 +55,25 @@ std::uint64_t evaluation_seed(std::uint64_t seed) {
 
 namespace {
 
+/// The courses of a request, as model.json and the checkpoint record them.
+nlohmann::json courses_json(const SleTrainingRequest& r) {
+  const CourseSpec& c = r.courses;
+  return {{"count", c.count},       {"fraction", r.course_fraction}, {"min_legs", c.min_legs},
+          {"max_legs", c.max_legs}, {"min_width_m", c.min_width_m},  {"max_width_m", c.max_width_m},
+          {"lmax_m", c.lmax_m},     {"turn_room_m", c.turn_room_m}};
+}
+
+void courses_from_json(const nlohmann::json& j, SleTrainingRequest& r) {
+  r.courses.count = j.at("count").get<int>();
+  r.course_fraction = j.at("fraction").get<double>();
+  r.courses.min_legs = j.at("min_legs").get<int>();
+  r.courses.max_legs = j.at("max_legs").get<int>();
+  r.courses.min_width_m = j.at("min_width_m").get<double>();
+  r.courses.max_width_m = j.at("max_width_m").get<double>();
+  r.courses.lmax_m = j.at("lmax_m").get<double>();
+  r.courses.turn_room_m = j.at("turn_room_m").get<double>();
+}
+
 nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* task) {
   nlohmann::json j;
   j["sle_m"] = r.sle_m;
@@ -65,6 +84,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["max_units"] = r.max_units;
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
+  if (r.courses.count > 0) j["courses"] = courses_json(r);
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -177,9 +197,22 @@ SleTrainingOutcome train_in_sle(
   sim::EnvConfig env;
   env.sim = request.world;
   env.goal_chain = request.goal_chain;
-  const std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
-  return train_in([side, env] { return sim::PushEnv::sle(side, env); }, request, side, extra,
-                  request_to_json(request, nullptr), on_episode);
+  env.course_fraction = request.course_fraction;
+  std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
+  std::shared_ptr<const std::vector<sim::Course>> courses;
+  if (request.courses.count > 0) {
+    CourseSpec spec = request.courses;
+    spec.seed = request.seed;
+    courses = std::make_shared<const std::vector<sim::Course>>(make_courses(spec));
+    extra += "\"courses\":" + courses_json(request).dump() + ",";
+  }
+  return train_in(
+      [side, env, courses] {
+        auto e = sim::PushEnv::sle(side, env);
+        e->set_courses(courses);
+        return e;
+      },
+      request, side, extra, request_to_json(request, nullptr), on_episode);
 }
 
 SleTrainingOutcome train_end_to_end(
@@ -220,6 +253,7 @@ SleTrainingOutcome resume_training(
     req.max_units = j.at("max_units").get<int>();
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
+    if (j.contains("courses")) courses_from_json(j.at("courses"), req);
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");

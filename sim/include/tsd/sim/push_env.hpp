@@ -3,6 +3,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "tsd/core/environment.hpp"
@@ -34,6 +35,20 @@ struct EnvConfig {
   double chain_leg_min_m = 1.0;    ///< m
   double chain_leg_max_m = 2.0;    ///< m, transport's default L_max
   double chain_turn_rad = 1.5708;  ///< rad, 90°
+  /// With courses (PushEnv::set_courses; ours): the share of episodes run on a course rather
+  /// than in the arena.
+  double course_fraction = 0.5;
+  /// m, least gap between the pallet's footprint and every wall at a course's start (a
+  /// sub-goal keeps the pallet's centre only the planner's clearance from the walls).
+  double course_pallet_wall_gap_m = 0.2;
+};
+
+/// A training course (ours): a corridor's walls and the route a planner laid through it, so
+/// that the skill meets the turns and the walls transport meets. Plain points: the sim knows
+/// no planner.
+struct Course {
+  std::vector<Ring> walls;  ///< the outer ring, then any holes, m
+  std::vector<Vec2> route;  ///< the start, then every sub-goal, m (at least two points)
 };
 
 /// An episode's start: the robot's and the pallet's poses.
@@ -57,6 +72,15 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// Another environment with the same walls, goal and configuration (for another thread); it
   /// starts no episode.
   std::unique_ptr<PushEnv> fresh() const;
+  /// Ours: from the next reset, a share (EnvConfig::course_fraction) of the episodes run on
+  /// one of `courses` instead: a course and a leg of its route drawn at random, the pallet at
+  /// the leg's start with a random heading and the robot within 1.5 m of it, the goals the
+  /// route's next sub-goals (up to goal_chain of them, the episode succeeding at the last).
+  /// Throws Error(kUsage) for a course with fewer than two route points or no walls, or for
+  /// the paper's wall tests (they are the SLE's). No courses: the episodes are unchanged.
+  void set_courses(std::shared_ptr<const std::vector<Course>> courses);
+  /// Whether the episode under way is on a course.
+  bool on_course() const { return course_ != nullptr; }
 
   std::size_t observation_size() const override;
   std::size_t action_count() const override { return kActionCount; }
@@ -92,7 +116,15 @@ class PushEnv : public Environment, public GoalEnvironment {
  private:
   PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bool random_pallet,
           Vec2 pallet_start);
-  EpisodeStart sample_start(std::mt19937_64& rng);
+  /// A random start for the current walls and goal; nullopt after `tries` failed attempts.
+  std::optional<EpisodeStart> sample_start(std::mt19937_64& rng, int tries, bool random_pallet,
+                                           Vec2 pallet_at, double pallet_gap);
+  /// Back to the walls the environment was made with (after a course).
+  void use_arena();
+  /// Draws a course, a leg and a start; makes the world. Throws when no course has room.
+  EpisodeStart start_on_course(std::mt19937_64& rng);
+  /// Makes the world at `start` and begins the episode (the goal already set).
+  std::vector<float> begin(const EpisodeStart& start);
   bool near_wall(double gap, Vec2 centre) const;
   /// The chain's next goal after goal_ (the last leg ran from `from`).
   Vec2 next_goal(Vec2 from);
@@ -102,8 +134,15 @@ class PushEnv : public Environment, public GoalEnvironment {
                              Vec2 goal) const;
 
   EnvConfig config_;
-  std::vector<Ring> walls_;
+  std::vector<Ring> walls_;  ///< this episode's walls
   geometry::Box bounds_;
+  std::vector<Ring> arena_walls_;  ///< the walls the environment was made with
+  geometry::Box arena_bounds_;
+  std::shared_ptr<const std::vector<Course>> courses_;
+  std::shared_ptr<const std::vector<Course>> episode_courses_;  ///< the episode's, kept alive
+  bool walls_are_arena_ = true;
+  const Course* course_ = nullptr;  ///< the episode's course, or none
+  std::size_t course_goal_ = 0;     ///< the index in its route of the goal in force
   Vec2 goal_;
   Vec2 first_goal_;            ///< the goal every episode starts with
   int goals_left_ = 1;         ///< of the chain, this one included

@@ -13,6 +13,7 @@
 #include "tsd/learning/trainer.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/sim_config.hpp"
+#include "tsd/training/courses.hpp"
 
 namespace tsd::training {
 
@@ -27,6 +28,11 @@ struct SleTrainingRequest {
   int max_units = 0;              ///< units at most (0: the preset's)
   /// Goals per SLE episode (`tsdtrain --goal-chain`, sim::EnvConfig::goal_chain; 1: the paper).
   int goal_chain = 1;
+  /// Ours (`tsdtrain --courses N`): training courses beside the SLE, course_fraction of the
+  /// episodes run on one (sim::EnvConfig::course_fraction); count 0: the SLE alone (the paper).
+  /// The spec's seed is the run's seed.
+  CourseSpec courses;
+  double course_fraction = 0.5;
   /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
   std::vector<std::string> overrides;
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).

@@ -1,0 +1,63 @@
+#include "tsd/training/courses.hpp"
+
+#include <fmt/format.h>
+
+#include <random>
+
+#include "tsd/core/error.hpp"
+#include "tsd/geometry/generators.hpp"
+#include "tsd/planning/planner.hpp"
+#include "tsd/sim/rollout.hpp"
+
+namespace tsd::training {
+
+void CourseSpec::validate() const {
+  if (count < 0 || count > 100000) {
+    throw Error(ErrorKind::kUsage, "courses", fmt::format("must be in [0, 100000], got {}", count));
+  }
+  if (min_legs < 1 || max_legs < min_legs || max_legs > 50) {
+    throw Error(ErrorKind::kUsage, "course legs",
+                fmt::format("need 1 ≤ min ≤ max ≤ 50, got {} to {}", min_legs, max_legs));
+  }
+  if (!(min_width_m > 0) || !(max_width_m >= min_width_m) || !std::isfinite(max_width_m)) {
+    throw Error(ErrorKind::kUsage, "course width",
+                fmt::format("needs 0 < min ≤ max, got {} to {} m", min_width_m, max_width_m));
+  }
+}
+
+std::vector<sim::Course> make_courses(const CourseSpec& spec) {
+  spec.validate();
+  std::vector<sim::Course> out;
+  planning::PlannerConfig plan;
+  plan.method = planning::Method::kPaper;
+  plan.lmax_m = spec.lmax_m;
+  plan.turn_room_m = spec.turn_room_m;
+  for (std::uint64_t draw = 0; static_cast<int>(out.size()) < spec.count; ++draw) {
+    if (draw > 100 * static_cast<std::uint64_t>(spec.count)) {
+      throw Error(ErrorKind::kUsage, "courses",
+                  fmt::format("only {} of {} corridors drawn had a route", out.size(), spec.count));
+    }
+    std::mt19937_64 rng(sim::episode_seed(spec.seed ^ 0xC0'C0'5EULL, draw));
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    const double width = spec.min_width_m + u * (spec.max_width_m - spec.min_width_m);
+    const int legs =
+        spec.min_legs +
+        static_cast<int>(rng() % static_cast<std::uint64_t>(spec.max_legs - spec.min_legs + 1));
+    const geometry::Map map = geometry::make_random_corridor(rng(), legs, width);
+    planning::PlanResult r = planning::plan_route(map, plan);
+    if (!r.ok) {
+      planning::PlannerConfig fallback = plan;
+      fallback.method = planning::Method::kAuto;
+      r = planning::plan_route(map, fallback);
+    }
+    if (!r.ok || r.route.subgoals.empty()) continue;
+    sim::Course c;
+    c.walls.push_back(r.route.workspace.outer);
+    c.walls.insert(c.walls.end(), r.route.workspace.holes.begin(), r.route.workspace.holes.end());
+    c.route = r.route.polyline();
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace tsd::training
