@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
                                       "share of the episodes run on a course, with --courses")
                            ->check(CLI::Range(0.0, 1.0))
                            ->default_val(course_fraction);
+  std::string init_model;
+  app.add_option("--init", init_model,
+                 "ours: start from this model directory's network instead of at random (its "
+                 "layers must be the preset's)");
   std::vector<std::string> overrides;
   app.add_option("--set", overrides,
                  "NAME=VALUE: change one training field of the preset (names as model.json's "
@@ -102,7 +106,7 @@ int main(int argc, char** argv) {
                             goal_chain != 1 || courses != 0 || fraction_opt->count() > 0)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world, --set, --goal-chain, --courses or --eval with it");
+                  "--map, --world, --set, --goal-chain, --courses, --init or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
@@ -126,10 +130,9 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");
     }
     if (!eval_dir.empty() &&
-        (!overrides.empty() || goal_chain != 1 || preset_opt->count() > 0 || courses != 0)) {
+        (!overrides.empty() || preset_opt->count() > 0 || !init_model.empty())) {
       throw Error(ErrorKind::kUsage, "--eval",
-                  "evaluates a model as it is: --set, --goal-chain, --courses and --preset are "
-                  "for training");
+                  "evaluates a model as it is: --set, --preset and --init are for training");
     }
     if (act_epsilon >= 0 && eval_dir.empty()) {
       throw Error(ErrorKind::kUsage, "--act-epsilon",
@@ -138,7 +141,18 @@ int main(int argc, char** argv) {
     if (!eval_dir.empty()) {
       sim::EnvConfig env_config;
       env_config.sim = world;
+      // Episodes as a course run trains on: chains of goals, and courses of their own (drawn
+      // from --seed, so not those of training unless the seed is the same).
+      env_config.goal_chain = goal_chain;
+      env_config.course_fraction = course_fraction;
       auto env = sim::PushEnv::sle(sle, env_config);
+      if (courses > 0) {
+        training::CourseSpec spec;
+        spec.count = courses;
+        spec.seed = seed;
+        env->set_courses(
+            std::make_shared<const std::vector<sim::Course>>(training::make_courses(spec)));
+      }
       if (auto w = training::world_warning(eval_dir, world))
         std::cerr << program << ": " << *w << '\n';
       const sim::RolloutSummary s = sim::run_episodes(
@@ -146,8 +160,9 @@ int main(int argc, char** argv) {
           trials, seed, false, threads);
       if (json) std::cout << sim::summary_json(s) << '\n';
       if (!quiet && !json) {
-        std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE\n", eval_dir,
-                                 s.successes, s.trials, s.success_rate, sle);
+        std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE{}\n", eval_dir,
+                                 s.successes, s.trials, s.success_rate, sle,
+                                 courses > 0 ? fmt::format(" and {} courses", courses) : "");
       }
       return 0;
     }
@@ -164,6 +179,7 @@ int main(int argc, char** argv) {
     req.goal_chain = goal_chain;
     req.courses.count = courses;
     req.course_fraction = course_fraction;
+    req.init_model = init_model;
     req.command = command;
     req.threads = threads;
     req.world = world;

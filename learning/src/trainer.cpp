@@ -247,6 +247,24 @@ void Trainer::sample(Batch& batch) {
   }
 }
 
+void Trainer::start_from(const MlpParams& params) {
+  if (started_) {
+    throw Error(ErrorKind::kUsage, "start_from", "a warm start comes before training runs");
+  }
+  MlpParams& mine = dqn_.active().params();
+  bool same = params.weights.size() == mine.weights.size();
+  for (std::size_t l = 0; same && l < mine.weights.size(); ++l) {
+    same = params.weights[l].rows() == mine.weights[l].rows() &&
+           params.weights[l].cols() == mine.weights[l].cols() &&
+           params.biases[l].size() == mine.biases[l].size();
+  }
+  if (!same) {
+    throw Error(ErrorKind::kUsage, "start_from",
+                "the starting network's layers differ from the config's network");
+  }
+  mine = params;
+}
+
 void Trainer::prepare() {
   result_.demo_transitions = collect_demonstrations();
   // DQfD's pre-training: learn from the demonstrations alone first.

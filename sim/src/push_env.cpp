@@ -231,6 +231,7 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
 }
 
 void PushEnv::use_arena() {
+  if (course_ != nullptr) goal_ = first_goal_;  // a course moved it
   course_ = nullptr;
   if (walls_are_arena_) return;
   walls_ = arena_walls_;

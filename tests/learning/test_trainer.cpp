@@ -271,3 +271,29 @@ TEST(Trainer, HindsightNeedsAGoalEnvironment) {
   c.her_goals = 2;
   EXPECT_THROW(Trainer(corridors(), c, 1), Error);
 }
+
+// A warm start: a trainer started from another's trained network measures what that network
+// does before it learns anything (its first unit's episodes then train it on); a network of
+// other layers is refused.
+TEST(Trainer, AWarmStartBeginsFromTheGivenNetwork) {
+  TrainConfig c = small();
+  const TrainResult trained = Trainer(corridors(), c, 1).run();
+  ASSERT_TRUE(trained.reached_threshold);
+  Trainer fresh(corridors(), c, 5);
+  const double untrained = fresh.evaluate(8, 500);
+  Trainer warm(corridors(), c, 5);
+  warm.start_from(trained.best_params);
+  EXPECT_EQ(warm.evaluate(8, 500), 1.0);
+  EXPECT_LT(untrained, 1.0);
+  TrainConfig other = c;
+  other.dqn.network = MlpShape{8, {16}, 3};
+  Trainer narrow(corridors(), other, 5);
+  EXPECT_THROW(narrow.start_from(trained.best_params), tsd::Error);
+  // Training goes on from it: the threshold is met in the first unit.
+  c.epsilon_start = c.epsilon_end;
+  Trainer on(corridors(), c, 5);
+  on.start_from(trained.best_params);
+  const TrainResult r = on.run();
+  EXPECT_EQ(r.units.size(), 1u);
+  EXPECT_TRUE(r.reached_threshold);
+}

@@ -244,3 +244,130 @@ TEST(Env, AGoalChainNeedsRoomForItsLegs) {
   }
   EXPECT_NO_THROW(PushEnv::sle(6, c));
 }
+
+namespace {
+
+/// An L-shaped corridor 3 m wide: along x from (0, 0) to (8, 0), then up to (8, 8).
+std::shared_ptr<const std::vector<Course>> l_course() {
+  Course c;
+  c.walls = {{{-1.5, -1.5}, {9.5, -1.5}, {9.5, 9.5}, {6.5, 9.5}, {6.5, 1.5}, {-1.5, 1.5}}};
+  c.route = {{0, 0}, {2, 0}, {4, 0}, {6, 0}, {8, 0}, {8, 2}, {8, 4}, {8, 6}, {8, 8}};
+  return std::make_shared<const std::vector<Course>>(std::vector<Course>{c});
+}
+
+bool is_route_point(const Course& c, Vec2 p, double tol) {
+  for (Vec2 q : c.route) {
+    if (distance(p, q) <= tol) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// A course episode: the pallet at a point of the route, the goal the route's next point, the
+// course's walls; a reached goal gives way to the route's next point (never a random one), and
+// the episode succeeds after goal_chain of them.
+TEST(Env, ACourseEpisodeFollowsItsRoute) {
+  EnvConfig c;
+  c.goal_chain = 3;
+  c.course_fraction = 1.0;
+  const auto courses = l_course();
+  const Course& course = courses->front();
+  auto env = PushEnv::sle(12, c);
+  env->set_courses(courses);
+  ScriptedPusher pusher(c.sim);
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    env->reset(seed);
+    ASSERT_TRUE(env->on_course());
+    EXPECT_EQ(env->walls().front().size(), course.walls.front().size());
+    EXPECT_TRUE(is_route_point(course, env->world().pallet().p, 1e-9));
+    EXPECT_TRUE(is_route_point(course, env->goal(), 1e-9));
+    EXPECT_NEAR(distance(env->world().pallet().p, env->goal()), 2.0, 1e-9);
+    pusher.reset();
+    int goals = 1;
+    Vec2 goal = env->goal();
+    for (;;) {
+      const StepOutcome out =
+          env->step(pusher.act(env->world().robot(), env->world().pallet(), env->goal()));
+      if (distance(env->goal(), goal) > 0) {
+        EXPECT_TRUE(is_route_point(course, env->goal(), 1e-9));
+        EXPECT_NEAR(distance(env->goal(), goal), 2.0, 1e-9);  // the route's next point
+        goal = env->goal();
+        ++goals;
+      }
+      if (out.terminated || out.truncated) {
+        if (out.reason == "success") {
+          ++successes;
+          // Three goals, or fewer when the leg drawn was near the route's end.
+          EXPECT_LE(goals, 3);
+          EXPECT_TRUE(goals == 3 || distance(goal, course.route.back()) < 1e-9) << seed;
+        }
+        break;
+      }
+    }
+  }
+  EXPECT_GE(successes, 4);
+}
+
+// Courses change nothing when there are none: the SLE's episodes are bit for bit the paper's.
+// With half the episodes on courses both kinds come, and an SLE episode after a course one has
+// the SLE's walls and goal again.
+TEST(Env, CoursesLeaveTheSleAsItWas) {
+  EnvConfig c;
+  auto plain = PushEnv::sle(12, c);
+  auto with_none = PushEnv::sle(12, c);
+  with_none->set_courses(std::make_shared<const std::vector<Course>>());
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    EXPECT_EQ(plain->reset(seed), with_none->reset(seed));
+    EXPECT_FALSE(with_none->on_course());
+  }
+  c.course_fraction = 0.5;
+  auto mixed = PushEnv::sle(12, c);
+  mixed->set_courses(l_course());
+  int on = 0;
+  int off = 0;
+  bool sle_after_course = false;
+  bool last_on = false;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    mixed->reset(seed);
+    if (mixed->on_course()) {
+      ++on;
+    } else {
+      ++off;
+      EXPECT_EQ(mixed->walls().front().size(), 4u);
+      const Vec2 p = mixed->world().pallet().p;
+      EXPECT_LT(std::max(std::abs(p.x), std::abs(p.y)), 6.0);
+      EXPECT_EQ(distance(mixed->goal(), {0, 0}), 0.0);
+      sle_after_course = sle_after_course || last_on;
+    }
+    last_on = mixed->on_course();
+  }
+  EXPECT_GT(on, 10);
+  EXPECT_GT(off, 10);
+  EXPECT_TRUE(sle_after_course);
+  // Another thread's environment has the courses too.
+  auto other = mixed->fresh();
+  int other_on = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    other->reset(seed);
+    other_on += other->on_course() ? 1 : 0;
+  }
+  EXPECT_EQ(other_on, on);
+}
+
+TEST(Env, ABadCourseIsRefused) {
+  EnvConfig c;
+  auto env = PushEnv::sle(12, c);
+  Course one_point;
+  one_point.walls = l_course()->front().walls;
+  one_point.route = {{0, 0}};
+  try {
+    env->set_courses(std::make_shared<const std::vector<Course>>(std::vector<Course>{one_point}));
+    ADD_FAILURE() << "a route of one point has no leg";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "course 0");
+  }
+  c.course_fraction = 1.5;
+  EXPECT_THROW(PushEnv::sle(12, c), Error);
+}

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
+#include "tsd/core/error.hpp"
 #include "tsd/learning/presets.hpp"
 #include "tsd/sim/push_env.hpp"
+#include "tsd/training/courses.hpp"
 #include "tsd/training/sle_training.hpp"
 
 using namespace tsd;
@@ -62,5 +65,75 @@ TEST(SleTraining, TwoThreadsSameRun) {
   EXPECT_EQ(a.takeovers, b.takeovers);
   for (std::size_t l = 0; l < a.best_params.weights.size(); ++l) {
     EXPECT_EQ(a.best_params.weights[l], b.best_params.weights[l]);
+  }
+}
+
+// Training courses: as many as asked, the same for a spec, each route starting at its
+// corridor's start with legs of at most L_max, every point inside the corridor; a bad spec is
+// refused naming the field.
+TEST(Courses, ASpecGivesItsCourses) {
+  training::CourseSpec spec;
+  spec.count = 20;
+  spec.seed = 3;
+  const std::vector<sim::Course> a = training::make_courses(spec);
+  const std::vector<sim::Course> b = training::make_courses(spec);
+  ASSERT_EQ(a.size(), 20u);
+  ASSERT_EQ(b.size(), 20u);
+  int turns = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].route.size(), b[i].route.size());
+    for (std::size_t k = 0; k < a[i].route.size(); ++k) {
+      EXPECT_EQ(a[i].route[k].x, b[i].route[k].x);
+      EXPECT_EQ(a[i].route[k].y, b[i].route[k].y);
+    }
+    ASSERT_GE(a[i].route.size(), 2u);
+    ASSERT_FALSE(a[i].walls.empty());
+    for (std::size_t k = 1; k < a[i].route.size(); ++k) {
+      EXPECT_LE(distance(a[i].route[k - 1], a[i].route[k]), spec.lmax_m + 1e-9);
+      if (k + 1 < a[i].route.size()) {
+        const Vec2 u = a[i].route[k] - a[i].route[k - 1];
+        const Vec2 v = a[i].route[k + 1] - a[i].route[k];
+        const double cross = u.x * v.y - u.y * v.x;
+        const double dot = u.x * v.x + u.y * v.y;
+        if (std::abs(std::atan2(cross, dot)) > 0.5) ++turns;
+      }
+    }
+  }
+  EXPECT_GT(turns, 20) << "random corridors turn";
+  spec.seed = 4;
+  EXPECT_NE(training::make_courses(spec).front().route.size() * 1000 +
+                training::make_courses(spec)[1].route.size(),
+            a.front().route.size() * 1000 + a[1].route.size());
+  spec.min_width_m = 0;
+  try {
+    training::make_courses(spec);
+    ADD_FAILURE() << "a corridor of no width";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "course width");
+  }
+}
+
+// A pushing environment with courses is what a course run trains in: the pallet of a course
+// episode starts inside that course's corridor.
+TEST(Courses, CourseEpisodesStartInTheirCorridor) {
+  training::CourseSpec spec;
+  spec.count = 10;
+  const auto courses =
+      std::make_shared<const std::vector<sim::Course>>(training::make_courses(spec));
+  sim::EnvConfig c;
+  c.goal_chain = 3;
+  c.course_fraction = 1.0;
+  auto env = sim::PushEnv::sle(12, c);
+  env->set_courses(courses);
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    env->reset(seed);
+    ASSERT_TRUE(env->on_course());
+    bool found = false;
+    for (const sim::Course& course : *courses) {
+      for (Vec2 p : course.route)
+        found = found || distance(p, env->world().pallet().p) < 1e-5;  // Box2D: float
+    }
+    EXPECT_TRUE(found) << seed;
+    EXPECT_GE(env->world().pallet_wall_gap(0.5), c.course_pallet_wall_gap_m - 1e-9) << seed;
   }
 }

@@ -85,6 +85,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
   if (r.courses.count > 0) j["courses"] = courses_json(r);
+  if (!r.init_model.empty()) j["init_model"] = r.init_model;
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -136,6 +137,25 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
   const std::string ckpt = (dir / kCheckpointFile).string();
+  std::string init_json;
+  if (!request.init_model.empty()) {
+    // The starting network, and where it came from (a resumed run has it in its checkpoint).
+    const modelio::LoadedModel init = modelio::load_model(request.init_model);
+    if (!request.resume) {
+      try {
+        trainer.start_from(init.net.params());
+      } catch (const Error& e) {
+        throw Error(ErrorKind::kUsage, request.init_model, e.what());
+      }
+    }
+    const nlohmann::json init_extra = nlohmann::json::parse(init.info.extra_json);
+    nlohmann::json j;
+    j["model"] = request.init_model;
+    j["command"] = init.info.command;
+    j["commit"] = init.info.commit;
+    if (init_extra.contains("training")) j["training"] = init_extra.at("training");
+    init_json = "\"init\":" + j.dump() + ",";
+  }
   if (request.resume) trainer.restore(read_file(ckpt));
   std::filesystem::create_directories(dir);
   // After every unit: the checkpoint, and what run it belongs to.
@@ -177,10 +197,11 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   info.act_epsilon = act_epsilon;
   info.extra_json = fmt::format(
       R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
-      request.preset, config_json(config), sim::world_json(request.world), extra_json, episodes,
-      out.result.units.size(), out.train_s, out.result.reached_threshold ? "true" : "false",
-      out.result.best_unit, out.result.best_success, out.result.demo_transitions,
-      out.result.takeovers, sim::summary_json(out.evaluation));
+      request.preset, config_json(config), sim::world_json(request.world), extra_json + init_json,
+      episodes, out.result.units.size(), out.train_s,
+      out.result.reached_threshold ? "true" : "false", out.result.best_unit,
+      out.result.best_success, out.result.demo_transitions, out.result.takeovers,
+      sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
   write_file_atomic((dir / "training.csv").string(), csv);
   std::filesystem::remove(ckpt);
@@ -254,6 +275,7 @@ SleTrainingOutcome resume_training(
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req);
+    if (j.contains("init_model")) req.init_model = j.at("init_model").get<std::string>();
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");

@@ -147,6 +147,11 @@ class Trainer {
   /// Restores checkpoint() of a trainer built with the same environment, config and seed.
   /// Throws Error(kInvalidData) when `bytes` is not such a checkpoint.
   void restore(const std::string& bytes);
+  /// Ours, a warm start (a curriculum: a skill learned in one task carried into another):
+  /// the active network starts as `params` instead of at random; the target and the average
+  /// start from it too, the optimiser and the memories from nothing. Before run() only.
+  /// Throws Error(kUsage) when the layer shapes differ from the config's network.
+  void start_from(const MlpParams& params);
   /// Wall time of training so far, s, across restores (updated after every unit).
   double elapsed_s() const { return elapsed_s_; }
   /// Units measured so far.

@@ -33,6 +33,9 @@ struct SleTrainingRequest {
   /// The spec's seed is the run's seed.
   CourseSpec courses;
   double course_fraction = 0.5;
+  /// Ours (`tsdtrain --init DIR`): start from this model's network instead of at random (a
+  /// curriculum: the SLE's skill carried on into the courses). Empty: at random (the paper).
+  std::string init_model;
   /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
   std::vector<std::string> overrides;
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
