@@ -54,9 +54,29 @@ int main(int argc, char** argv) {
       ->default_val(config.pallet_wall_gap_m)
       ->check(CLI::Range(0.0, 10.0));
 
+  app.add_option("--goal-chain", config.goal_chain,
+                 "goals per SLE episode, as tsdtrain --goal-chain (1: the paper)")
+      ->check(CLI::Range(1, 100));
+  int courses = 0;
+  app.add_option("--courses", courses,
+                 "also run episodes on N random corridors along their routes, as tsdtrain "
+                 "--courses (drawn from --seed)")
+      ->check(CLI::Range(0, 100000));
+  app.add_option("--course-fraction", config.course_fraction,
+                 "share of the episodes on a course, with --courses")
+      ->default_val(config.course_fraction)
+      ->check(CLI::Range(0.0, 1.0));
+
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     if (sle_opt->count() == 0 && map_opt->count() == 0) {
       throw Error(ErrorKind::kUsage, "", "give --sle L or --map MAP");
+    }
+    if ((courses > 0 || config.goal_chain != 1) && sle_opt->count() == 0) {
+      throw Error(ErrorKind::kUsage, courses > 0 ? "--courses" : "--goal-chain",
+                  "goes with --sle (a map has its own goal)");
+    }
+    if (courses > 0 && !svg_path.empty()) {
+      throw Error(ErrorKind::kUsage, "--svg", "draws one arena: not with --courses");
     }
     if (!world_path.empty()) config.sim = sim::read_world_file(world_path);
     sim::PolicyFactory policy;
@@ -81,6 +101,14 @@ int main(int argc, char** argv) {
     if (sle_opt->count() > 0) {
       env = sim::PushEnv::sle(sle, config);
       where = fmt::format("{:g} m SLE", sle);
+      if (courses > 0) {
+        training::CourseSpec spec;
+        spec.count = courses;
+        spec.seed = seed;
+        env->set_courses(
+            std::make_shared<const std::vector<sim::Course>>(training::make_courses(spec)));
+        where += fmt::format(" and {} courses", courses);
+      }
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
       if (!map.start || !map.goal) {

@@ -31,6 +31,12 @@ check "--threads 2: the same summary apart from wall time" cmp -s <(sed 's/"wall
   <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
 run --sle 6 --policy scripted --episodes 2 --threads 0
 check "--threads 0: exit 64" is_rc 64
+run --sle 12 --policy scripted --courses 3 --course-fraction 1 --goal-chain 2 --episodes 4 --seed 2 --json
+check "courses: exit 0, the scripted pusher gets through" "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["trials"]==4 and d["successes"]>=3 else 1)' "$T/out"
+run --sle 12 --policy scripted --courses 3 --episodes 2 --svg "$T/c.svg"
+check "--courses with --svg: exit 64" one_line "not with --courses"
+run --map "$MAPS/corridor.wkt" --policy scripted --courses 3 --episodes 2
+check "--courses with --map: exit 64" one_line "goes with --sle"
 run --sle 8 --policy random --episodes 5 --json --svg "$T/t.svg"
 check "random with --svg: exit 0" is_rc 0
 check "random: summary" json_ok 5

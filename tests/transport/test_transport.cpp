@@ -161,6 +161,26 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
 }
 
+// A robot that reverses until its back is at a wall (or the pallet it shoves is) cannot be
+// backed out of it: the recovery drives it forward out instead, so every recovery moves it.
+TEST(Transport, ARecoveryDrivesForwardWhenReversingIsBlocked) {
+  const TransportTask task = corridor_task();
+  TransportConfig c;
+  c.stall_steps = 60;
+  const auto recovered = run_trials(task, constant(sim::kB), c, 3, 1, 1, {}, {});
+  c.recovery = false;
+  c.leg_step_limit = 60 + 4 * 300;  // as long as the recovered trials, or longer
+  const auto left = run_trials(task, constant(sim::kB), c, 3, 1, 1, {}, {});
+  for (std::size_t i = 0; i < 3; ++i) {
+    const TrialRecord& a = recovered.records[i];
+    const TrialRecord& b = left.records[i];
+    EXPECT_EQ(a.recoveries, c.max_recoveries);
+    EXPECT_LE(a.steps, b.steps);
+    // Out (forward, about 0.6 m) and back to the wall after each of the three recoveries.
+    EXPECT_GT(a.robot_distance_m, b.robot_distance_m + 3 * 2 * 0.4) << i;
+  }
+}
+
 TEST(Transport, ShardSpecsAreChecked) {
   EXPECT_EQ(parse_shard("1/3").index, 1u);
   EXPECT_EQ(parse_shard("1/3").count, 3u);

@@ -61,6 +61,9 @@ std::uint64_t trial_seed(std::uint64_t seed, std::size_t index) {
 
 namespace {
 
+/// m, a recovery step that moves the robot less than this did not get it out.
+constexpr double kStuckStep = 0.01;
+
 /// Where the pallet is in the current leg, and whether it is stalled.
 struct LegWatch {
   int steps = 0;
@@ -161,10 +164,16 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
             ? static_cast<int>(rng() % static_cast<std::uint64_t>(2 * config.max_turn_steps + 1)) -
                   config.max_turn_steps
             : 0;
+    // A robot whose back is at a wall cannot reverse out: it drives forward out instead.
+    std::size_t out_of = sim::kB;
     for (int i = 0; i < config.backoff_steps + std::abs(turn); ++i) {
-      const std::size_t a = i < config.backoff_steps ? sim::kB : (turn > 0 ? sim::kLT : sim::kRT);
-      obs = env.step(a).observation;
+      const bool backing = i < config.backoff_steps;
+      const Vec2 before = env.world().robot().p;
+      obs = env.step(backing ? out_of : (turn > 0 ? sim::kLT : sim::kRT)).observation;
       keep();
+      if (backing && out_of == sim::kB && distance(before, env.world().robot().p) < kStuckStep) {
+        out_of = sim::kF;
+      }
     }
     if (task.replan) {
       if (auto fresh = task.replan(env.world().pallet().p); fresh && !fresh->empty()) {
