@@ -60,20 +60,22 @@ lines = [
     "",
     "### Table 3: training in the SLE",
     "",
-    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours, greedy | ours: episodes the learner saw | ours: wall time | scripted pusher | ours, every start | scripted, every start |",
+    "| SLE | paper: success | paper: episodes | ours: success (fresh seeds) | ours: 1,000 fresh | ours: episodes the learner saw | ours: wall time | scripted pusher | ours, every start | scripted, every start |",
     "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
 ]
 for s in (6, 8, 12):
     with open(f"models/sle{s}/model.json") as f:
         meta = json.load(f)
     ev = load(f"table3_sle{s}")
-    eg = load(f"table3_sle{s}_greedy")
+    eg = load(f"table3_sle{s}_1000")
     sc = load(f"table3_scripted{s}")
     tr = meta["training"]
     ea = load(f"table3_sle{s}_all")
     sa = load(f"table3_scripted{s}_all")
     # Every episode the learner saw: its own, and the scripted pusher's demonstrations.
-    seen = str(tr["episodes"])
+    seen = f"{tr['episodes']:,}"
+    if meta.get("goal_chain", 1) > 1:
+        seen += f" (chains of {meta['goal_chain']} goals)"
     demos = meta.get("config", {}).get("demo_episodes", 0)
     if demos:
         seen = (f"{tr['episodes'] + demos}: {tr['episodes']} own + {demos} demonstrated, "
@@ -82,11 +84,12 @@ for s in (6, 8, 12):
                  f"{eg['successes']}/{eg['trials']} | {seen} | {tr['wall_s'] / 60:.1f} min | {sc['successes']}/{sc['trials']} | "
                  f"{ea['successes']}/{ea['trials']} | {sa['successes']}/{sa['trials']} |")
 lines += ["", "Ours: `tsdtrain --eval models/sleL --sle L --trials 100 --seed 2023` (episodes the",
-          "training never saw), acting as the model records (a random action 3 % of the time,",
-          "`act_epsilon`); greedy: the same with `--act-epsilon 0`; episodes and wall time from the model's `model.json`. The",
-          "fast preset learns from demonstrations: before its own episodes it collects the scripted",
-          "pusher's, pre-trains on them alone (`pretrain_updates` in `model.json`), lets the pusher take over a stalled",
-          "agent (`models/README.md`); the paper's column counts plain DQN episodes. The pallet starts with",
+          "training never saw; one goal per episode, as the paper's SLE), the model acting greedily as it",
+          "records (`act_epsilon` 0); \"1,000 fresh\": the same with `--trials 1000`; episodes and wall time",
+          "from the model's `model.json`. The models learned by reinforcement alone (`--preset rl",
+          "--goal-chain 3`: hindsight replay, chains of three goals; no demonstrations, no pre-training,",
+          "no take-over, no scripted pusher; `models/README.md`); the paper's column counts plain DQN",
+          "episodes of one goal. The pallet starts with",
           "its footprint at least 0.506 m from the walls, so the robot can drive round it; \"every",
           "start\" (`tsdsim --start-gap 0.05`) lets it start against a wall, where some starts can",
           "only be reached through a slot narrower than the robot (`docs/paper-mapping.md`).", "",
@@ -113,8 +116,8 @@ lines += ["", "### Table 5: transport via sub-goals", "",
           "limit). \"ours\": `tsdtransport`'s defaults — the same midpoints with every turn moved to give",
           "the robot 0.5 m more room round the pallet (`--turn-room 0.5`), recovery when a leg fails",
           "(after 400 steps without 0.1 m of progress, or at the step limit: back off, turn a random",
-          "amount, re-plan from the pallet; at most 3 times per leg), and the model's recorded random",
-          "actions (3 %).",
+          "amount — or forward, when reversing is blocked — re-plan from the pallet; at most 3 times",
+          "per leg), the model acting greedily as it records.",
           "", "| environment | SLE | L_max^w | paper: success | paper: object / robot | as the paper: success | as the paper: object / robot | ours: success | ours: object / robot |",
           "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
@@ -133,14 +136,15 @@ for key, title in MAPS:
         d = load(f"t5_{key}_scripted_{l}")
         o, r = travel(d)
         lines.append(f"| {title} | {l} m | {rate(d)} | {o} / {r} |")
-lines += ["", "What each of our changes does alone (12 m model, L_max 2 m, `--method paper`):", "",
-          "| environment | none (as the paper) | random actions only | turn room only | recovery only | turn room and recovery, greedy | all three (ours) |",
+lines += ["", "What each of our changes does alone (12 m model, L_max 2 m, `--method paper`; random",
+          "actions: `--act-epsilon 0.03`):", "",
+          "| environment | none (as the paper) | random actions only | turn room only | recovery only | turn room and recovery, greedy (ours) | all three |",
           "| --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
     cells = [rate(load(f"t5_{key}_paper_12_2")), rate(load(f"abl_{key}_eps_only")),
              rate(load(f"abl_{key}_room_only")),
-             rate(load(f"abl_{key}_recovery_only")), rate(load(f"abl_{key}_greedy")),
-             rate(load(f"t5_{key}_ours_12_2"))]
+             rate(load(f"abl_{key}_recovery_only")), rate(load(f"t5_{key}_ours_12_2")),
+             rate(load(f"abl_{key}_all"))]
     lines.append(f"| {title} | " + " | ".join(cells) + " |")
 def speed(d):
     if d.get("failed") or d["successes"] == 0 or not d["mean_time_s"]:
@@ -148,29 +152,30 @@ def speed(d):
     return f"{d['mean_object_distance_m'] / d['mean_time_s']:.3f} m/s"
 
 
-lines += ["", "### The reinforcement-learning-only 12 m model in transport", "",
-          "`models/sle12-rl` (`--preset rl --goal-chain 3`: no demonstrations, no take-over; greedy) beside",
-          "the shipped `models/sle12` (demonstrations). \"as the paper\" as above, both greedy; \"ours\"",
-          "`tsdtransport`'s defaults at L_max 2 m (each model acting as it records: `sle12` with 3 %",
-          "random actions, `sle12-rl` greedily). Pallet speed: the pallet's travel over the time, over",
-          "successful trials.", "",
-          "| environment | L_max^w | paper: success | as the paper: `sle12` | as the paper: `sle12-rl` | `sle12-rl`: object / robot | `sle12-rl`: pallet speed | `sle12`: pallet speed |",
+lines += ["", "### The demonstrations model in transport", "",
+          "The shipped `models/sle12` (reinforcement learning alone, greedy) beside the model of the fast",
+          "preset that was the default before 2026-12-18 (`tsdtrain --sle 12 --out out/reproduce/demo_sle12",
+          "--seed 1`: the scripted pusher's demonstrations, pre-training and take-overs; it records 3 %",
+          "random actions). \"as the paper\" as above, both greedy; \"ours\" `tsdtransport`'s defaults at",
+          "L_max 2 m, each model acting as it records. Pallet speed: the pallet's travel over the time,",
+          "over successful trials.", "",
+          "| environment | L_max^w | paper: success | as the paper: `sle12` | as the paper: demonstrations | `sle12`: object / robot | `sle12`: pallet speed | demonstrations: pallet speed |",
           "| --- | --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
     for l in (2, 4):
         pr, _, _ = paper_cell(PAPER5[key][CONFIGS.index((12, l))])
         a = load(f"t5_{key}_paper_12_{l}")
-        b = load(f"rl_{key}_paper_12_{l}")
-        bo, br = travel(b)
-        lines.append(f"| {title} | {l} m | {pr} | {rate(a)} | {rate(b)} | {bo} / {br} | {speed(b)} | {speed(a)} |")
-lines += ["", "| environment | ours: `sle12` | ours: `sle12-rl` | `sle12-rl`: object / robot | `sle12-rl`: pallet speed | `sle12`: object / robot | `sle12`: pallet speed |",
+        b = load(f"demo_{key}_paper_12_{l}")
+        ao, ar = travel(a)
+        lines.append(f"| {title} | {l} m | {pr} | {rate(a)} | {rate(b)} | {ao} / {ar} | {speed(a)} | {speed(b)} |")
+lines += ["", "| environment | ours: `sle12` | ours: demonstrations | `sle12`: object / robot | `sle12`: pallet speed | demonstrations: object / robot | demonstrations: pallet speed |",
           "| --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
     a = load(f"t5_{key}_ours_12_2")
-    b = load(f"rl_{key}_ours_12_2")
+    b = load(f"demo_{key}_ours_12_2")
     ao, ar = travel(a)
     bo, br = travel(b)
-    lines.append(f"| {title} | {rate(a)} | {rate(b)} | {bo} / {br} | {speed(b)} | {ao} / {ar} | {speed(a)} |")
+    lines.append(f"| {title} | {rate(a)} | {rate(b)} | {ao} / {ar} | {speed(a)} | {bo} / {br} | {speed(b)} |")
 lines += ["", "### Maps never tuned on (generated by `build/tests/make_maps`)", "",
           "`tsdtransport`'s defaults (`--method paper`, falling back to `auto` where the midpoint graph",
           "does not connect; turn room; recovery).", "",

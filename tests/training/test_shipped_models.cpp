@@ -1,5 +1,5 @@
-// The shipped models (models/sle6, sle8, sle12, and the reinforcement-learning-only sle6-rl,
-// sle8-rl and sle12-rl) still push: each is re-evaluated on a few seeded
+// The shipped models (models/sle6, sle8 and sle12, learned by reinforcement alone) still push:
+// each is re-evaluated on a few seeded
 // episodes of its SLE, so a change to the simulator, the observation or the model format that
 // breaks them is caught. Their full evaluation is in their model.json and docs/results.md.
 
@@ -46,18 +46,16 @@ TEST_P(ShippedModel, PushesInItsSle) {
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
                          ::testing::Values(Shipped{"sle6", 6}, Shipped{"sle8", 8},
-                                           Shipped{"sle12", 12}, Shipped{"sle6-rl", 6},
-                                           Shipped{"sle8-rl", 8}, Shipped{"sle12-rl", 12}),
+                                           Shipped{"sle12", 12}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
 
-// The reinforcement-learning-only models were trained with no teacher of any kind, and act
-// greedily.
-TEST(ShippedModel, RlModelsLearnedAlone) {
-  for (const char* name : {"sle6-rl", "sle8-rl", "sle12-rl"}) {
+// The shipped models were trained with no teacher of any kind, and act greedily.
+TEST(ShippedModel, TheyLearnedAlone) {
+  for (const char* name : {"sle6", "sle8", "sle12"}) {
     std::ifstream meta(std::string(TSD_MODELS_DIR) + "/" + name + "/model.json");
     const nlohmann::json j = nlohmann::json::parse(meta);
     EXPECT_EQ(j.at("preset"), "rl") << name;
