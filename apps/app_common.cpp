@@ -26,6 +26,18 @@ void add_act_epsilon_flag(CLI::App& app, double& value) {
       ->check(CLI::Range(0.0, 1.0));
 }
 
+CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction) {
+  app.add_option("--courses", courses,
+                 "ours: also run episodes on N random corridors (2-5 legs, 2.5-4 m wide) along "
+                 "the route tsdtransport would push through each (0: the SLE alone, the paper)")
+      ->check(CLI::Range(0, 100000));
+  return app
+      .add_option("--course-fraction", fraction,
+                  "share of the episodes on a course, with --courses")
+      ->check(CLI::Range(0.0, 1.0))
+      ->default_val(fraction);
+}
+
 Vec2 parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');
   auto number = [&](const std::string& s) {

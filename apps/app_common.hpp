@@ -46,6 +46,10 @@ inline std::optional<double> act_epsilon_override(double value) {
   return value < 0 ? std::nullopt : std::optional<double>(value);
 }
 
+/// Adds --courses N and --course-fraction F (training courses, ours: random corridors along
+/// their routes; drawn from the program's --seed); returns --course-fraction's option.
+CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction);
+
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,
                  const std::string& message);

@@ -58,14 +58,7 @@ int main(int argc, char** argv) {
                  "goals per SLE episode, as tsdtrain --goal-chain (1: the paper)")
       ->check(CLI::Range(1, 100));
   int courses = 0;
-  app.add_option("--courses", courses,
-                 "also run episodes on N random corridors along their routes, as tsdtrain "
-                 "--courses (drawn from --seed)")
-      ->check(CLI::Range(0, 100000));
-  app.add_option("--course-fraction", config.course_fraction,
-                 "share of the episodes on a course, with --courses")
-      ->default_val(config.course_fraction)
-      ->check(CLI::Range(0.0, 1.0));
+  CLI::Option* fraction_opt = tsd::apps::add_course_flags(app, courses, config.course_fraction);
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     if (sle_opt->count() == 0 && map_opt->count() == 0) {
@@ -74,6 +67,9 @@ int main(int argc, char** argv) {
     if ((courses > 0 || config.goal_chain != 1) && sle_opt->count() == 0) {
       throw Error(ErrorKind::kUsage, courses > 0 ? "--courses" : "--goal-chain",
                   "goes with --sle (a map has its own goal)");
+    }
+    if (fraction_opt->count() > 0 && courses == 0) {
+      throw Error(ErrorKind::kUsage, "--course-fraction", "goes with --courses N");
     }
     if (courses > 0 && !svg_path.empty()) {
       throw Error(ErrorKind::kUsage, "--svg", "draws one arena: not with --courses");
@@ -101,14 +97,8 @@ int main(int argc, char** argv) {
     if (sle_opt->count() > 0) {
       env = sim::PushEnv::sle(sle, config);
       where = fmt::format("{:g} m SLE", sle);
-      if (courses > 0) {
-        training::CourseSpec spec;
-        spec.count = courses;
-        spec.seed = seed;
-        env->set_courses(
-            std::make_shared<const std::vector<sim::Course>>(training::make_courses(spec)));
-        where += fmt::format(" and {} courses", courses);
-      }
+      env->set_courses(training::default_courses(courses, seed));
+      if (courses > 0) where += fmt::format(" and {} courses", courses);
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
       if (!map.start || !map.goal) {

@@ -59,15 +59,8 @@ int main(int argc, char** argv) {
                  "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
       ->check(CLI::Range(1, 100));
   int courses = 0;
-  app.add_option("--courses", courses,
-                 "ours: also train on N random corridors (2-5 legs, 2.5-4 m wide) along the route "
-                 "tsdtransport would push through each (0: the SLE alone, the paper)")
-      ->check(CLI::Range(0, 100000));
-  double course_fraction = 0.5;
-  auto* fraction_opt = app.add_option("--course-fraction", course_fraction,
-                                      "share of the episodes run on a course, with --courses")
-                           ->check(CLI::Range(0.0, 1.0))
-                           ->default_val(course_fraction);
+  double course_fraction = sim::EnvConfig{}.course_fraction;
+  CLI::Option* fraction_opt = tsd::apps::add_course_flags(app, courses, course_fraction);
   std::string init_model;
   app.add_option("--init", init_model,
                  "ours: start from this model directory's network instead of at random (its "
@@ -103,10 +96,12 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
     if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
                             !eval_dir.empty() || !world_path.empty() || !overrides.empty() ||
-                            goal_chain != 1 || courses != 0 || fraction_opt->count() > 0)) {
+                            goal_chain != 1 || courses != 0 || fraction_opt->count() > 0 ||
+                            !init_model.empty() || preset_opt->count() > 0 || max_units > 0)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world, --set, --goal-chain, --courses, --init or --eval with it");
+                  "--map, --world, --preset, --max-units, --set, --goal-chain, --courses, --init "
+                  "or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
@@ -146,13 +141,7 @@ int main(int argc, char** argv) {
       env_config.goal_chain = goal_chain;
       env_config.course_fraction = course_fraction;
       auto env = sim::PushEnv::sle(sle, env_config);
-      if (courses > 0) {
-        training::CourseSpec spec;
-        spec.count = courses;
-        spec.seed = seed;
-        env->set_courses(
-            std::make_shared<const std::vector<sim::Course>>(training::make_courses(spec)));
-      }
+      env->set_courses(training::default_courses(courses, seed));
       if (auto w = training::world_warning(eval_dir, world))
         std::cerr << program << ": " << *w << '\n';
       const sim::RolloutSummary s = sim::run_episodes(
@@ -221,9 +210,11 @@ int main(int argc, char** argv) {
     }
     if (bar) std::cerr << '\n';
     if (!quiet) {
-      std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}; {:.0f} s\n",
+      // A course run measures, and evaluates, on the SLE and its courses together.
+      std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}{}; {:.0f} s\n",
                                out_dir, out.result.best_unit, out.result.best_success,
-                               out.evaluation.successes, out.evaluation.trials, out.train_s);
+                               out.evaluation.successes, out.evaluation.trials,
+                               courses > 0 ? " (SLE and courses)" : "", out.train_s);
     }
     if (json) std::cout << sim::summary_json(out.evaluation) << '\n';
     return 0;

@@ -263,6 +263,8 @@ void Trainer::start_from(const MlpParams& params) {
                 "the starting network's layers differ from the config's network");
   }
   mine = params;
+  dqn_.sync_target();
+  average_.params() = params;
 }
 
 void Trainer::prepare() {

@@ -28,13 +28,16 @@ PAPER3 = {6: ("100/100", 2000), 8: ("99/100", 4000), 12: ("100/100", 8000)}
 
 
 def load(name):
-    with open(os.path.join(out, name + ".json")) as f:
+    path = os.path.join(out, name + ".json")
+    if not os.path.exists(path):  # a job not run (e.g. a Slurm array without the local steps)
+        return {"failed": True}
+    with open(path) as f:
         return json.load(f)
 
 
 def rate(d):
     if d.get("failed"):
-        return "no route"
+        return "failed or not run"
     return f"{d['successes']}/{d['trials']} ({d['success_rate']:.2f})"
 
 

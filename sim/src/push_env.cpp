@@ -109,7 +109,7 @@ std::unique_ptr<PushEnv> PushEnv::on_map(const geometry::PolygonData& polygon, V
 
 std::unique_ptr<PushEnv> PushEnv::fresh() const {
   // A chain's episodes start at its first goal, wherever this one's chain has got to.
-  const Vec2 goal = config_.goal_chain > 1 ? first_goal_ : goal_;
+  const Vec2 goal = config_.goal_chain > 1 || course_ != nullptr ? first_goal_ : goal_;
   std::unique_ptr<PushEnv> e(
       new PushEnv(config_, arena_walls_, goal, random_pallet_, pallet_start_));
   e->courses_ = courses_;
@@ -209,8 +209,10 @@ EpisodeStart PushEnv::start_on_course(std::mt19937_64& rng) {
 std::vector<float> PushEnv::reset(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   episode_courses_ = courses_;  // the course in use lives as long as its episode
-  // (Without courses no number is drawn here: the paper's episodes stay as they were.)
-  if (courses_ && uniform(rng, 0.0, 1.0) < config_.course_fraction) {
+  // The coin has a generator of its own: an episode in the arena is the paper's episode of the
+  // same seed, with or without courses.
+  std::mt19937_64 coin(seed ^ 0xC0'1D'C0'1DULL);
+  if (courses_ && uniform(coin, 0.0, 1.0) < config_.course_fraction) {
     const EpisodeStart start = start_on_course(rng);
     return begin(start);
   }

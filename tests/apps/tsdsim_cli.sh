@@ -37,6 +37,8 @@ run --sle 12 --policy scripted --courses 3 --episodes 2 --svg "$T/c.svg"
 check "--courses with --svg: exit 64" one_line "not with --courses"
 run --map "$MAPS/corridor.wkt" --policy scripted --courses 3 --episodes 2
 check "--courses with --map: exit 64" one_line "goes with --sle"
+run --sle 12 --policy scripted --course-fraction 0.5 --episodes 2
+check "--course-fraction without --courses: exit 64" one_line "goes with --courses"
 run --sle 8 --policy random --episodes 5 --json --svg "$T/t.svg"
 check "random with --svg: exit 0" is_rc 0
 check "random: summary" json_ok 5

@@ -67,6 +67,10 @@ run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --courses 3
 check "--courses with --end-to-end: exit 64" one_line "trains beside the SLE"
 run "$TSDTRAIN" --resume "$T/model" --courses 3
 check "--resume with --courses: exit 64" is_rc 64
+run "$TSDTRAIN" --resume "$T/model" --init "$T/model"
+check "--resume with --init: exit 64" one_line "give no"
+run "$TSDTRAIN" --resume "$T/model" --preset rl
+check "--resume with --preset: exit 64" one_line "give no"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --courses 3 --course-fraction 1 --goal-chain 2 --trials 3 --json
 check "--eval on courses: exit 0, 3 trials" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["trials"]==3 else 1)' "$T/out"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 2 --init "$T/model"

@@ -19,6 +19,12 @@ void CourseSpec::validate() const {
     throw Error(ErrorKind::kUsage, "course legs",
                 fmt::format("need 1 ≤ min ≤ max ≤ 50, got {} to {}", min_legs, max_legs));
   }
+  if (!(lmax_m > 0) || !std::isfinite(lmax_m) || !(turn_room_m >= 0) ||
+      !std::isfinite(turn_room_m)) {
+    throw Error(
+        ErrorKind::kUsage, "course route",
+        fmt::format("needs L_max > 0 and turn room ≥ 0, got {} and {} m", lmax_m, turn_room_m));
+  }
   if (!(min_width_m > 0) || !(max_width_m >= min_width_m) || !std::isfinite(max_width_m)) {
     throw Error(ErrorKind::kUsage, "course width",
                 fmt::format("needs 0 < min ≤ max, got {} to {} m", min_width_m, max_width_m));
@@ -58,6 +64,14 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
     out.push_back(std::move(c));
   }
   return out;
+}
+
+std::shared_ptr<const std::vector<sim::Course>> default_courses(int count, std::uint64_t seed) {
+  if (count == 0) return nullptr;
+  CourseSpec spec;
+  spec.count = count;
+  spec.seed = seed;
+  return std::make_shared<const std::vector<sim::Course>>(make_courses(spec));
 }
 
 }  // namespace tsd::training

@@ -85,7 +85,10 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
   if (r.courses.count > 0) j["courses"] = courses_json(r);
-  if (!r.init_model.empty()) j["init_model"] = r.init_model;
+  if (!r.init_model.empty()) {
+    j["init_model"] = r.init_model;
+    j["init"] = nlohmann::json::parse(r.init_record);
+  }
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -93,6 +96,26 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
                        {"goal", {task->goal.x, task->goal.y}}};
   }
   return j;
+}
+
+}  // namespace
+
+namespace {
+
+/// The request with init_record filled from init_model's model.json (a fresh run; a resumed
+/// one has it from its checkpoint).
+SleTrainingRequest with_init_record(const SleTrainingRequest& request) {
+  SleTrainingRequest r = request;
+  if (r.init_model.empty() || !r.init_record.empty()) return r;
+  const modelio::LoadedModel init = modelio::load_model(r.init_model);
+  const nlohmann::json extra = nlohmann::json::parse(init.info.extra_json);
+  nlohmann::json j;
+  j["model"] = r.init_model;
+  j["command"] = init.info.command;
+  j["commit"] = init.info.commit;
+  if (extra.contains("training")) j["training"] = extra.at("training");
+  r.init_record = j.dump();
+  return r;
 }
 
 }  // namespace
@@ -137,25 +160,17 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
   const std::string ckpt = (dir / kCheckpointFile).string();
-  std::string init_json;
-  if (!request.init_model.empty()) {
-    // The starting network, and where it came from (a resumed run has it in its checkpoint).
-    const modelio::LoadedModel init = modelio::load_model(request.init_model);
-    if (!request.resume) {
-      try {
-        trainer.start_from(init.net.params());
-      } catch (const Error& e) {
-        throw Error(ErrorKind::kUsage, request.init_model, e.what());
-      }
+  // A warm start (a resumed run has the network in its checkpoint, and the record with it).
+  if (!request.init_model.empty() && !request.resume) {
+    try {
+      trainer.start_from(modelio::load_model(request.init_model).net.params());
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kUsage) throw;
+      throw Error(ErrorKind::kUsage, request.init_model, e.what());
     }
-    const nlohmann::json init_extra = nlohmann::json::parse(init.info.extra_json);
-    nlohmann::json j;
-    j["model"] = request.init_model;
-    j["command"] = init.info.command;
-    j["commit"] = init.info.commit;
-    if (init_extra.contains("training")) j["training"] = init_extra.at("training");
-    init_json = "\"init\":" + j.dump() + ",";
   }
+  const std::string init_json =
+      request.init_model.empty() ? std::string() : "\"init\":" + request.init_record + ",";
   if (request.resume) trainer.restore(read_file(ckpt));
   std::filesystem::create_directories(dir);
   // After every unit: the checkpoint, and what run it belongs to.
@@ -212,8 +227,9 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
 }  // namespace
 
 SleTrainingOutcome train_in_sle(
-    const SleTrainingRequest& request,
+    const SleTrainingRequest& given,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  const SleTrainingRequest request = with_init_record(given);
   const double side = request.sle_m;
   sim::EnvConfig env;
   env.sim = request.world;
@@ -237,8 +253,9 @@ SleTrainingOutcome train_in_sle(
 }
 
 SleTrainingOutcome train_end_to_end(
-    const SleTrainingRequest& request, const EndToEndTask& task,
+    const SleTrainingRequest& given, const EndToEndTask& task,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  const SleTrainingRequest request = with_init_record(given);
   sim::EnvConfig config;
   config.sim = request.world;
   config.mdp.max_steps = kEndToEndSteps;
@@ -275,7 +292,10 @@ SleTrainingOutcome resume_training(
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req);
-    if (j.contains("init_model")) req.init_model = j.at("init_model").get<std::string>();
+    if (j.contains("init_model")) {
+      req.init_model = j.at("init_model").get<std::string>();
+      req.init_record = j.at("init").dump();
+    }
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");

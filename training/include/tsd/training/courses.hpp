@@ -3,6 +3,7 @@
 // so that the pushing skill meets turns and walls in training as it does in a map.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tsd/sim/push_env.hpp"
@@ -29,5 +30,9 @@ struct CourseSpec {
 /// midpoint graph does not connect, as tsdtransport does); a corridor with no route is drawn
 /// again. Deterministic for a spec.
 std::vector<sim::Course> make_courses(const CourseSpec& spec);
+
+/// `count` courses of the default spec drawn from `seed`, shared (for PushEnv::set_courses);
+/// null for 0.
+std::shared_ptr<const std::vector<sim::Course>> default_courses(int count, std::uint64_t seed);
 
 }  // namespace tsd::training

@@ -36,6 +36,9 @@ struct SleTrainingRequest {
   /// Ours (`tsdtrain --init DIR`): start from this model's network instead of at random (a
   /// curriculum: the SLE's skill carried on into the courses). Empty: at random (the paper).
   std::string init_model;
+  /// Where init_model came from (its command, commit and training, JSON), as model.json's
+  /// `init` records it; filled from init_model by training, kept in the checkpoint.
+  std::string init_record;
   /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
   std::vector<std::string> overrides;
   /// Continue from out_dir's checkpoint (written after every unit, removed at the end).
