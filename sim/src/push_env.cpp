@@ -191,9 +191,8 @@ EpisodeStart PushEnv::start_on_course(std::mt19937_64& rng) {
     const Course& c = (*courses_)[uniform_index(rng, courses_->size())];
     const std::size_t j = uniform_index(rng, c.route.size() - 1);
     walls_ = c.walls;
-    walls_are_arena_ = false;
     bounds_ = bounds_of(walls_);
-    course_ = &c;
+    course_ = std::shared_ptr<const Course>(courses_, &c);
     course_goal_ = j + 1;
     goal_ = c.route[course_goal_];
     world_ = std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0},
@@ -208,7 +207,6 @@ EpisodeStart PushEnv::start_on_course(std::mt19937_64& rng) {
 
 std::vector<float> PushEnv::reset(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  episode_courses_ = courses_;  // the course in use lives as long as its episode
   // The coin has a generator of its own: an episode in the arena is the paper's episode of the
   // same seed, with or without courses.
   std::mt19937_64 coin(seed ^ 0xC0'1D'C0'1DULL);
@@ -233,12 +231,11 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
 }
 
 void PushEnv::use_arena() {
-  if (course_ != nullptr) goal_ = first_goal_;  // a course moved it
-  course_ = nullptr;
-  if (walls_are_arena_) return;
+  if (course_ == nullptr) return;
+  goal_ = first_goal_;  // the course moved it, and its walls
   walls_ = arena_walls_;
   bounds_ = arena_bounds_;
-  walls_are_arena_ = true;
+  course_.reset();
 }
 
 Vec2 PushEnv::next_goal(Vec2 from) {

@@ -93,9 +93,7 @@ TEST(Courses, ASpecGivesItsCourses) {
       if (k + 1 < a[i].route.size()) {
         const Vec2 u = a[i].route[k] - a[i].route[k - 1];
         const Vec2 v = a[i].route[k + 1] - a[i].route[k];
-        const double cross = u.x * v.y - u.y * v.x;
-        const double dot = u.x * v.x + u.y * v.y;
-        if (std::abs(std::atan2(cross, dot)) > 0.5) ++turns;
+        if (std::abs(std::atan2(cross(u, v), dot(u, v))) > 0.5) ++turns;
       }
     }
   }

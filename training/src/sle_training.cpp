@@ -85,10 +85,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
   if (r.courses.count > 0) j["courses"] = courses_json(r);
-  if (!r.init_model.empty()) {
-    j["init_model"] = r.init_model;
-    j["init"] = nlohmann::json::parse(r.init_record);
-  }
+  if (!r.init_model.empty()) j["init_model"] = r.init_model;
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
   if (task != nullptr) {
     j["end_to_end"] = {{"map", task->map_name},
@@ -96,26 +93,6 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
                        {"goal", {task->goal.x, task->goal.y}}};
   }
   return j;
-}
-
-}  // namespace
-
-namespace {
-
-/// The request with init_record filled from init_model's model.json (a fresh run; a resumed
-/// one has it from its checkpoint).
-SleTrainingRequest with_init_record(const SleTrainingRequest& request) {
-  SleTrainingRequest r = request;
-  if (r.init_model.empty() || !r.init_record.empty()) return r;
-  const modelio::LoadedModel init = modelio::load_model(r.init_model);
-  const nlohmann::json extra = nlohmann::json::parse(init.info.extra_json);
-  nlohmann::json j;
-  j["model"] = r.init_model;
-  j["command"] = init.info.command;
-  j["commit"] = init.info.commit;
-  if (extra.contains("training")) j["training"] = extra.at("training");
-  r.init_record = j.dump();
-  return r;
 }
 
 }  // namespace
@@ -160,23 +137,35 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
   const std::string ckpt = (dir / kCheckpointFile).string();
-  // A warm start (a resumed run has the network in its checkpoint, and the record with it).
+  // A warm start, and where it came from (a resumed run has the network in its checkpoint,
+  // and the record in the checkpoint's json).
+  nlohmann::json run_json = request_json;
+  std::string init_record = request.init_record;
   if (!request.init_model.empty() && !request.resume) {
+    const modelio::LoadedModel init = modelio::load_model(request.init_model);
     try {
-      trainer.start_from(modelio::load_model(request.init_model).net.params());
+      trainer.start_from(init.net.params());
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kUsage) throw;
       throw Error(ErrorKind::kUsage, request.init_model, e.what());
     }
+    const nlohmann::json extra = nlohmann::json::parse(init.info.extra_json);
+    nlohmann::json j;
+    j["model"] = request.init_model;
+    j["command"] = init.info.command;
+    j["commit"] = init.info.commit;
+    if (extra.contains("training")) j["training"] = extra.at("training");
+    run_json["init"] = j;
+    init_record = j.dump();
   }
   const std::string init_json =
-      request.init_model.empty() ? std::string() : "\"init\":" + request.init_record + ",";
+      init_record.empty() ? std::string() : "\"init\":" + init_record + ",";
   if (request.resume) trainer.restore(read_file(ckpt));
   std::filesystem::create_directories(dir);
   // After every unit: the checkpoint, and what run it belongs to.
   auto save_checkpoint = [&](const learning::Trainer& t) {
     write_files_atomic(
-        {{ckpt, t.checkpoint()}, {(dir / kCheckpointInfo).string(), request_json.dump(2) + "\n"}});
+        {{ckpt, t.checkpoint()}, {(dir / kCheckpointInfo).string(), run_json.dump(2) + "\n"}});
   };
   SleTrainingOutcome out;
   out.result = trainer.run(on_episode, save_checkpoint);
@@ -227,9 +216,8 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
 }  // namespace
 
 SleTrainingOutcome train_in_sle(
-    const SleTrainingRequest& given,
+    const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
-  const SleTrainingRequest request = with_init_record(given);
   const double side = request.sle_m;
   sim::EnvConfig env;
   env.sim = request.world;
@@ -253,9 +241,8 @@ SleTrainingOutcome train_in_sle(
 }
 
 SleTrainingOutcome train_end_to_end(
-    const SleTrainingRequest& given, const EndToEndTask& task,
+    const SleTrainingRequest& request, const EndToEndTask& task,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
-  const SleTrainingRequest request = with_init_record(given);
   sim::EnvConfig config;
   config.sim = request.world;
   config.mdp.max_steps = kEndToEndSteps;
@@ -294,7 +281,7 @@ SleTrainingOutcome resume_training(
     if (j.contains("courses")) courses_from_json(j.at("courses"), req);
     if (j.contains("init_model")) {
       req.init_model = j.at("init_model").get<std::string>();
-      req.init_record = j.at("init").dump();
+      if (j.contains("init")) req.init_record = j.at("init").dump();
     }
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {

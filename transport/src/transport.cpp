@@ -98,7 +98,6 @@ bool subgoal_passed(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 from,
   if (pass_radius_m <= 0 || k + 1 >= subgoals.size()) return false;
   const Vec2 g = subgoals[k];
   if (distance(pallet, g) >= pass_radius_m) return false;
-  auto dot = [](Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; };
   const Vec2 off = pallet - g;
   // Beyond the way-point along the leg that led to it, and on the next leg's side of it (at a
   // turn sharper than 90° the second alone would cut the corner).

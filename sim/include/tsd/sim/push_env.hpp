@@ -139,10 +139,9 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::vector<Ring> arena_walls_;  ///< the walls the environment was made with
   geometry::Box arena_bounds_;
   std::shared_ptr<const std::vector<Course>> courses_;
-  std::shared_ptr<const std::vector<Course>> episode_courses_;  ///< the episode's, kept alive
-  bool walls_are_arena_ = true;
-  const Course* course_ = nullptr;  ///< the episode's course, or none
-  std::size_t course_goal_ = 0;     ///< the index in its route of the goal in force
+  /// The episode's course, or none; it keeps its vector alive (set_courses may replace it).
+  std::shared_ptr<const Course> course_;
+  std::size_t course_goal_ = 0;  ///< the index in its route of the goal in force
   Vec2 goal_;
   Vec2 first_goal_;            ///< the goal every episode starts with
   int goals_left_ = 1;         ///< of the chain, this one included

@@ -37,7 +37,8 @@ struct SleTrainingRequest {
   /// curriculum: the SLE's skill carried on into the courses). Empty: at random (the paper).
   std::string init_model;
   /// Where init_model came from (its command, commit and training, JSON), as model.json's
-  /// `init` records it; filled from init_model by training, kept in the checkpoint.
+  /// `init` records it: made from init_model by a fresh run, read from the checkpoint by a
+  /// resumed one.
   std::string init_record;
   /// Changes to the preset's fields, "name=value" each (`tsdtrain --set`), applied in order.
   std::vector<std::string> overrides;
