@@ -117,6 +117,16 @@ int main(int argc, char** argv) {
                  "a sub-goal before the last also counts as reached when the pallet is within "
                  "this many metres of it and already past it (0: only eps_success, the paper)")
       ->default_val(config.pass_radius_m);
+  // Ours by default (measured in docs/results.md, "Pursuing the route"); 0 is the paper.
+  config.pursuit.lookahead_m = 1.5;
+  app.add_option("--lookahead", config.pursuit.lookahead_m,
+                 "show the policy a goal this far ahead of the pallet along the route instead of "
+                 "the sub-goal itself, m (0: the sub-goal, the paper; off with --end-to-end)")
+      ->default_val(config.pursuit.lookahead_m);
+  app.add_option("--lookahead-gain", config.pursuit.gain,
+                 "move that goal towards the route by this many times the pallet's distance "
+                 "from it")
+      ->default_val(config.pursuit.gain);
   app.add_flag("--quiet", quiet, "no progress output");
   std::string world_path;
   app.add_option("--world", world_path,
@@ -179,6 +189,7 @@ int main(int argc, char** argv) {
       plan_config.lmax_m = 1e6;
       plan_config.method = planning::Method::kAuto;
       plan_config.turn_room_m = 0.0;
+      config.pursuit.lookahead_m = 0.0;  // no route to pursue
       if (!leg_steps_given) {
         config.leg_step_limit = training::kEndToEndSteps;
       }
@@ -236,6 +247,8 @@ int main(int argc, char** argv) {
     info.method = end_to_end ? "end-to-end" : method;
     info.recovery = config.recovery;
     info.pass_radius_m = config.pass_radius_m;
+    info.lookahead_m = config.pursuit.lookahead_m;
+    info.lookahead_gain = config.pursuit.on() ? config.pursuit.gain : 0.0;
     info.trials_total = trials;
     info.shard = shard;
     info.subgoals = route.subgoals.size();

@@ -114,13 +114,16 @@ for key, title in MAPS:
     o, r = travel(d)
     lines.append(f"| {title} | {pr} | {po} / {prr} | {rate(d)} | {o} / {r} |")
 lines += ["", "### Table 5: transport via sub-goals", "",
-          "\"as the paper\": `--method paper --turn-room 0 --no-recovery --act-epsilon 0` (Algorithms",
-          "2-5: the paper's sub-goals, the model acting greedily, each leg running to its 1,000-step",
-          "limit). \"ours\": `tsdtransport`'s defaults — the same midpoints with every turn moved to give",
-          "the robot 0.5 m more room round the pallet (`--turn-room 0.5`), recovery when a leg fails",
-          "(after 400 steps without 0.1 m of progress, or at the step limit: back off, turn a random",
-          "amount — or forward, when reversing is blocked — re-plan from the pallet; at most 3 times",
-          "per leg), the model acting greedily as it records.",
+          "\"as the paper\": `--method paper --turn-room 0 --no-recovery --lookahead 0 --act-epsilon 0`",
+          "(Algorithms 2-5: the paper's sub-goals, each shown to the model as its goal, the model acting",
+          "greedily, each leg running to its 1,000-step limit). \"ours\": `tsdtransport`'s defaults — the",
+          "same midpoints with every turn moved to give the robot 0.5 m more room round the pallet",
+          "(`--turn-room 0.5`), recovery when a leg fails (after 400 steps without 0.1 m of progress, or",
+          "at the step limit: back off, turn a random amount — or forward, when reversing is blocked —",
+          "re-plan from the pallet; at most 3 times per leg), pursuit of the route (`--lookahead 1.5",
+          "--lookahead-gain 1`: the model is shown a goal 1.5 m ahead of the pallet along the route,",
+          "moved back towards the route by the pallet's distance from it, instead of each sub-goal), the",
+          "model acting greedily as it records.",
           "", "| environment | SLE | L_max^w | paper: success | paper: object / robot | as the paper: success | as the paper: object / robot | ours: success | ours: object / robot |",
           "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
@@ -140,14 +143,15 @@ for key, title in MAPS:
         o, r = travel(d)
         lines.append(f"| {title} | {l} m | {rate(d)} | {o} / {r} |")
 lines += ["", "What each of our changes does alone (12 m model, L_max 2 m, `--method paper`; random",
-          "actions: `--act-epsilon 0.03`):", "",
-          "| environment | none (as the paper) | random actions only | turn room only | recovery only | turn room and recovery, greedy (ours) | all three |",
-          "| --- | --- | --- | --- | --- | --- | --- |"]
+          "actions: `--act-epsilon 0.03`); \"ours without pursuit\" is `--lookahead 0`, the defaults",
+          "before pursuit:", "",
+          "| environment | none (as the paper) | random actions only | turn room only | recovery only | pursuit only | ours without pursuit | ours (turn room, recovery, pursuit; greedy) | ours and random actions |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
     cells = [rate(load(f"t5_{key}_paper_12_2")), rate(load(f"abl_{key}_eps_only")),
-             rate(load(f"abl_{key}_room_only")),
-             rate(load(f"abl_{key}_recovery_only")), rate(load(f"t5_{key}_ours_12_2")),
-             rate(load(f"abl_{key}_all"))]
+             rate(load(f"abl_{key}_room_only")), rate(load(f"abl_{key}_recovery_only")),
+             rate(load(f"abl_{key}_pursuit_only")), rate(load(f"abl_{key}_no_pursuit")),
+             rate(load(f"t5_{key}_ours_12_2")), rate(load(f"abl_{key}_all"))]
     lines.append(f"| {title} | " + " | ".join(cells) + " |")
 def speed(d):
     if d.get("failed") or d["successes"] == 0 or not d["mean_time_s"]:
@@ -155,6 +159,22 @@ def speed(d):
     return f"{d['mean_object_distance_m'] / d['mean_time_s']:.3f} m/s"
 
 
+def ratio(d):
+    if d.get("failed") or d["successes"] == 0 or not d["mean_object_distance_m"]:
+        return "-"
+    return f"{d['mean_robot_distance_m'] / d['mean_object_distance_m']:.2f}"
+
+
+lines += ["", "### Motion: pursuit against sub-goals", "",
+          "The shipped `models/sle12` with `tsdtransport`'s defaults at L_max 2 m, with pursuit (ours)",
+          "and without (`--lookahead 0`). Robot / object: the robot's travel over the pallet's; pallet",
+          "speed: the pallet's travel over the time; both over successful trials.", "",
+          "| environment | pursuit: success | pursuit: robot / object | pursuit: pallet speed | sub-goals: success | sub-goals: robot / object | sub-goals: pallet speed |",
+          "| --- | --- | --- | --- | --- | --- | --- |"]
+for key, title in MAPS:
+    a = load(f"t5_{key}_ours_12_2")
+    b = load(f"abl_{key}_no_pursuit")
+    lines.append(f"| {title} | {rate(a)} | {ratio(a)} | {speed(a)} | {rate(b)} | {ratio(b)} | {speed(b)} |")
 lines += ["", "### The demonstrations model in transport", "",
           "The shipped `models/sle12` (reinforcement learning alone, greedy) beside the model of the fast",
           "preset that was the default before 2026-12-18 (`tsdtrain --sle 12 --out out/reproduce/demo_sle12",
@@ -181,7 +201,7 @@ for key, title in MAPS:
     lines.append(f"| {title} | {rate(a)} | {rate(b)} | {ao} / {ar} | {speed(a)} | {bo} / {br} | {speed(b)} |")
 lines += ["", "### Maps never tuned on (generated by `build/tests/make_maps`)", "",
           "`tsdtransport`'s defaults (`--method paper`, falling back to `auto` where the midpoint graph",
-          "does not connect; turn room; recovery).", "",
+          "does not connect; turn room; recovery; pursuit).", "",
           "| map | policy | L_max^w | success | object / robot |", "| --- | --- | --- | --- | --- |"]
 for key in ("spiral", "zigzag", "pillared_room"):
     for s, l in ((8, 2), (8, 4), (12, 2), (12, 4)):

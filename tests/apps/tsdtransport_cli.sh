@@ -81,6 +81,16 @@ check "--pass-radius -1: exit 64" is_rc 64
 check "--pass-radius -1: one line naming it" one_line "--pass-radius"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --pass-radius 0.6 --json "$T/pass.json"
 check "--pass-radius 0.6: recorded in the run" json_is 'd["run"]["pass_radius_m"] == 0.6' "$T/pass.json"
+check "pursuit on by default: recorded in the run" json_is 'd["run"]["lookahead_m"] == 1.5 and d["run"]["lookahead_gain"] == 1' "$T/a.json"
+run "$TSDT" "$C" --policy scripted --trials 2 --lookahead -1
+check "--lookahead -1: exit 64" is_rc 64
+check "--lookahead -1: one line naming it" one_line "--lookahead"
+run "$TSDT" "$C" --policy scripted --trials 2 --lookahead-gain nan
+check "--lookahead-gain nan: exit 64" is_rc 64
+check "--lookahead-gain nan: one line naming it" one_line "--lookahead-gain"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --lookahead 0 --json "$T/nopursuit.json"
+check "--lookahead 0 (the paper): recorded, no gain" json_is 'd["run"]["lookahead_m"] == 0 and d["run"]["lookahead_gain"] == 0' "$T/nopursuit.json"
+check "--lookahead 0: the trials differ from pursuit's" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][:2]!=b["trial_results"] else 1)' "$T/a.json" "$T/nopursuit.json"
 for bad in 2/2 x 1/0 -1/2; do
   run "$TSDT" "$C" --policy scripted --trials 2 --shard "$bad"
   check "--shard $bad: exit 64" is_rc 64

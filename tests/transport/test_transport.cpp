@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -105,6 +106,82 @@ TEST(Transport, PassingWayPointsKeepsTheCorridorCrossed) {
       EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
     }
   }
+}
+
+// The moving goal: lookahead metres beyond the pallet's foot along the route (round a turn
+// when the leg runs out), pulled back across the route by gain × the pallet's offset, and the
+// last sub-goal itself once the route is shorter than the lookahead.
+TEST(Pursuit, TheGoalLeadsThePalletAlongTheRoute) {
+  // From (−2, 0) to (0, 0), then +x to (2, 0), then +y to (2, 2).
+  const std::vector<Vec2> route{{0, 0}, {2, 0}, {2, 2}};
+  const Vec2 start{-2, 0};
+  Pursuit p;
+  p.lookahead_m = 1.5;
+  p.gain = 0.0;
+  auto near = [](Vec2 a, Vec2 b) { return distance(a, b) < 1e-12; };
+  EXPECT_TRUE(near(pursuit_goal(route, 0, start, {-1.5, 0}, p), {0, 0}));
+  EXPECT_TRUE(near(pursuit_goal(route, 0, start, {-1.5, 0.4}, p), {0, 0}));  // foot (−1.5, 0)
+  EXPECT_TRUE(near(pursuit_goal(route, 0, start, {-0.5, 0}, p), {1, 0}));    // on the next leg
+  EXPECT_TRUE(near(pursuit_goal(route, 1, route[0], {1.5, 0}, p), {2, 1}));  // round the turn
+  EXPECT_TRUE(near(pursuit_goal(route, 2, route[1], {2, 1}, p), {2, 2}));    // the last itself
+  EXPECT_TRUE(near(pursuit_goal(route, 0, start, {-9, 0}, p), {-0.5, 0}));   // behind the start
+  p.gain = 1.0;
+  EXPECT_TRUE(near(pursuit_goal(route, 0, start, {-1.5, 0.4}, p), {0, -0.4}));
+  EXPECT_TRUE(near(pursuit_goal(route, 2, route[1], {2.3, 1}, p), {2, 2}));  // no pull at the end
+  // A leg of no length (a re-planned route may start where the pallet is) is passed over.
+  EXPECT_TRUE(near(pursuit_goal(route, 0, {0, 0}, {0, 0}, p), {1.5, 0}));
+}
+
+TEST(Pursuit, ASubgoalIsLeftForTheNextLegOnlyOnceThePalletIsOnIt) {
+  const std::vector<Vec2> route{{0, 0}, {2, 0}, {2, 2}};
+  const Vec2 start{-2, 0};
+  EXPECT_FALSE(on_next_leg(route, 0, start, {-0.5, 0.1}));  // still coming
+  EXPECT_TRUE(on_next_leg(route, 0, start, {0.3, 0.2}));    // beyond the way-point
+  EXPECT_FALSE(on_next_leg(route, 1, route[0], {1.5, 0.2}));
+  EXPECT_TRUE(on_next_leg(route, 1, route[0], {1.8, 0.5}));  // cut the corner, nearer the next
+  EXPECT_FALSE(on_next_leg(route, 2, route[1], {2, 2.5}));   // the goal: ε_success only
+  // A hairpin: nearer the leg back only once it is past the way-point along it.
+  const std::vector<Vec2> hairpin{{2, 0}, {0, 0.5}};
+  EXPECT_FALSE(on_next_leg(hairpin, 0, {0, 0}, {1.0, 0.1}));
+}
+
+TEST(Pursuit, BadSettingsAreRefusedByName) {
+  TransportConfig c;
+  c.pursuit.lookahead_m = -1;
+  EXPECT_THROW(c.validate(), Error);
+  c.pursuit.lookahead_m = 1.5;
+  c.pursuit.gain = std::nan("");
+  EXPECT_THROW(c.validate(), Error);
+  c.pursuit.gain = 1;
+  EXPECT_NO_THROW(c.validate());
+}
+
+// In a trial the policy is shown the moving goal at every step, not the sub-goal, and every
+// sub-goal is still counted on the way to the last.
+TEST(Pursuit, ATrialShowsThePolicyTheMovingGoal) {
+  const TransportTask task = corridor_task();
+  TransportConfig c;
+  c.pursuit.lookahead_m = 1.5;
+  std::size_t shown = 0;
+  std::size_t off_subgoals = 0;
+  auto watching = [&](std::size_t i, std::uint64_t seed) -> sim::Policy {
+    sim::Policy inner = sim::scripted_policy()(i, seed);
+    return [&, inner](const sim::PushEnv& env, const std::vector<float>& obs) mutable {
+      ++shown;
+      bool at_subgoal = false;
+      for (const Vec2 g : task.subgoals) at_subgoal = at_subgoal || distance(g, env.goal()) < 1e-9;
+      if (!at_subgoal) ++off_subgoals;
+      return inner(env, obs);
+    };
+  };
+  const TransportSummary s = run_trials(task, watching, c, 2, 7, 1, {}, {});
+  EXPECT_GE(s.successes, 1u);
+  for (const TrialRecord& r : s.records) {
+    if (r.success) {
+      EXPECT_EQ(r.legs_done, static_cast<int>(task.subgoals.size()));
+    }
+  }
+  EXPECT_GT(off_subgoals, shown / 2);
 }
 
 TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {

@@ -30,6 +30,8 @@ Json run_json(const RunInfo& r) {
   j["method"] = r.method;
   j["recovery"] = r.recovery;
   j["pass_radius_m"] = r.pass_radius_m;
+  j["lookahead_m"] = r.lookahead_m;
+  j["lookahead_gain"] = r.lookahead_gain;
   j["trials_total"] = r.trials_total;
   j["shard"] = fmt::format("{}/{}", r.shard.index, r.shard.count);
   j["subgoals"] = r.subgoals;
@@ -98,6 +100,8 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.method = run.at("method").get<std::string>();
         info.recovery = run.at("recovery").get<bool>();
         info.pass_radius_m = run.value("pass_radius_m", 0.0);
+        info.lookahead_m = run.value("lookahead_m", 0.0);
+        info.lookahead_gain = run.value("lookahead_gain", 0.0);
         info.trials_total = run.at("trials_total").get<std::size_t>();
         info.subgoals = run.at("subgoals").get<std::size_t>();
         info.route_length_m = run.at("route_length_m").get<double>();
@@ -106,7 +110,7 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
       } else if (same != first_run || j.at("seed").get<std::uint64_t>() != out.seed) {
         throw Error(ErrorKind::kInvalidData, f,
                     fmt::format("not a shard of the same run as {} (map, policy, lmax, method, "
-                                "recovery, pass radius, trials and seed must agree)",
+                                "recovery, pass radius, lookahead, trials and seed must agree)",
                                 files.front()));
       }
       wall += j.at("wall_s").get<double>();

@@ -27,6 +27,7 @@ void TransportConfig::validate() const {
   at_least("backoff_steps", backoff_steps, 0);
   at_least("max_turn_steps", max_turn_steps, 0);
   require_positive("progress_m", progress_m);
+  pursuit.validate();
   if (!std::isfinite(pass_radius_m) || pass_radius_m < 0) {
     throw Error(ErrorKind::kUsage, "--pass-radius",
                 fmt::format("must be ≥ 0 m, got {}", pass_radius_m));
@@ -111,9 +112,17 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   rec.index = index;
   rec.seed = seed;
   rec.subgoals = task.subgoals;
-  std::size_t k = 0;  // the sub-goal in force
+  std::size_t k = 0;       // the sub-goal in force
+  Vec2 from = task.start;  // where the leg to it began
+  int leg_recoveries = 0;
+  // The goal the policy is shown: the sub-goal, or the moving goal when pursuing the route.
+  auto shown = [&](Vec2 pallet) {
+    return config.pursuit.on() ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit)
+                               : rec.subgoals[k];
+  };
   env.set_goal(rec.subgoals[k]);
   std::vector<float> obs = env.reset(seed);
+  if (config.pursuit.on()) obs = env.set_goal(shown(env.world().pallet().p));
   sim::Policy policy = make_policy(index, seed);
   auto keep = [&] {
     if (!keep_paths) return;
@@ -123,7 +132,6 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   };
   keep();
   LegWatch leg;
-  int leg_recoveries = 0;
   leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
@@ -131,8 +139,8 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
     if (d < env.config().mdp.eps_success_m ||
-        subgoal_passed(rec.subgoals, k, k > 0 ? rec.subgoals[k - 1] : task.start, pallet,
-                       config.pass_radius_m)) {
+        subgoal_passed(rec.subgoals, k, from, pallet, config.pass_radius_m) ||
+        (config.pursuit.on() && on_next_leg(rec.subgoals, k, from, pallet))) {
       // Algorithm 5, lines 7–10: the next sub-goal, or done.
       ++rec.legs_done;
       if (++k == rec.subgoals.size()) {
@@ -140,12 +148,13 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
         rec.reason = "success";
         break;
       }
-      obs = env.set_goal(rec.subgoals[k]);
-      leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
+      from = rec.subgoals[k - 1];
+      obs = env.set_goal(shown(pallet));
+      leg.start(distance(pallet, rec.subgoals[k]));
       leg_recoveries = 0;
       continue;
     }
-    obs = std::move(out.observation);
+    obs = config.pursuit.on() ? env.set_goal(shown(pallet)) : std::move(out.observation);
     const std::string failure = leg.step(d, config);
     if (failure.empty()) continue;
     if (!config.recovery || leg_recoveries >= config.max_recoveries) {
@@ -178,9 +187,10 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       if (auto fresh = task.replan(env.world().pallet().p); fresh && !fresh->empty()) {
         rec.subgoals.resize(k);
         rec.subgoals.insert(rec.subgoals.end(), fresh->begin(), fresh->end());
+        from = env.world().pallet().p;  // the new route starts at the pallet
       }
     }
-    obs = env.set_goal(rec.subgoals[k]);
+    obs = env.set_goal(shown(env.world().pallet().p));
     // A fresh policy (the scripted pusher keeps state), seeded apart from the first.
     policy =
         make_policy(index, sim::episode_seed(seed, static_cast<std::uint64_t>(rec.recoveries)));

@@ -13,6 +13,7 @@
 #include "tsd/geometry/map.hpp"
 #include "tsd/sim/push_env.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/transport/pursuit.hpp"
 
 namespace tsd::transport {
 
@@ -48,6 +49,11 @@ struct TransportConfig {
   /// through it square to that leg (a pallet that drifts past a way-point by 0.4 m goes on
   /// instead of being brought back to it). 0: only ε_success, as the paper.
   double pass_radius_m = 0.0;  ///< m
+  /// Going past the paper: show the policy a goal moving along the route ahead of the pallet
+  /// instead of the sub-goal itself; sub-goal k then also counts as reached once the pallet is
+  /// on the leg after it (on_next_leg). Off (the paper) by default here; tsdtransport turns it
+  /// on.
+  Pursuit pursuit;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
