@@ -238,6 +238,30 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
 }
 
+// The robot's travel is split: before the pallet first moves (all of it, for a robot turning
+// in place beside a pallet it never touches — recovery reverses it, so it travels), and later
+// while the pallet stands still; the rest is pushing.
+TEST(Transport, RobotTravelIsSplitIntoApproachStillAndPushing) {
+  const TransportTask task = corridor_task();
+  TransportConfig c;
+  c.stall_steps = 60;
+  const auto turning = run_trials(task, constant(sim::kLT), c, 2, 1, 1, {}, {});
+  for (const TrialRecord& r : turning.records) {
+    EXPECT_GT(r.robot_distance_m, 0.0);
+    EXPECT_NEAR(r.robot_approach_m, r.robot_distance_m, 1e-9);
+    EXPECT_EQ(r.robot_still_m, 0.0);
+  }
+  const auto pushed = run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 7, 1, {}, {});
+  ASSERT_GE(pushed.successes, 1u);
+  for (const TrialRecord& r : pushed.records) {
+    EXPECT_GT(r.robot_approach_m, 0.0);  // the robot starts beside the pallet, not at it
+    EXPECT_GT(r.robot_still_m, 0.0);
+    EXPECT_LT(r.robot_approach_m + r.robot_still_m, r.robot_distance_m - r.object_distance_m / 2);
+  }
+  EXPECT_GT(pushed.mean_robot_approach_m, 0.0);
+  EXPECT_GT(pushed.mean_robot_still_m, 0.0);
+}
+
 // A robot that reverses until its back is at a wall (or the pallet it shoves is) cannot be
 // backed out of it: the recovery drives it forward out instead, so every recovery moves it.
 TEST(Transport, ARecoveryDrivesForwardWhenReversingIsBlocked) {

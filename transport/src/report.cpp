@@ -48,6 +48,8 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
   j["success_rate"] = round6(s.success_rate);
   j["mean_object_distance_m"] = round6(s.mean_object_distance_m);
   j["mean_robot_distance_m"] = round6(s.mean_robot_distance_m);
+  j["mean_robot_approach_m"] = round6(s.mean_robot_approach_m);
+  j["mean_robot_still_m"] = round6(s.mean_robot_still_m);
   j["mean_time_s"] = round6(s.mean_time_s);
   j["failures"] = Json::object();
   for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
@@ -68,6 +70,8 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
     // Full precision: merged means must equal a single run's.
     t["object_distance_m"] = r.object_distance_m;
     t["robot_distance_m"] = r.robot_distance_m;
+    t["robot_approach_m"] = r.robot_approach_m;
+    t["robot_still_m"] = r.robot_still_m;
     t["time_s"] = r.time_s;
     trials.push_back(std::move(t));
   }
@@ -124,6 +128,8 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         r.recoveries = t.at("recoveries").get<int>();
         r.object_distance_m = t.at("object_distance_m").get<double>();
         r.robot_distance_m = t.at("robot_distance_m").get<double>();
+        r.robot_approach_m = t.value("robot_approach_m", 0.0);
+        r.robot_still_m = t.value("robot_still_m", 0.0);
         r.time_s = t.at("time_s").get<double>();
         if (r.index >= owner.size()) {
           throw Error(

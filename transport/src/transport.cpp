@@ -124,13 +124,32 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   std::vector<float> obs = env.reset(seed);
   if (config.pursuit.on()) obs = env.set_goal(shown(env.world().pallet().p));
   sim::Policy policy = make_policy(index, seed);
+  // After every control step: where the robot's travel went, and the poses when kept.
+  Vec2 last_pallet = env.world().pallet().p;
+  double last_robot_travel = env.robot_travel_m();
+  bool pallet_moved = false;
   auto keep = [&] {
+    const Vec2 now = env.world().pallet().p;
+    const double moved = env.robot_travel_m() - last_robot_travel;
+    const bool still = distance(now, last_pallet) < kStillStep;
+    pallet_moved = pallet_moved || !still;
+    if (!pallet_moved) {
+      rec.robot_approach_m += moved;
+    } else if (still) {
+      rec.robot_still_m += moved;
+    }
+    last_pallet = now;
+    last_robot_travel = env.robot_travel_m();
     if (!keep_paths) return;
     rec.robot_path.push_back(env.world().robot());
     rec.pallet_path.push_back(env.world().pallet());
     rec.leg_of_step.push_back(static_cast<int>(k));
   };
-  keep();
+  if (keep_paths) {
+    rec.robot_path.push_back(env.world().robot());
+    rec.pallet_path.push_back(env.world().pallet());
+    rec.leg_of_step.push_back(0);
+  }
   LegWatch leg;
   leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
   for (;;) {
@@ -207,6 +226,7 @@ void summarise(TransportSummary& s) {
   s.trials = s.records.size();
   s.successes = 0;
   s.mean_object_distance_m = s.mean_robot_distance_m = s.mean_time_s = 0.0;
+  s.mean_robot_approach_m = s.mean_robot_still_m = 0.0;
   s.failures.clear();
   s.recoveries = 0;
   s.control_steps = 0;
@@ -217,6 +237,8 @@ void summarise(TransportSummary& s) {
       ++s.successes;
       s.mean_object_distance_m += r.object_distance_m;
       s.mean_robot_distance_m += r.robot_distance_m;
+      s.mean_robot_approach_m += r.robot_approach_m;
+      s.mean_robot_still_m += r.robot_still_m;
       s.mean_time_s += r.time_s;
     } else {
       ++s.failures[r.reason];
@@ -226,6 +248,8 @@ void summarise(TransportSummary& s) {
     const auto n = static_cast<double>(s.successes);
     s.mean_object_distance_m /= n;
     s.mean_robot_distance_m /= n;
+    s.mean_robot_approach_m /= n;
+    s.mean_robot_still_m /= n;
     s.mean_time_s /= n;
   }
   s.success_rate =

@@ -77,6 +77,11 @@ struct TrialRecord {
   int recoveries = 0;  ///< over the whole trial
   double object_distance_m = 0.0;
   double robot_distance_m = 0.0;
+  /// Of robot_distance_m: before the pallet first moved (getting to it from its start)...
+  double robot_approach_m = 0.0;
+  /// ...and later, in control steps in which the pallet stood still (moved less than
+  /// kStillStep): re-staging round it, recovering.
+  double robot_still_m = 0.0;
   double time_s = 0.0;            ///< simulated
   std::vector<Pose> robot_path;   ///< every pose, when kept
   std::vector<Pose> pallet_path;  ///< every pose, when kept
@@ -99,6 +104,8 @@ struct TransportSummary {
   double success_rate = 0.0;
   double mean_object_distance_m = 0.0;
   double mean_robot_distance_m = 0.0;
+  double mean_robot_approach_m = 0.0;
+  double mean_robot_still_m = 0.0;
   double mean_time_s = 0.0;
   std::map<std::string, std::size_t> failures;  ///< reason → count
   std::size_t recoveries = 0;                   ///< over every trial
@@ -107,6 +114,9 @@ struct TransportSummary {
   std::uint64_t control_steps = 0;
   std::vector<TrialRecord> records;  ///< by trial index
 };
+
+/// m, a pallet that moves less than this in a control step (0.2 s: 2.5 cm/s) stands still.
+inline constexpr double kStillStep = 0.005;
 
 /// The seed of trial `index` of a run seeded `seed`: independent of threads and shards.
 std::uint64_t trial_seed(std::uint64_t seed, std::size_t index);
