@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
   std::string policy_name;
   planning::PlannerConfig plan_config;
   transport::TransportConfig config;
-  // Defaults chosen by measurement (docs/results.md, Table 5): the paper's midpoints, 2 m legs,
-  // turn room, recovery.
+  // Defaults chosen by measurement (docs/results.md, Table 5): the paper's midpoints, 4 m legs
+  // (tsdplan's), turn room, recovery, pursuit.
   std::string method = "paper";
-  plan_config.lmax_m = 2.0;
+  plan_config.lmax_m = 4.0;
   plan_config.turn_room_m = 0.5;
   std::size_t trials = 200;
   std::uint64_t seed = 1;
@@ -171,10 +171,22 @@ int main(int argc, char** argv) {
                         " was trained end to end in a map, not in an SLE: run it with "
                         "--end-to-end");
       }
-      if (!end_to_end && info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
+      // The farthest goal the model is shown: a sub-goal a leg away, or, pursuing the route,
+      // the moving goal a lookahead away.
+      if (!end_to_end && config.pursuit.on() &&
+          info.sle_m < 2 * config.pursuit.lookahead_m - 1e-9) {
+        throw Error(ErrorKind::kUsage, "--lookahead",
+                    fmt::format("a goal {:g} m ahead needs a model trained in an SLE of at least "
+                                "{:g} m (2 × the lookahead); {} was trained in {:g} m and never "
+                                "saw such distances",
+                                config.pursuit.lookahead_m, 2 * config.pursuit.lookahead_m,
+                                model_dir, info.sle_m));
+      }
+      if (!end_to_end && !config.pursuit.on() && info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
         throw Error(ErrorKind::kUsage, "--lmax",
                     fmt::format("{:g} m legs need a model trained in an SLE of at least {:g} m "
-                                "(2 × L_max^w); {} was trained in {:g} m and never saw such "
+                                "(2 × L_max^w; with --lookahead 0 the model is shown each "
+                                "sub-goal); {} was trained in {:g} m and never saw such "
                                 "distances",
                                 plan_config.lmax_m, 2 * plan_config.lmax_m, model_dir, info.sle_m));
       }

@@ -135,7 +135,8 @@ for key, title in MAPS:
         bo, br = travel(b)
         lines.append(f"| {title} | {s} m | {l} m | {pr} | {po} / {prr} | {rate(a)} | {ao} / {ar} | "
                      f"{rate(b)} | {bo} / {br} |")
-lines += ["", "The scripted pusher on the same sub-goals (`--policy scripted --method paper`, recovery on):",
+lines += ["", "The scripted pusher on the same sub-goals (`--policy scripted --method paper --lookahead 0`,",
+          "recovery on):",
           "", "| environment | L_max^w | success | object / robot |", "| --- | --- | --- | --- |"]
 for key, title in MAPS:
     for l in (2, 4):
@@ -166,15 +167,26 @@ def ratio(d):
 
 
 lines += ["", "### Motion: pursuit against sub-goals", "",
-          "The shipped `models/sle12` with `tsdtransport`'s defaults at L_max 2 m, with pursuit (ours)",
-          "and without (`--lookahead 0`). Robot / object: the robot's travel over the pallet's; pallet",
-          "speed: the pallet's travel over the time; both over successful trials.", "",
-          "| environment | pursuit: success | pursuit: robot / object | pursuit: pallet speed | sub-goals: success | sub-goals: robot / object | sub-goals: pallet speed |",
-          "| --- | --- | --- | --- | --- | --- | --- |"]
+          "The shipped `models/sle12` with `tsdtransport`'s defaults (turn room, recovery), pushing to",
+          "each sub-goal (`--lookahead 0`, L_max 2 m: the defaults before 2026-12-18) and pursuing the",
+          "route (L_max 2 m, and 4 m: the defaults since). Robot / object: the robot's travel over the",
+          "pallet's; pallet speed: the pallet's travel over the time; approach: the robot's travel before",
+          "the pallet first moves; still: its travel later while the pallet stands still (moves less",
+          "than 5 mm in a control step); all means over successful trials.", "",
+          "| environment | sub-goals, 2 m: success | robot / object | pallet speed | approach / still | pursuit, 2 m: success | robot / object | pallet speed | pursuit, 4 m: success | robot / object | pallet speed | approach / still |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+def split(d):
+    if d.get("failed") or d["successes"] == 0 or "mean_robot_approach_m" not in d:
+        return "-"
+    return f"{d['mean_robot_approach_m']:.2f} m / {d['mean_robot_still_m']:.2f} m"
+
+
 for key, title in MAPS:
-    a = load(f"t5_{key}_ours_12_2")
-    b = load(f"abl_{key}_no_pursuit")
-    lines.append(f"| {title} | {rate(a)} | {ratio(a)} | {speed(a)} | {rate(b)} | {ratio(b)} | {speed(b)} |")
+    a = load(f"abl_{key}_no_pursuit")
+    b = load(f"t5_{key}_ours_12_2")
+    c = load(f"t5_{key}_ours_12_4")
+    lines.append(f"| {title} | {rate(a)} | {ratio(a)} | {speed(a)} | {split(a)} | {rate(b)} | {ratio(b)} | "
+                 f"{speed(b)} | {rate(c)} | {ratio(c)} | {speed(c)} | {split(c)} |")
 lines += ["", "### The demonstrations model in transport", "",
           "The shipped `models/sle12` (reinforcement learning alone, greedy) beside the model of the fast",
           "preset that was the default before 2026-12-18 (`tsdtrain --sle 12 --out out/reproduce/demo_sle12",

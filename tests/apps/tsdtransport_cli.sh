@@ -13,7 +13,7 @@ C=$MAPS/corridor.wkt
 run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 1 --json "$T/a.json" --svg "$T/a.svg" --trajectories "$T/a.csv"
 check "scripted run: exit 0" is_rc 0
 check "summary JSON has the contract's members" json_is 'all(k in d for k in ["trials","successes","success_rate","mean_object_distance_m","mean_robot_distance_m","mean_time_s","failures","seed","wall_s"]) and d["trials"]==4' "$T/a.json"
-check "stdout is the Table 5 row" grep -q '^| corridor | scripted | 2 m | [0-9]*/4 (' "$T/out"
+check "stdout is the Table 5 row" grep -q '^| corridor | scripted | 4 m | [0-9]*/4 (' "$T/out"
 check "SVG written" grep -q '</svg>' "$T/a.svg"
 check "CSV has a header and poses" "$PY" -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if r and {"trial","robot_x","object_theta"} <= set(r[0]) else 1)' "$T/a.csv"
 run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 2 --json "$T/b.json"
@@ -65,10 +65,16 @@ run "$TSDT" "$C" --policy scripted --trials 1 --act-epsilon 0.1
 check "--act-epsilon without a model: exit 64" is_rc 64
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --act-epsilon 1.5
 check "--act-epsilon 1.5: exit 64" is_rc 64
-run "$TSDT" "$C" --model "$T/model" --lmax 4 --trials 1 --json "$T/x.json"
+run "$TSDT" "$C" --model "$T/model" --lmax 4 --lookahead 0 --trials 1 --json "$T/x.json"
 check "model SLE < 2 L_max: exit 64" is_rc 64
 check "model SLE < 2 L_max: one line with the reason" one_line "never saw such distances"
 check "model SLE < 2 L_max: no output file" absent "$T/x.json"
+run "$TSDT" "$C" --model "$T/model" --trials 1 --leg-steps 50 --json "$T/x.json"
+check "pursuing, the legs may be longer than the SLE allows (default --lmax 4, a 6 m model): exit 0" is_rc 0
+run "$TSDT" "$C" --model "$T/model" --lookahead 3.5 --trials 1 --json "$T/y.json"
+check "model SLE < 2 lookahead: exit 64" is_rc 64
+check "model SLE < 2 lookahead: one line naming --lookahead" one_line "--lookahead"
+check "model SLE < 2 lookahead: no output file" absent "$T/y.json"
 cp -r "$T/model" "$T/trunc"; head -c 100 "$T/model/weights.safetensors" >"$T/trunc/weights.safetensors"
 run "$TSDT" "$C" --model "$T/trunc" --lmax 3 --trials 1
 check "a truncated model: exit 65" is_rc 65
