@@ -33,7 +33,7 @@ struct EnvConfig {
   /// paper's one goal.
   int goal_chain = 1;
   double chain_leg_min_m = 1.0;    ///< m
-  double chain_leg_max_m = 2.0;    ///< m, transport's default L_max
+  double chain_leg_max_m = 2.0;    ///< m, transport's legs when chains were made
   double chain_turn_rad = 1.5708;  ///< rad, 90°
   /// With courses (PushEnv::set_courses; ours): the share of episodes run on a course rather
   /// than in the arena.
