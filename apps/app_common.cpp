@@ -29,7 +29,8 @@ void add_act_epsilon_flag(CLI::App& app, double& value) {
 CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction) {
   app.add_option("--courses", courses,
                  "ours: also run episodes on N random corridors (2-5 legs, 2.5-4 m wide) along "
-                 "the route tsdtransport would push through each (0: the SLE alone, the paper)")
+                 "the paper's sub-goals through each (2 m legs, 0.5 m turn room; 0: the SLE "
+                 "alone, the paper)")
       ->check(CLI::Range(0, 100000));
   return app
       .add_option("--course-fraction", fraction,

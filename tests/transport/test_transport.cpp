@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
@@ -140,20 +141,62 @@ TEST(Pursuit, ASubgoalIsLeftForTheNextLegOnlyOnceThePalletIsOnIt) {
   EXPECT_FALSE(on_next_leg(route, 1, route[0], {1.5, 0.2}));
   EXPECT_TRUE(on_next_leg(route, 1, route[0], {1.8, 0.5}));  // cut the corner, nearer the next
   EXPECT_FALSE(on_next_leg(route, 2, route[1], {2, 2.5}));   // the goal: ε_success only
-  // A hairpin: nearer the leg back only once it is past the way-point along it.
+  // A hairpin, its legs side by side: a pallet nearer the leg it is on stays on it; one on the
+  // inside, nearer the leg back, already counts (the documented early hand-over).
   const std::vector<Vec2> hairpin{{2, 0}, {0, 0.5}};
   EXPECT_FALSE(on_next_leg(hairpin, 0, {0, 0}, {1.0, 0.1}));
+  EXPECT_TRUE(on_next_leg(hairpin, 0, {0, 0}, {1.0, 0.3}));
 }
 
 TEST(Pursuit, BadSettingsAreRefusedByName) {
+  auto refusal = [](const TransportConfig& c) -> std::string {
+    try {
+      c.validate();
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+      return e.subject();
+    }
+    return "";
+  };
   TransportConfig c;
   c.pursuit.lookahead_m = -1;
-  EXPECT_THROW(c.validate(), Error);
+  EXPECT_EQ(refusal(c), "--lookahead");
   c.pursuit.lookahead_m = 1.5;
   c.pursuit.gain = std::nan("");
-  EXPECT_THROW(c.validate(), Error);
+  EXPECT_EQ(refusal(c), "--lookahead-gain");
   c.pursuit.gain = 1;
-  EXPECT_NO_THROW(c.validate());
+  EXPECT_EQ(refusal(c), "");
+  // Off, the goal shown is the sub-goal itself, whatever the pallet.
+  const std::vector<Vec2> route{{0, 0}, {2, 0}};
+  EXPECT_EQ(distance(pursuit_goal(route, 1, route[0], {1, 0.5}, Pursuit{}), route[1]), 0.0);
+}
+
+// After a recovery the re-planned route replaces the old one from the leg in force, and the
+// goal shown, now pursued along it from where the pallet is, stays a point.
+TEST(Pursuit, ARecoveryRePlansAndPursuesTheNewRoute) {
+  TransportTask task = corridor_task();
+  const Vec2 goal = task.subgoals.back();
+  int replans = 0;
+  task.replan = [&](Vec2) {
+    ++replans;
+    return std::optional<std::vector<Vec2>>(std::vector<Vec2>{goal});
+  };
+  TransportConfig c;
+  c.pursuit.lookahead_m = 1.5;
+  c.stall_steps = 60;
+  bool sane = true;
+  auto watching = [&](std::size_t, std::uint64_t) -> sim::Policy {
+    return [&](const sim::PushEnv& env, const std::vector<float>&) {
+      sane = sane && std::isfinite(env.goal().x) && std::isfinite(env.goal().y);
+      return sim::kLT;
+    };
+  };
+  const TransportSummary s = run_trials(task, watching, c, 1, 1, 1, {}, {});
+  EXPECT_EQ(s.records[0].reason, "no_progress");
+  EXPECT_EQ(replans, c.max_recoveries);
+  ASSERT_EQ(s.records[0].subgoals.size(), 1u);  // the re-planned route, from the first leg
+  EXPECT_EQ(distance(s.records[0].subgoals[0], goal), 0.0);
+  EXPECT_TRUE(sane);
 }
 
 // In a trial the policy is shown the moving goal at every step, not the sub-goal, and every
@@ -251,15 +294,20 @@ TEST(Transport, RobotTravelIsSplitIntoApproachStillAndPushing) {
     EXPECT_NEAR(r.robot_approach_m, r.robot_distance_m, 1e-9);
     EXPECT_EQ(r.robot_still_m, 0.0);
   }
-  const auto pushed = run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 7, 1, {}, {});
-  ASSERT_GE(pushed.successes, 1u);
-  for (const TrialRecord& r : pushed.records) {
-    EXPECT_GT(r.robot_approach_m, 0.0);  // the robot starts beside the pallet, not at it
-    EXPECT_GT(r.robot_still_m, 0.0);
-    EXPECT_LT(r.robot_approach_m + r.robot_still_m, r.robot_distance_m - r.object_distance_m / 2);
+  for (const double lookahead : {0.0, 1.5}) {
+    TransportConfig p;
+    p.pursuit.lookahead_m = lookahead;
+    const auto pushed = run_trials(task, sim::scripted_policy(), p, 4, 7, 1, {}, {});
+    ASSERT_GE(pushed.successes, 1u);
+    for (const TrialRecord& r : pushed.records) {
+      EXPECT_GT(r.robot_approach_m, 0.0);  // these trials' robots start clear of the pallet
+      EXPECT_GT(r.robot_still_m, 0.0);
+      EXPECT_LT(r.robot_approach_m + r.robot_still_m,
+                r.robot_distance_m - r.object_distance_m / 2);
+    }
+    EXPECT_GT(pushed.mean_robot_approach_m, 0.0);
+    EXPECT_GT(pushed.mean_robot_still_m, 0.0);
   }
-  EXPECT_GT(pushed.mean_robot_approach_m, 0.0);
-  EXPECT_GT(pushed.mean_robot_still_m, 0.0);
 }
 
 // A robot that reverses until its back is at a wall (or the pallet it shoves is) cannot be

@@ -33,6 +33,7 @@ void Pursuit::validate() const {
 
 Vec2 pursuit_goal(const std::vector<Vec2>& subgoals, std::size_t k, Vec2 from, Vec2 pallet,
                   const Pursuit& pursuit) {
+  if (!pursuit.on()) return subgoals[k];
   const Vec2 leg = subgoals[k] - from;
   const double t = foot_fraction(from, subgoals[k], pallet);
   const Vec2 foot = from + t * leg;

@@ -17,8 +17,8 @@ struct CourseSpec {
   int max_legs = 5;          ///<
   double min_width_m = 2.5;  ///< m, corridor width, drawn uniformly
   double max_width_m = 4.0;  ///< m
-  double lmax_m = 2.0;       ///< m, longest leg of the route (transport's default)
-  double turn_room_m = 0.5;  ///< m, transport's default turn room
+  double lmax_m = 2.0;       ///< m, longest leg of the route (transport's before pursuit)
+  double turn_room_m = 0.5;  ///< m, transport's turn room
   std::uint64_t seed = 1;    ///< every random choice
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
@@ -26,8 +26,9 @@ struct CourseSpec {
 };
 
 /// `spec.count` courses: each a geometry::make_random_corridor and the route Algorithms 2–4
-/// plan through it with transport's defaults (the shortest path with clearance where the
-/// midpoint graph does not connect, as tsdtransport does); a corridor with no route is drawn
+/// plan through it as tsdtransport did before pursuit (the paper's method, 2 m legs, turn room;
+/// the shortest path with clearance where the
+/// midpoint graph does not connect); a corridor with no route is drawn
 /// again. Deterministic for a spec.
 std::vector<sim::Course> make_courses(const CourseSpec& spec);
 

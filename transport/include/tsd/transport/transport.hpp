@@ -115,7 +115,8 @@ struct TransportSummary {
   std::vector<TrialRecord> records;  ///< by trial index
 };
 
-/// m, a pallet that moves less than this in a control step (0.2 s: 2.5 cm/s) stands still.
+/// m, a pallet whose centre moves less than this in a control step stands still (2.5 cm/s at
+/// the default 0.2 s period; a pallet turning on the spot counts as still).
 inline constexpr double kStillStep = 0.005;
 
 /// The seed of trial `index` of a run seeded `seed`: independent of threads and shards.
