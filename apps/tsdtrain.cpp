@@ -58,6 +58,13 @@ int main(int argc, char** argv) {
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
                  "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
       ->check(CLI::Range(1, 100));
+  double start_gap = sim::EnvConfig{}.pallet_wall_gap_m;
+  auto* start_gap_opt =
+      app.add_option("--start-gap", start_gap,
+                     "least gap between the pallet and the walls at an episode's start, m "
+                     "(0.05: every start, as tsdsim --start-gap)")
+          ->default_val(start_gap)
+          ->check(CLI::Range(0.05, 10.0));
   int courses = 0;
   double course_fraction = sim::EnvConfig{}.course_fraction;
   CLI::Option* fraction_opt = tsd::apps::add_course_flags(app, courses, course_fraction);
@@ -97,11 +104,12 @@ int main(int argc, char** argv) {
     if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
                             !eval_dir.empty() || !world_path.empty() || !overrides.empty() ||
                             goal_chain != 1 || courses != 0 || fraction_opt->count() > 0 ||
+                            start_gap_opt->count() > 0 ||
                             !init_model.empty() || preset_opt->count() > 0 || max_units > 0)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                  "--map, --world, --preset, --max-units, --set, --goal-chain, --courses, --init "
-                  "or --eval with it");
+                  "--map, --world, --preset, --max-units, --set, --goal-chain, --start-gap, "
+                  "--courses, --init or --eval with it");
     }
     const sim::SimConfig world =
         world_path.empty() ? sim::SimConfig{} : sim::read_world_file(world_path);
@@ -110,6 +118,9 @@ int main(int argc, char** argv) {
     }
     if (end_to_end && goal_chain != 1) {
       throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
+    }
+    if (end_to_end && start_gap_opt->count() > 0) {
+      throw Error(ErrorKind::kUsage, "--start-gap", "is for the SLE, not --end-to-end");
     }
     if (end_to_end && courses != 0) {
       throw Error(ErrorKind::kUsage, "--courses", "trains beside the SLE, not --end-to-end");
@@ -140,6 +151,7 @@ int main(int argc, char** argv) {
       // from --seed, so not those of training unless the seed is the same).
       env_config.goal_chain = goal_chain;
       env_config.course_fraction = course_fraction;
+      env_config.pallet_wall_gap_m = start_gap;
       auto env = sim::PushEnv::sle(sle, env_config);
       env->set_courses(training::default_courses(courses, seed));
       if (auto w = training::world_warning(eval_dir, world))
@@ -166,6 +178,7 @@ int main(int argc, char** argv) {
     req.max_units = max_units;
     req.overrides = overrides;
     req.goal_chain = goal_chain;
+    req.start_gap_m = start_gap;
     req.courses.count = courses;
     req.course_fraction = course_fraction;
     req.init_model = init_model;

@@ -61,6 +61,12 @@ run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --goal-chain
 check "--goal-chain with --end-to-end: exit 64" one_line "is for the SLE"
 run "$TSDTRAIN" --resume "$T/model" --goal-chain 2
 check "--resume with --goal-chain: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 6 --out "$T/x" --start-gap 0.01
+check "--start-gap 0.01: exit 64" is_rc 64
+run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --start-gap 0.2
+check "--start-gap with --end-to-end: one line" one_line "is for the SLE"
+run "$TSDTRAIN" --resume "$T/model" --start-gap 0.2
+check "--resume with --start-gap: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 6 --out "$T/x" --course-fraction 0.3
 check "--course-fraction without --courses: exit 64" one_line "goes with --courses"
 run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --courses 3
@@ -113,13 +119,17 @@ run "$TSDTRAIN" --eval "$T/straight" --sle 4 --trials 2 --json
 check "--eval in another world: a warning naming the difference" grep -q "warning: trained in another world (object.mass_kg 20.0 → 15.0)" "$T/err"
 # A warm start on courses: a unit of the rl preset from the model just trained, on three
 # corridors; model.json says where it started and what it trained on.
-timeout 600 "$TSDTRAIN" --sle 4 --out "$T/warm" --preset rl --init "$T/straight" --courses 3 --course-fraction 0.5 --max-units 1 --world "$T/world.json" --set unit_episodes=10 --set test_episodes=10 --set confirm_episodes=10 --quiet 2>"$T/warm.err"
+timeout 600 "$TSDTRAIN" --sle 4 --out "$T/warm" --preset rl --init "$T/straight" --courses 3 --course-fraction 0.5 --start-gap 0.2 --max-units 1 --world "$T/world.json" --set unit_episodes=10 --set test_episodes=10 --set confirm_episodes=10 --quiet 2>"$T/warm.err"
 check "--init --courses: exit 0" test -f "$T/warm/model.json"
 check "model.json records the start and the courses" "$PY" -c '
 import json, sys
 j = json.load(open(sys.argv[1]))
 ok = j["init"]["model"].endswith("straight") and j["init"]["training"]["units"] == 2 and j["courses"]["count"] == 3 and j["courses"]["fraction"] == 0.5
 sys.exit(0 if ok else 1)' "$T/warm/model.json"
+check "model.json records --start-gap, and only when given" "$PY" -c '
+import json, sys
+w, s = (json.load(open(f)) for f in sys.argv[1:])
+sys.exit(0 if w["start_gap_m"] == 0.2 and "start_gap_m" not in s else 1)' "$T/warm/model.json" "$T/straight/model.json"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

@@ -84,6 +84,8 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["max_units"] = r.max_units;
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
+  // Only when changed, so the models made before it keep their records.
+  if (r.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) j["start_gap_m"] = r.start_gap_m;
   if (r.courses.count > 0) j["courses"] = courses_json(r);
   if (!r.init_model.empty()) j["init_model"] = r.init_model;
   j["world"] = nlohmann::json::parse(sim::world_json(r.world));
@@ -223,7 +225,11 @@ SleTrainingOutcome train_in_sle(
   env.sim = request.world;
   env.goal_chain = request.goal_chain;
   env.course_fraction = request.course_fraction;
+  env.pallet_wall_gap_m = request.start_gap_m;
   std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
+  if (request.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) {
+    extra += fmt::format(R"("start_gap_m":{},)", request.start_gap_m);
+  }
   std::shared_ptr<const std::vector<sim::Course>> courses;
   if (request.courses.count > 0) {
     CourseSpec spec = request.courses;
@@ -278,6 +284,7 @@ SleTrainingOutcome resume_training(
     req.max_units = j.at("max_units").get<int>();
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
+    if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req);
     if (j.contains("init_model")) {
       req.init_model = j.at("init_model").get<std::string>();

@@ -28,6 +28,10 @@ struct SleTrainingRequest {
   int max_units = 0;              ///< units at most (0: the preset's)
   /// Goals per SLE episode (`tsdtrain --goal-chain`, sim::EnvConfig::goal_chain; 1: the paper).
   int goal_chain = 1;
+  /// m, least gap between the pallet's footprint and the walls at an episode's start
+  /// (`tsdtrain --start-gap`, sim::EnvConfig::pallet_wall_gap_m; 0.05 lets the pallet start
+  /// against a wall, docs/paper-mapping.md).
+  double start_gap_m = sim::EnvConfig{}.pallet_wall_gap_m;
   /// Ours (`tsdtrain --courses N`): training courses beside the SLE, course_fraction of the
   /// episodes run on one (sim::EnvConfig::course_fraction); count 0: the SLE alone (the paper).
   /// The spec's seed is the run's seed.
