@@ -128,7 +128,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   Vec2 last_pallet = env.world().pallet().p;
   double last_robot_travel = env.robot_travel_m();
   bool pallet_moved = false;
-  auto keep = [&] {
+  auto after_step = [&] {
     const Vec2 now = env.world().pallet().p;
     const double moved = env.robot_travel_m() - last_robot_travel;
     const bool still = distance(now, last_pallet) < kStillStep;
@@ -154,7 +154,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
-    keep();
+    after_step();
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
     if (d < env.config().mdp.eps_success_m ||
@@ -197,7 +197,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       const bool backing = i < config.backoff_steps;
       const Vec2 before = env.world().robot().p;
       obs = env.step(backing ? out_of : (turn > 0 ? sim::kLT : sim::kRT)).observation;
-      keep();
+      after_step();
       if (backing && out_of == sim::kB && distance(before, env.world().robot().p) < kStuckStep) {
         out_of = sim::kF;
       }
