@@ -171,24 +171,21 @@ int main(int argc, char** argv) {
                         " was trained end to end in a map, not in an SLE: run it with "
                         "--end-to-end");
       }
-      // The farthest goal the model is shown: a sub-goal a leg away, or, pursuing the route,
-      // the moving goal a lookahead away.
-      if (!end_to_end && config.pursuit.on() &&
-          info.sle_m < 2 * config.pursuit.lookahead_m - 1e-9) {
-        throw Error(ErrorKind::kUsage, "--lookahead",
-                    fmt::format("a goal {:g} m ahead needs a model trained in an SLE of at least "
-                                "{:g} m (2 × the lookahead); {} was trained in {:g} m and never "
-                                "saw such distances",
-                                config.pursuit.lookahead_m, 2 * config.pursuit.lookahead_m,
+      // The farthest goal the model is shown: pursuing the route, the moving goal a lookahead
+      // away; else a sub-goal a leg away.
+      const bool pursuing = config.pursuit.on();
+      const double reach = pursuing ? config.pursuit.lookahead_m : plan_config.lmax_m;
+      if (!end_to_end && info.sle_m < 2 * reach - 1e-9) {
+        throw Error(ErrorKind::kUsage, pursuing ? "--lookahead" : "--lmax",
+                    fmt::format("{} need{} a model trained in an SLE of at least {:g} m (2 × {}); "
+                                "{} was trained in {:g} m and never saw such distances",
+                                pursuing ? fmt::format("a goal {:g} m ahead", reach)
+                                         : fmt::format("{:g} m legs", reach),
+                                pursuing ? "s" : "", 2 * reach,
+                                pursuing ? "the lookahead"
+                                         : "L_max^w; with --lookahead 0 the model is shown "
+                                           "each sub-goal",
                                 model_dir, info.sle_m));
-      }
-      if (!end_to_end && !config.pursuit.on() && info.sle_m < 2 * plan_config.lmax_m - 1e-9) {
-        throw Error(ErrorKind::kUsage, "--lmax",
-                    fmt::format("{:g} m legs need a model trained in an SLE of at least {:g} m "
-                                "(2 × L_max^w; with --lookahead 0 the model is shown each "
-                                "sub-goal); {} was trained in {:g} m and never saw such "
-                                "distances",
-                                plan_config.lmax_m, 2 * plan_config.lmax_m, model_dir, info.sle_m));
       }
     } else {
       policy = sim::scripted_policy();

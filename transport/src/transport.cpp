@@ -124,7 +124,13 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   std::vector<float> obs = env.reset(seed);
   if (config.pursuit.on()) obs = env.set_goal(shown(env.world().pallet().p));
   sim::Policy policy = make_policy(index, seed);
-  // After every control step: where the robot's travel went, and the poses when kept.
+  auto keep_pose = [&] {
+    if (!keep_paths) return;
+    rec.robot_path.push_back(env.world().robot());
+    rec.pallet_path.push_back(env.world().pallet());
+    rec.leg_of_step.push_back(static_cast<int>(k));
+  };
+  // After every control step: where the robot's travel went, and the pose when kept.
   Vec2 last_pallet = env.world().pallet().p;
   double last_robot_travel = env.robot_travel_m();
   bool pallet_moved = false;
@@ -140,16 +146,9 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     }
     last_pallet = now;
     last_robot_travel = env.robot_travel_m();
-    if (!keep_paths) return;
-    rec.robot_path.push_back(env.world().robot());
-    rec.pallet_path.push_back(env.world().pallet());
-    rec.leg_of_step.push_back(static_cast<int>(k));
+    keep_pose();
   };
-  if (keep_paths) {
-    rec.robot_path.push_back(env.world().robot());
-    rec.pallet_path.push_back(env.world().pallet());
-    rec.leg_of_step.push_back(0);
-  }
+  keep_pose();
   LegWatch leg;
   leg.start(distance(env.world().pallet().p, rec.subgoals[k]));
   for (;;) {
