@@ -32,6 +32,17 @@ find_package(fmt REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+# OpenCV's core, imgproc and imgcodecs alone (Debian ships their CMake package only with the
+# whole of libopencv-dev): one imported target.
+find_path(OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(m core imgproc imgcodecs)
+  find_library(OPENCV_${m}_LIBRARY NAMES opencv_${m} REQUIRED)
+  list(APPEND OPENCV_LIBRARIES ${OPENCV_${m}_LIBRARY})
+endforeach()
+add_library(tsd_opencv INTERFACE)
+target_include_directories(tsd_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(tsd_opencv INTERFACE ${OPENCV_LIBRARIES})
 # Only libompl itself: it carries its own Boost runtime dependencies.
 find_library(OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 

@@ -1,4 +1,4 @@
-# CGAL and GEOS stay inside this module: no CGAL or GEOS header in include/.
+# CGAL, GEOS, OpenCV and yaml-cpp stay inside this module: none of their headers in include/.
 add_library(tsd_geometry
   src/map.cpp
   src/map_io.cpp
@@ -11,8 +11,10 @@ add_library(tsd_geometry
   src/simplify.cpp
   src/geos_convert.cpp
   src/navmesh.cpp
-  src/generators.cpp)
+  src/generators.cpp
+  src/occupancy_grid.cpp
+  src/grid_vectorise.cpp)
 add_library(tsd::geometry ALIAS tsd_geometry)
 target_include_directories(tsd_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tsd_geometry PUBLIC tsd::core PRIVATE CGAL::CGAL GEOS::geos_c)
+target_link_libraries(tsd_geometry PUBLIC tsd::core PRIVATE CGAL::CGAL GEOS::geos_c tsd_opencv yaml-cpp)

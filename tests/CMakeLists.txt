@@ -8,10 +8,12 @@ add_executable(geometry_tests
   geometry/test_workspace.cpp
   geometry/test_midpoints.cpp
   geometry/test_split.cpp
-  geometry/test_clearance.cpp)
-# Tests of the geometry module may look inside it (exact EPECK points of split_segment).
+  geometry/test_clearance.cpp
+  geometry/test_occupancy_grid.cpp)
+# Tests of the geometry module may look inside it (exact EPECK points of split_segment; GEOS
+# measures of traced grids; OpenCV writes their test images).
 target_include_directories(geometry_tests PRIVATE ${CMAKE_SOURCE_DIR}/geometry/src)
-target_link_libraries(geometry_tests PRIVATE tsd::geometry CGAL::CGAL GTest::gtest_main)
+target_link_libraries(geometry_tests PRIVATE tsd::geometry CGAL::CGAL GEOS::geos_c tsd_opencv GTest::gtest_main)
 target_compile_definitions(geometry_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
 
 add_executable(planning_tests

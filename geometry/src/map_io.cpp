@@ -187,8 +187,31 @@ Map parse_map_wkt(std::string_view wkt, const std::string& source) {
   return map;
 }
 
-Map read_map_file(const std::string& path) {
-  return parse_map_wkt(read_file(path), path);
+bool is_grid_map(const std::string& path) {
+  auto ends = [&path](std::string_view e) {
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  return ends(".yaml") || ends(".yml");
+}
+
+Map read_map_file(const std::string& path, const MapReadOptions& options) {
+  if (!is_grid_map(path)) return parse_map_wkt(read_file(path), path);
+  const MapYaml yaml = read_map_yaml(path);
+  const OccupancyGrid grid = load_occupancy_grid(yaml, path);
+  auto point = [](std::optional<Vec2> flag, std::optional<Vec2> file) -> std::optional<GridPoint> {
+    if (flag) return GridPoint{*flag, true};
+    if (file) return GridPoint{*file, false};
+    return std::nullopt;
+  };
+  try {
+    return vectorise_grid(grid, options.grid, point(options.start, yaml.start),
+                          point(options.goal, yaml.goal));
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kInvalidData && e.subject().empty()) {
+      throw Error(e.kind(), path, e.what());
+    }
+    throw;
+  }
 }
 
 namespace {

@@ -1,0 +1,199 @@
+#include "tsd/geometry/grid_vectorise.hpp"
+
+#include <fmt/format.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+#include "geos_context.hpp"
+#include "geos_convert.hpp"
+#include "tsd/core/error.hpp"
+
+namespace tsd::geometry {
+namespace {
+
+using detail::GeomPtr;
+using detail::GeosContext;
+
+/// Border of wall cells around the mask, so no free region touches the image's edge.
+constexpr int kPad = 1;
+
+std::string where(Vec2 p) {
+  return fmt::format("({:.2f} {:.2f})", p.x, p.y);
+}
+
+/// The cell of the padded mask holding `pt`, or throws saying why it is not free.
+cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const GridPoint& pt,
+                    const char* name) {
+  const Vec2 g = grid.to_grid(pt.p);
+  const double cx = std::floor(g.x);
+  const double cy = std::floor(g.y);
+  auto error = [&](const std::string& why) {
+    return Error(pt.from_flag ? ErrorKind::kUsage : ErrorKind::kInvalidData,
+                 pt.from_flag ? std::string("--") + name : "",
+                 fmt::format("{} {} is {}", name, where(pt.p), why));
+  };
+  if (!(cx >= 0 && cy >= 0 && cx < grid.width && cy < grid.height)) {
+    const Vec2 lo = grid.to_map({0, 0});
+    const Vec2 hi = grid.to_map({static_cast<double>(grid.width), static_cast<double>(grid.height)});
+    throw error(fmt::format("outside the grid, whose corners are {} and {}", where(lo), where(hi)));
+  }
+  const int x = static_cast<int>(cx);
+  const int y = static_cast<int>(cy);
+  const std::int8_t v = grid.at(x, y);
+  if (v != kCellFree) {
+    throw error(fmt::format("on {} cell ({}, {}), not a free one",
+                            v == kCellUnknown ? "an unknown" : "an occupied", x, y));
+  }
+  const cv::Point cell(x + kPad, y + kPad);
+  if (labels.at<int>(cell) == 0) {
+    throw error(fmt::format("on free space narrower than the robot (closed as a gap), at cell "
+                            "({}, {})",
+                            x, y));
+  }
+  return cell;
+}
+
+/// The mask's 255 cells as GEOS polygons through the boundary cells' centres, in cells of the
+/// unpadded grid.
+GeomPtr trace(GeosContext& ctx, const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> tree;
+  cv::findContours(mask, contours, tree, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  auto ring = [&contours](int i) {
+    Ring r;
+    for (const cv::Point& p : contours[static_cast<std::size_t>(i)]) {
+      r.push_back({p.x - kPad + 0.5, p.y - kPad + 0.5});
+    }
+    return r;
+  };
+  std::vector<GEOSGeometry*> polys;
+  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
+    if (tree[static_cast<std::size_t>(i)][3] >= 0 || contours[static_cast<std::size_t>(i)].size() < 3) {
+      continue;  // a hole (taken with its shell), or a region too thin to have an area
+    }
+    PolygonData poly;
+    poly.outer = ring(i);
+    for (int h = tree[static_cast<std::size_t>(i)][2]; h >= 0; h = tree[static_cast<std::size_t>(h)][0]) {
+      if (contours[static_cast<std::size_t>(h)].size() >= 3) poly.holes.push_back(ring(h));
+    }
+    polys.push_back(detail::make_geos_polygon(ctx.get(), poly).release());
+  }
+  GeomPtr all(GEOSGeom_createCollection_r(ctx.get(), GEOS_GEOMETRYCOLLECTION, polys.data(),
+                                          static_cast<unsigned>(polys.size())),
+              {ctx.get()});
+  // A contour through an 8-connected pinch touches itself; MakeValid splits it there.
+  return GeomPtr(GEOSMakeValid_r(ctx.get(), all.get()), {ctx.get()});
+}
+
+}  // namespace
+
+void GridVectoriseConfig::validate() const {
+  for (const auto& [name, v] : {std::pair{"min_obstacle_m", min_obstacle_m},
+                                std::pair{"min_gap_m", min_gap_m},
+                                std::pair{"tolerance_m", tolerance_m}}) {
+    if (!std::isfinite(v) || v < 0) {
+      throw Error(ErrorKind::kUsage, name, fmt::format("is {}; it must be finite and ≥ 0", v));
+    }
+  }
+}
+
+Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
+                   std::optional<GridPoint> start, std::optional<GridPoint> goal) {
+  config.validate();
+  const double res = grid.resolution_m;
+  cv::Mat free(grid.height + 2 * kPad, grid.width + 2 * kPad, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < grid.height; ++y) {
+    auto* row = free.ptr<unsigned char>(y + kPad) + kPad;
+    for (int x = 0; x < grid.width; ++x) row[x] = grid.at(x, y) == kCellFree ? 255 : 0;
+  }
+  if (cv::countNonZero(free) == 0) {
+    throw Error(ErrorKind::kInvalidData, "",
+                "invalid map: the grid has no free cell (check free_thresh and negate)");
+  }
+
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  // Sensor specks: obstacle blobs (8-connected) that fit in a min_obstacle_m square.
+  if (const int s = static_cast<int>(std::floor(config.min_obstacle_m / res + 1e-9)); s >= 1) {
+    const cv::Mat obstacles = free == 0;
+    const int n = cv::connectedComponentsWithStats(obstacles, labels, stats, centroids, 8, CV_32S);
+    std::vector<unsigned char> speck(static_cast<std::size_t>(n), 0);
+    for (int i = 1; i < n; ++i) {
+      speck[static_cast<std::size_t>(i)] =
+          stats.at<int>(i, cv::CC_STAT_WIDTH) <= s && stats.at<int>(i, cv::CC_STAT_HEIGHT) <= s;
+    }
+    for (int r = 0; r < free.rows; ++r) {
+      const int* lab = labels.ptr<int>(r);
+      unsigned char* f = free.ptr<unsigned char>(r);
+      for (int c = 0; c < free.cols; ++c) {
+        if (speck[static_cast<std::size_t>(lab[c])] != 0) f[c] = 255;
+      }
+    }
+  }
+  // Gaps narrower than min_gap_m: an opening keeps exactly the cells some disc of that width
+  // covers while lying in free space. It also rounds every convex corner of the free space by
+  // the disc's radius; the free cells within (√2 − 1)·radius + 1 cell of what it kept are given
+  // back, so corners of 90° and more stay sharp while a closed gap keeps closed beyond a stub of
+  // that length at each end.
+  if (const int k = static_cast<int>(std::ceil(config.min_gap_m / res - 1e-9)); k >= 2) {
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+    cv::Mat opened;
+    cv::morphologyEx(free, opened, cv::MORPH_OPEN, disc, cv::Point(-1, -1), 1,
+                     cv::BORDER_CONSTANT, cv::Scalar(0));
+    const int back = static_cast<int>(std::ceil(0.5 * k * (std::sqrt(2.0) - 1))) + 1;
+    cv::Mat near;
+    cv::dilate(opened, near,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * back + 1, 2 * back + 1)),
+               cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    free &= near;
+  }
+
+  const int n = cv::connectedComponentsWithStats(free, labels, stats, centroids, 8, CV_32S);
+  int keep = 0;
+  if (start) {
+    keep = labels.at<int>(free_cell(grid, labels, *start, "start"));
+  } else {
+    for (int i = 1; i < n; ++i) {
+      if (keep == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(keep, cv::CC_STAT_AREA)) {
+        keep = i;
+      }
+    }
+  }
+  if (keep == 0) {
+    throw Error(ErrorKind::kInvalidData, "",
+                fmt::format("invalid map: no free space is wider than the robot ({:g} m)",
+                            config.min_gap_m));
+  }
+  const int goal_region = goal ? labels.at<int>(free_cell(grid, labels, *goal, "goal")) : keep;
+  const cv::Mat mask = (labels == keep) | (labels == goal_region);
+
+  GeosContext ctx;
+  const GeomPtr traced = trace(ctx, mask);
+  // Half a cell outwards with mitred corners puts the boundary cells' centres on their edges.
+  GEOSBufferParams* params = GEOSBufferParams_create_r(ctx.get());
+  GEOSBufferParams_setJoinStyle_r(ctx.get(), params, GEOSBUF_JOIN_MITRE);
+  GEOSBufferParams_setMitreLimit_r(ctx.get(), params, 2.0);
+  const GeomPtr edges(GEOSBufferWithParams_r(ctx.get(), traced.get(), params, 0.5), {ctx.get()});
+  GEOSBufferParams_destroy_r(ctx.get(), params);
+  const GeomPtr simple(
+      GEOSTopologyPreserveSimplify_r(ctx.get(), edges.get(), config.tolerance_m / res),
+      {ctx.get()});
+  if (!simple) throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
+
+  Map map;
+  map.parts = detail::read_geos_polygons(ctx.get(), simple.get());
+  for (PolygonData& part : map.parts) {
+    for (std::size_t r = 0; r < part.ring_count(); ++r) {
+      Ring& ring = r == 0 ? part.outer : part.holes[r - 1];
+      for (Vec2& p : ring) p = grid.to_map(p);
+    }
+  }
+  if (start) map.start = start->p;
+  if (goal) map.goal = goal->p;
+  return map;
+}
+
+}  // namespace tsd::geometry

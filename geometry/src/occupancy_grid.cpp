@@ -1,0 +1,319 @@
+#include "tsd/geometry/occupancy_grid.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tsd/core/error.hpp"
+
+namespace tsd::geometry {
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& why) {
+  throw Error(ErrorKind::kInvalidData, source, "invalid map.yaml: " + why);
+}
+
+std::string mark_of(const YAML::Mark& m) {
+  return m.is_null() ? std::string() : fmt::format(" (line {}, column {})", m.line + 1, m.column + 1);
+}
+
+/// `key` of `doc` as T, or throws naming the field, its place and what it should be.
+template <typename T>
+T field(const YAML::Node& doc, const char* key, const std::string& source, const char* expected) {
+  const YAML::Node node = doc[key];
+  if (!node.IsDefined() || node.IsNull()) fail(source, fmt::format("'{}' is missing", key));
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(source, fmt::format("'{}'{} is not {}", key, mark_of(node.Mark()), expected));
+  }
+}
+
+double finite_field(const YAML::Node& doc, const char* key, const std::string& source) {
+  const double v = field<double>(doc, key, source, "a number");
+  if (!std::isfinite(v)) fail(source, fmt::format("'{}' is {}, not a finite number", key, v));
+  return v;
+}
+
+std::optional<Vec2> optional_point(const YAML::Node& doc, const char* key,
+                                   const std::string& source) {
+  if (!doc[key].IsDefined()) return std::nullopt;
+  const auto v = field<std::vector<double>>(doc, key, source, "a list [x, y] of numbers");
+  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) {
+    fail(source, fmt::format("'{}' should be [x, y] in metres, finite", key));
+  }
+  return Vec2{v[0], v[1]};
+}
+
+/// Width and height from a PNG or PNM header, before anything is decoded; none for other
+/// formats (OpenCV's own limit of 2^30 pixels holds for them until the grid limit is checked).
+std::optional<std::pair<std::int64_t, std::int64_t>> header_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.size() >= 24 && head.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
+    auto be32 = [&head](std::size_t at) {
+      std::int64_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = v * 256 + static_cast<unsigned char>(head[at + i]);
+      return v;
+    };
+    return std::pair{be32(16), be32(20)};
+  }
+  if (head.size() >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6') {
+    in.clear();
+    in.seekg(2);
+    std::int64_t dims[2] = {0, 0};
+    for (std::int64_t& d : dims) {
+      // Whitespace and comment lines (# … to the end of the line) may precede each number.
+      for (int c = in.peek(); in && (std::isspace(c) || c == '#'); c = in.peek()) {
+        if (c == '#') {
+          in.ignore(1 << 20, '\n');
+        } else {
+          in.get();
+        }
+      }
+      if (!(in >> d)) return std::nullopt;  // OpenCV will say the image is bad
+    }
+    return std::pair{dims[0], dims[1]};
+  }
+  return std::nullopt;
+}
+
+void check_cells(std::int64_t w, std::int64_t h, const std::string& image) {
+  if (w <= 0 || h <= 0) fail(image, fmt::format("the image is empty ({} × {} cells)", w, h));
+  if (w * h > kMaxGridCells) {
+    throw Error(ErrorKind::kInvalidData, image,
+                fmt::format("map too large: {} × {} = {} cells, more than the {} tsd reads", w, h,
+                            w * h, kMaxGridCells));
+  }
+}
+
+/// One pixel's occupancy as nav2's loadMapFromFile computes it.
+std::int8_t cell_value(const MapYaml& y, double shade, bool opaque) {
+  const double occ = y.negate ? shade : 1.0 - shade;
+  switch (y.mode) {
+    case GridMode::kTrinary:
+      if (y.occupied_thresh < occ) return kCellOccupied;
+      if (occ < y.free_thresh) return kCellFree;
+      return kCellUnknown;
+    case GridMode::kScale:
+      if (!opaque) return kCellUnknown;
+      if (y.occupied_thresh < occ) return kCellOccupied;
+      if (occ < y.free_thresh) return kCellFree;
+      return static_cast<std::int8_t>(
+          std::rint((occ - y.free_thresh) / (y.occupied_thresh - y.free_thresh) * 100.0));
+    case GridMode::kRaw: {
+      const double v = std::round(shade * 255);
+      return v >= 0 && v <= 100 ? static_cast<std::int8_t>(v) : kCellUnknown;
+    }
+  }
+  return kCellUnknown;
+}
+
+/// Every pixel of `img` (T per channel, `full` its white) thresholded into `grid`; image row 0
+/// is the grid's top row.
+template <typename T>
+void threshold_rows(const cv::Mat& img, double full, const MapYaml& yaml, OccupancyGrid& grid) {
+  const int ch = img.channels();
+  const bool alpha = ch == 2 || ch == 4;
+  for (int r = 0; r < img.rows; ++r) {
+    const T* row = img.ptr<T>(r);
+    std::int8_t* out = grid.cells.data() + static_cast<std::size_t>(img.rows - 1 - r) *
+                                               static_cast<std::size_t>(grid.width);
+    for (int c = 0; c < img.cols; ++c) {
+      const T* px = row + static_cast<std::ptrdiff_t>(c) * ch;
+      // Grey images have R = G = B; OpenCV's channel order (BGR) does not change the mean.
+      const double colour = (ch >= 3 ? (double(px[0]) + px[1] + px[2]) / 3 : double(px[0])) / full;
+      const double a = alpha ? px[ch - 1] / full : 1.0;
+      const double shade =
+          alpha && yaml.mode == GridMode::kTrinary ? (3 * colour + a) / 4 : colour;
+      out[c] = cell_value(yaml, shade, a >= 1.0);
+    }
+  }
+}
+
+}  // namespace
+
+Vec2 OccupancyGrid::to_map(Vec2 g) const {
+  const double c = std::cos(origin.theta);
+  const double s = std::sin(origin.theta);
+  const Vec2 m{g.x * resolution_m, g.y * resolution_m};
+  return {origin.p.x + c * m.x - s * m.y, origin.p.y + s * m.x + c * m.y};
+}
+
+Vec2 OccupancyGrid::to_grid(Vec2 p) const {
+  const Vec2 local = to_local(p - origin.p, origin.theta);
+  return {local.x / resolution_m, local.y / resolution_m};
+}
+
+MapYaml read_map_yaml(const std::string& path) {
+  const std::string text = read_file(path);
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    fail(path, fmt::format("not YAML{}: {}", mark_of(e.mark), e.msg));
+  }
+  if (!doc.IsMap()) fail(path, "not a YAML mapping of map_server fields (image, resolution, ...)");
+
+  MapYaml y;
+  const auto image = field<std::string>(doc, "image", path, "a file name");
+  if (image.empty()) fail(path, "'image' is empty");
+  const std::filesystem::path image_path(image);
+  y.image = image_path.is_absolute()
+                ? image
+                : (std::filesystem::path(path).parent_path() / image_path).lexically_normal().string();
+  if (y.image.empty()) y.image = image;
+
+  y.resolution_m = finite_field(doc, "resolution", path);
+  if (y.resolution_m <= 0) fail(path, fmt::format("'resolution' is {}, not > 0 m", y.resolution_m));
+  const auto origin = field<std::vector<double>>(doc, "origin", path, "a list [x, y, yaw]");
+  if (origin.size() != 3) {
+    fail(path, fmt::format("'origin' has {} elements, not 3 ([x, y, yaw])", origin.size()));
+  }
+  for (double v : origin) {
+    if (!std::isfinite(v)) fail(path, "'origin' has a value that is not a finite number");
+  }
+  y.origin = {{origin[0], origin[1]}, origin[2]};
+
+  y.free_thresh = finite_field(doc, "free_thresh", path);
+  y.occupied_thresh = finite_field(doc, "occupied_thresh", path);
+  for (const auto& [name, v] : {std::pair{"free_thresh", y.free_thresh},
+                                std::pair{"occupied_thresh", y.occupied_thresh}}) {
+    if (v < 0 || v > 1) fail(path, fmt::format("'{}' is {}, outside [0, 1]", name, v));
+  }
+  if (y.free_thresh >= y.occupied_thresh) {
+    fail(path, fmt::format("'free_thresh' {} is not below 'occupied_thresh' {}", y.free_thresh,
+                           y.occupied_thresh));
+  }
+
+  if (doc["mode"].IsDefined()) {
+    const auto mode = field<std::string>(doc, "mode", path, "a word");
+    if (mode == "trinary") {
+      y.mode = GridMode::kTrinary;
+    } else if (mode == "scale") {
+      y.mode = GridMode::kScale;
+    } else if (mode == "raw") {
+      y.mode = GridMode::kRaw;
+    } else {
+      fail(path, fmt::format("'mode' is '{}', not trinary, scale or raw", mode));
+    }
+  }
+  // nav2 reads negate as an int, then as a bool.
+  const YAML::Node negate = doc["negate"];
+  if (!negate.IsDefined() || negate.IsNull()) fail(path, "'negate' is missing");
+  try {
+    y.negate = negate.as<int>() != 0;
+  } catch (const YAML::Exception&) {
+    y.negate = field<bool>(doc, "negate", path, "0, 1, true or false");
+  }
+  y.start = optional_point(doc, "start", path);
+  y.goal = optional_point(doc, "goal", path);
+  return y;
+}
+
+OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_path) {
+  const std::string& image = yaml.image;
+  if (std::error_code ec; !std::filesystem::is_regular_file(image, ec)) {
+    throw Error(ErrorKind::kNoInput, image,
+                fmt::format("cannot read the image {} names: no such file", yaml_path));
+  }
+  if (const auto size = header_size(image)) check_cells(size->first, size->second, image);
+
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  cv::Mat img;
+  try {
+    img = cv::imread(image, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    fail(image, "not an image OpenCV can read: " + e.msg);
+  }
+  if (img.empty()) fail(image, "not an image OpenCV can read (PGM, PNG, ...), or an empty one");
+  check_cells(img.cols, img.rows, image);
+  if (img.depth() != CV_8U && img.depth() != CV_16U) {
+    fail(image, "the image is neither 8- nor 16-bit per channel");
+  }
+  OccupancyGrid grid;
+  grid.width = img.cols;
+  grid.height = img.rows;
+  grid.resolution_m = yaml.resolution_m;
+  grid.origin = yaml.origin;
+  grid.cells.resize(static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height));
+  if (img.depth() == CV_8U) {
+    threshold_rows<unsigned char>(img, 255.0, yaml, grid);
+  } else {
+    threshold_rows<unsigned short>(img, 65535.0, yaml, grid);
+  }
+  return grid;
+}
+
+OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m) {
+  const Box box = bounding_box(map);
+  OccupancyGrid g;
+  g.resolution_m = resolution_m;
+  g.origin = {{box.min.x - margin_m, box.min.y - margin_m}, 0.0};
+  g.width = static_cast<int>(std::ceil((box.max.x - box.min.x + 2 * margin_m) / resolution_m));
+  g.height = static_cast<int>(std::ceil((box.max.y - box.min.y + 2 * margin_m) / resolution_m));
+  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height),
+                 kCellOccupied);
+  // Even–odd scanlines through the cell centres of each row.
+  std::vector<double> xs;
+  for (int row = 0; row < g.height; ++row) {
+    const double y = g.origin.p.y + (row + 0.5) * resolution_m;
+    xs.clear();
+    for (const PolygonData& part : map.parts) {
+      for (std::size_t r = 0; r < part.ring_count(); ++r) {
+        const Ring& ring = part.ring(r);
+        for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+          const Vec2 a = ring[i];
+          const Vec2 b = ring[(i + 1) % n];
+          if ((a.y <= y) != (b.y <= y)) xs.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
+        }
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[i] - g.origin.p.x) / resolution_m - 0.5)));
+      const int c1 = std::min(g.width - 1,
+                              static_cast<int>(std::floor((xs[i + 1] - g.origin.p.x) / resolution_m - 0.5)));
+      for (int c = c0; c <= c1; ++c) {
+        g.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width) +
+                static_cast<std::size_t>(c)] = kCellFree;
+      }
+    }
+  }
+  return g;
+}
+
+std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid, const std::string& yaml_path,
+                                             const std::string& image_name,
+                                             std::optional<Vec2> start, std::optional<Vec2> goal) {
+  cv::Mat img(grid.height, grid.width, CV_8U);
+  for (int y = 0; y < grid.height; ++y) {
+    auto* row = img.ptr<unsigned char>(grid.height - 1 - y);
+    for (int x = 0; x < grid.width; ++x) {
+      const std::int8_t v = grid.at(x, y);
+      row[x] = v == kCellFree ? 254 : v == kCellUnknown ? 205 : 0;
+    }
+  }
+  std::vector<unsigned char> bytes;
+  cv::imencode(".pgm", img, bytes);
+  std::string yaml = fmt::format(
+      "image: {}\nmode: trinary\nresolution: {}\norigin: [{}, {}, {}]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+      image_name, grid.resolution_m, grid.origin.p.x, grid.origin.p.y, grid.origin.theta);
+  if (start) yaml += fmt::format("start: [{}, {}]\n", start->x, start->y);
+  if (goal) yaml += fmt::format("goal: [{}, {}]\n", goal->x, goal->y);
+  const std::filesystem::path image_path =
+      std::filesystem::path(yaml_path).parent_path() / image_name;
+  return {{image_path.string(), std::string(bytes.begin(), bytes.end())}, {yaml_path, yaml}};
+}
+
+}  // namespace tsd::geometry
