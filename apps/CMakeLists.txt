@@ -1,6 +1,6 @@
 add_library(tsd_app_common STATIC app_common.cpp)
 target_include_directories(tsd_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tsd_app_common PUBLIC tsd::core CLI11::CLI11)
+target_link_libraries(tsd_app_common PUBLIC tsd::core tsd::geometry CLI11::CLI11)
 
 add_executable(tsdplan tsdplan.cpp)
 target_link_libraries(tsdplan PRIVATE tsd_app_common tsd::planning)

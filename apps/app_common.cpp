@@ -58,6 +58,24 @@ Vec2 parse_point(const std::string& text, const std::string& flag) {
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }
 
+void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid) {
+  const char* group = "Occupancy grids (map.yaml)";
+  app.add_option("--min-obstacle", grid.min_obstacle_m,
+                 "drop obstacles that fit in a square this wide (sensor specks), m")
+      ->default_val(grid.min_obstacle_m)
+      ->check(CLI::NonNegativeNumber)
+      ->group(group);
+  app.add_option("--min-gap", grid.min_gap_m, "close free space narrower than this, m")
+      ->default_val(grid.min_gap_m)
+      ->check(CLI::NonNegativeNumber)
+      ->group(group);
+  app.add_option("--grid-tolerance", grid.tolerance_m,
+                 "straighten traced walls, moving none by more than this, m")
+      ->default_val(grid.tolerance_m)
+      ->check(CLI::NonNegativeNumber)
+      ->group(group);
+}
+
 int run_main(const std::string& program, CLI::App& app, int argc, char** argv,
              const std::function<int()>& body) {
   try {

@@ -9,6 +9,7 @@
 
 #include "tsd/core/error.hpp"
 #include "tsd/core/vec2.hpp"
+#include "tsd/geometry/grid_vectorise.hpp"
 
 namespace tsd::apps {
 
@@ -49,6 +50,9 @@ inline std::optional<double> act_epsilon_override(double value) {
 /// Adds --courses N and --course-fraction F (training courses, ours: random corridors along
 /// their routes; drawn from the program's --seed); returns --course-fraction's option.
 CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction);
+
+/// Adds --min-obstacle, --min-gap and --grid-tolerance (how a map.yaml's grid is traced).
+void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,

@@ -22,8 +22,11 @@ int main(int argc, char** argv) {
   std::string geojson_path;
   std::string svg_path;
   std::string nav2_path;
+  std::string wkt_path;
   bool json = false;
-  app.add_option("MAP", map_path, "map file (WKT, metres)")->required();
+  geometry::MapReadOptions read;
+  app.add_option("MAP", map_path, "map file: WKT in metres, or a ROS map_server map.yaml")
+      ->required();
   app.add_option("--lmax", config.lmax_m, "L_max^w: longest leg between sub-goals, m")
       ->default_val(config.lmax_m);
   app.add_option("--clearance", config.clearance_m,
@@ -42,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--geojson", geojson_path, "write the GeoJSON here ('-' for stdout)");
   app.add_option("--svg", svg_path, "write the SVG drawing here");
   app.add_option("--nav2-graph", nav2_path, "write a nav2 route-server graph here");
+  app.add_option("--export-wkt", wkt_path, "write the map as tsd sees it (WKT) here");
+  tsd::apps::add_grid_flags(app, read.grid);
   app.add_flag("--json", json, "print one summary line instead of the GeoJSON");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress output (tsdplan prints none)");
@@ -51,7 +56,17 @@ int main(int argc, char** argv) {
     planning::Endpoints ends;
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
-    const geometry::Map map = geometry::read_map_file(map_path);
+    read.start = ends.start;
+    read.goal = ends.goal;
+    const geometry::Map map = geometry::read_map_file(map_path, read);
+    if (!wkt_path.empty()) {
+      // The map as tsd sees it, written before planning: also for a map that has no route.
+      geometry::Map seen = map;
+      if (ends.start) seen.start = ends.start;
+      if (ends.goal) seen.goal = ends.goal;
+      write_file_atomic(wkt_path, geometry::to_wkt(seen) + "\n");
+      if (!seen.start || !seen.goal) return 0;  // nothing to plan
+    }
     const planning::PlanResult result =
         tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, config, ends); });
     if (!result.ok) {
@@ -67,7 +82,7 @@ int main(int argc, char** argv) {
     if (!nav2_path.empty()) outputs.emplace_back(nav2_path, planning::route_to_nav2_graph(route));
     if (json) {
       outputs.emplace_back("-", planning::route_summary_json(route, result.plan_ms) + "\n");
-    } else if (outputs.empty()) {
+    } else if (geojson_path.empty() && svg_path.empty() && nav2_path.empty() && wkt_path.empty()) {
       outputs.emplace_back("-", planning::route_to_geojson(route));
     }
     write_files_atomic(outputs);

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   auto* sle_opt = app.add_option("--sle", sle, "side of the square SLE, m (goal at its centre)")
                       ->check(CLI::Range(3.0, 100.0));
   auto* map_opt = app.add_option(
-      "--map", map_path, "a map (WKT): the pallet starts at its start, the goal is its goal");
+      "--map", map_path, "a map (WKT, or a map_server map.yaml): the pallet starts at its start, the goal is its goal");
   sle_opt->excludes(map_opt);
   app.add_option("--policy", policy_name, "random, scripted, or a model directory")->required();
   app.add_option("--episodes", episodes, "number of episodes")
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
       if (!map.start || !map.goal) {
-        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points");
+        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points (a map.yaml gives them as start: [x, y] and goal: [x, y])");
       }
       env = sim::PushEnv::on_map(map.parts.front(), *map.start, *map.goal, config);
       where = map_path;

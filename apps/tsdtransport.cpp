@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   bool no_recovery = false;
   bool end_to_end = false;
   bool quiet = false;
-  app.add_option("MAP", map_path, "map file (WKT, metres) with start and goal")->required();
+  app.add_option("MAP", map_path, "map file (WKT in metres, or a ROS map_server map.yaml) with start and goal")->required();
   auto* model_opt = app.add_option("--model", model_dir, "model directory (tsdtrain --out)");
   auto* policy_opt = app.add_option("--policy", policy_name, "scripted: the scripted pusher")
                          ->check(CLI::IsMember({"scripted"}));
@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
                  "move each turn of the route (up to 1.5 m) so the pallet has this much more "
                  "room than the clearance there, m (0: off)")
       ->default_val(plan_config.turn_room_m);
+  geometry::MapReadOptions read;
+  tsd::apps::add_grid_flags(app, read.grid);
   app.add_option("--start", start_text, "start X,Y, m (overrides the map's)");
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--trials", trials, "number of trials")
@@ -192,7 +194,9 @@ int main(int argc, char** argv) {
       info.policy = "scripted";
     }
 
-    const geometry::Map map = geometry::read_map_file(map_path);
+    read.start = ends.start;
+    read.goal = ends.goal;
+    const geometry::Map map = geometry::read_map_file(map_path, read);
     if (end_to_end) {
       // One leg from the start straight to the goal: the planner only checks the endpoints.
       plan_config.lmax_m = 1e6;

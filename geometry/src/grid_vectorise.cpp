@@ -55,36 +55,55 @@ cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const Grid
   return cell;
 }
 
-/// The mask's 255 cells as GEOS polygons through the boundary cells' centres, in cells of the
-/// unpadded grid.
+/// The union of the mask's 255 cells, exactly, in cells of the unpadded grid: runs of cells in
+/// a row, stacked while the rows above repeat them, as rectangles, then one GEOS union.
 GeomPtr trace(GeosContext& ctx, const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> contours;
-  std::vector<cv::Vec4i> tree;
-  cv::findContours(mask, contours, tree, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-  auto ring = [&contours](int i) {
-    Ring r;
-    for (const cv::Point& p : contours[static_cast<std::size_t>(i)]) {
-      r.push_back({p.x - kPad + 0.5, p.y - kPad + 0.5});
-    }
-    return r;
+  struct Run {
+    int c0, c1;  // cells [c0, c1) of the padded mask
+    int r0;      // first row
   };
-  std::vector<GEOSGeometry*> polys;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-    if (tree[static_cast<std::size_t>(i)][3] >= 0 || contours[static_cast<std::size_t>(i)].size() < 3) {
-      continue;  // a hole (taken with its shell), or a region too thin to have an area
+  std::vector<GEOSGeometry*> rects;
+  auto emit = [&](const Run& run, int r1) {
+    const double x0 = run.c0 - kPad;
+    const double x1 = run.c1 - kPad;
+    const double y0 = run.r0 - kPad;
+    const double y1 = r1 - kPad;
+    GEOSCoordSequence* seq = GEOSCoordSeq_create_r(ctx.get(), 5, 2);
+    const double xs[5] = {x0, x1, x1, x0, x0};
+    const double ys[5] = {y0, y0, y1, y1, y0};
+    for (unsigned i = 0; i < 5; ++i) GEOSCoordSeq_setXY_r(ctx.get(), seq, i, xs[i], ys[i]);
+    rects.push_back(GEOSGeom_createPolygon_r(ctx.get(), GEOSGeom_createLinearRing_r(ctx.get(), seq),
+                                             nullptr, 0));
+  };
+  std::vector<Run> open;
+  std::vector<Run> next;
+  for (int r = 0; r <= mask.rows; ++r) {
+    next.clear();
+    std::size_t k = 0;  // runs of `open` are sorted by c0, as are this row's
+    if (r < mask.rows) {
+      const unsigned char* row = mask.ptr<unsigned char>(r);
+      for (int c = 0; c < mask.cols;) {
+        if (row[c] == 0) {
+          ++c;
+          continue;
+        }
+        const int c0 = c;
+        while (c < mask.cols && row[c] != 0) ++c;
+        while (k < open.size() && open[k].c0 < c0) emit(open[k++], r);
+        if (k < open.size() && open[k].c0 == c0 && open[k].c1 == c) {
+          next.push_back(open[k++]);
+        } else {
+          next.push_back({c0, c, r});
+        }
+      }
     }
-    PolygonData poly;
-    poly.outer = ring(i);
-    for (int h = tree[static_cast<std::size_t>(i)][2]; h >= 0; h = tree[static_cast<std::size_t>(h)][0]) {
-      if (contours[static_cast<std::size_t>(h)].size() >= 3) poly.holes.push_back(ring(h));
-    }
-    polys.push_back(detail::make_geos_polygon(ctx.get(), poly).release());
+    while (k < open.size()) emit(open[k++], r);
+    std::swap(open, next);
   }
-  GeomPtr all(GEOSGeom_createCollection_r(ctx.get(), GEOS_GEOMETRYCOLLECTION, polys.data(),
-                                          static_cast<unsigned>(polys.size())),
+  GeomPtr all(GEOSGeom_createCollection_r(ctx.get(), GEOS_GEOMETRYCOLLECTION, rects.data(),
+                                          static_cast<unsigned>(rects.size())),
               {ctx.get()});
-  // A contour through an 8-connected pinch touches itself; MakeValid splits it there.
-  return GeomPtr(GEOSMakeValid_r(ctx.get(), all.get()), {ctx.get()});
+  return GeomPtr(GEOSUnaryUnion_r(ctx.get(), all.get()), {ctx.get()});
 }
 
 }  // namespace
@@ -172,14 +191,8 @@ Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
 
   GeosContext ctx;
   const GeomPtr traced = trace(ctx, mask);
-  // Half a cell outwards with mitred corners puts the boundary cells' centres on their edges.
-  GEOSBufferParams* params = GEOSBufferParams_create_r(ctx.get());
-  GEOSBufferParams_setJoinStyle_r(ctx.get(), params, GEOSBUF_JOIN_MITRE);
-  GEOSBufferParams_setMitreLimit_r(ctx.get(), params, 2.0);
-  const GeomPtr edges(GEOSBufferWithParams_r(ctx.get(), traced.get(), params, 0.5), {ctx.get()});
-  GEOSBufferParams_destroy_r(ctx.get(), params);
   const GeomPtr simple(
-      GEOSTopologyPreserveSimplify_r(ctx.get(), edges.get(), config.tolerance_m / res),
+      GEOSTopologyPreserveSimplify_r(ctx.get(), traced.get(), config.tolerance_m / res),
       {ctx.get()});
   if (!simple) throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
 

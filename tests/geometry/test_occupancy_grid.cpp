@@ -161,3 +161,97 @@ TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
   }
   fs::remove_all(dir);
 }
+
+TEST_F(GridFiles, BadFilesAreOneErrorNamingTheFieldOrRule) {
+  const cv::Mat img(8, 8, CV_8U, cv::Scalar(254));
+  auto expect = [&](const std::string& text, ErrorKind kind, const std::string& needle,
+                    const cv::Mat& image = {}) {
+    const auto [k, message] = read_error(write(text, image));
+    EXPECT_EQ(k, kind) << message;
+    EXPECT_NE(message.find(needle), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  };
+  expect("image: [unclosed\n", ErrorKind::kInvalidData, "not YAML");
+  expect("just words", ErrorKind::kInvalidData, "not a YAML mapping");
+  std::string no_res = yaml();
+  no_res.erase(no_res.find("resolution: 0.5\n"), 16);
+  expect(no_res, ErrorKind::kInvalidData, "'resolution' is missing", img);
+  auto with = [](const std::string& field, const std::string& value) {
+    std::string t = yaml();
+    const std::size_t at = t.find(field + ":");
+    t.replace(at, t.find('\n', at) - at, field + ": " + value);
+    return t;
+  };
+  expect(with("resolution", "0"), ErrorKind::kInvalidData, "'resolution' is 0, not > 0", img);
+  expect(with("resolution", ".nan"), ErrorKind::kInvalidData, "'resolution' is nan", img);
+  expect(with("resolution", "fine"), ErrorKind::kInvalidData, "'resolution' (line 2", img);
+  expect(with("free_thresh", "1.5"), ErrorKind::kInvalidData, "outside [0, 1]", img);
+  expect(with("free_thresh", "0.7"), ErrorKind::kInvalidData, "not below 'occupied_thresh'", img);
+  expect(with("origin", "[1, 2]"), ErrorKind::kInvalidData, "'origin' has 2 elements", img);
+  expect(yaml("mode: fuzzy\n"), ErrorKind::kInvalidData, "'mode' is 'fuzzy'", img);
+  expect(with("negate", "maybe"), ErrorKind::kInvalidData, "'negate'", img);
+  expect(yaml("start: [1]\n"), ErrorKind::kInvalidData, "'start' should be [x, y]", img);
+
+  fs::remove(path("map.pgm"));
+  expect(yaml(), ErrorKind::kNoInput, "no such file");
+  std::ofstream(path("map.pgm")) << "not an image at all";
+  expect(yaml(), ErrorKind::kInvalidData, "not an image");
+  std::ofstream(path("map.pgm"), std::ios::trunc).close();
+  expect(yaml(), ErrorKind::kInvalidData, "not an image");
+  // A header claiming 50,000 × 50,000 cells is refused before anything is decoded.
+  std::ofstream(path("map.pgm"), std::ios::trunc) << "P5\n# big\n50000 50000\n255\n";
+  expect(yaml(), ErrorKind::kInvalidData, "map too large: 50000 × 50000");
+  std::vector<unsigned char> png;
+  cv::imencode(".png", img, png);
+  for (int i = 0; i < 2; ++i) {  // IHDR width and height, big-endian
+    png[16 + 4 * i] = 0;
+    png[17 + 4 * i] = 0;
+    png[18 + 4 * i] = 0xC3;
+    png[19 + 4 * i] = 0x50;
+  }
+  std::ofstream(path("big.png"), std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
+                                                          static_cast<std::streamsize>(png.size()));
+  expect(yaml("", "big.png"), ErrorKind::kInvalidData, "map too large: 50000 × 50000");
+
+  expect(yaml(), ErrorKind::kInvalidData, "no free cell", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
+  // The YAML's own start in unknown space, and outside the image.
+  cv::Mat half(8, 8, CV_8U, cv::Scalar(254));
+  half.colRange(0, 4).setTo(205);
+  expect(yaml("start: [1.5, 2.5]\ngoal: [4.5, 5]\n"), ErrorKind::kInvalidData,
+         "start (1.50 2.50) is on an unknown cell (1, 1)", half);
+  expect(yaml("start: [4.5, 2.5]\ngoal: [40, 5]\n"), ErrorKind::kInvalidData,
+         "goal (40.00 5.00) is outside the grid", half);
+  MapReadOptions flags;
+  flags.start = Vec2{1.5, 2.5};
+  const auto [k, message] = read_error(write(yaml(), half), flags);
+  EXPECT_EQ(k, ErrorKind::kUsage) << message;
+  EXPECT_EQ(message.rfind("--start: ", 0), 0u) << message;
+}
+
+TEST_F(GridFiles, SpecksGoGapsCloseTheStartsRegionStays) {
+  // 0.05 m cells: two rooms of 3 × 3 m joined by a slot 0.2 m wide (narrower than the robot);
+  // a one-cell speck and a 0.4 m pillar in the left room; a third, unreachable room.
+  cv::Mat img(80, 200, CV_8U, cv::Scalar(0));
+  img(cv::Rect(10, 10, 60, 60)).setTo(254);
+  img(cv::Rect(80, 10, 60, 60)).setTo(254);
+  img(cv::Rect(70, 38, 10, 4)).setTo(254);  // the slot
+  img(cv::Rect(150, 10, 40, 40)).setTo(254);
+  img.at<unsigned char>(40, 20) = 0;        // speck
+  img(cv::Rect(40, 20, 8, 8)).setTo(0);     // pillar
+  std::string text = yaml();
+  text.replace(text.find("resolution: 0.5"), 15, "resolution: 0.05");
+  text.replace(text.find("origin: [1.0, 2.0, 0.0]"), 23, "origin: [0, 0, 0]");
+  const std::string y = write(text + "start: [1, 2]\ngoal: [5, 2]\n", img);
+  const Map m = read_map_file(y);
+  ASSERT_EQ(m.parts.size(), 2u);  // the start's room and the goal's, the slot closed
+  EXPECT_EQ(m.parts[0].holes.size() + m.parts[1].holes.size(), 1u);  // the pillar, not the speck
+  MapReadOptions keep;
+  keep.grid.min_obstacle_m = 0;
+  keep.grid.min_gap_m = 0;
+  const Map raw = read_map_file(y, keep);
+  ASSERT_EQ(raw.parts.size(), 1u);  // through the slot
+  EXPECT_EQ(raw.parts[0].holes.size(), 2u);
+  // No start: the largest region.
+  const Map largest = read_map_file(write(yaml(), img));
+  ASSERT_EQ(largest.parts.size(), 1u);
+}

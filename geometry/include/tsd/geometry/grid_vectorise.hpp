@@ -36,8 +36,8 @@ struct GridPoint {
 /// cleaned by `config` (specks dropped, then narrow gaps closed); the free region (8-connected)
 /// holding `start` is kept, or the largest when no start is given; when `goal` lies in another
 /// free region that region is kept too, as a second part, so planning answers "no route"
-/// naming both. Rings follow the cells' edges (within half a cell on diagonal steps), then are
-/// simplified within config.tolerance_m. The map's start and goal are the given points.
+/// naming both. Rings follow the cells' edges exactly, then are simplified within
+/// config.tolerance_m. The map's start and goal are the given points.
 /// Throws Error (kUsage for flag points, kInvalidData otherwise) when start or goal lies
 /// outside the grid, on a cell that is not free, or on free space the cleaning closed; and
 /// kInvalidData when the grid has no free cell. Complexity: O(cells) for the cleaning, then
