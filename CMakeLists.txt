@@ -55,6 +55,7 @@ add_subdirectory(modelio)
 add_subdirectory(training)
 add_subdirectory(transport)
 add_subdirectory(apps)
+add_subdirectory(maps/tools)
 
 if(TSD_BUILD_TESTS)
   enable_testing()

@@ -254,6 +254,37 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
   return grid;
 }
 
+void fill_polygon(OccupancyGrid& grid, const PolygonData& poly, std::int8_t value) {
+  // Even–odd scanlines through the cell centres of each row, in the grid frame.
+  std::vector<Ring> rings;
+  for (std::size_t r = 0; r < poly.ring_count(); ++r) {
+    Ring ring;
+    for (Vec2 p : poly.ring(r)) ring.push_back(grid.to_grid(p));
+    rings.push_back(std::move(ring));
+  }
+  std::vector<double> xs;
+  for (int row = 0; row < grid.height; ++row) {
+    const double y = row + 0.5;
+    xs.clear();
+    for (const Ring& ring : rings) {
+      for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 a = ring[i];
+        const Vec2 b = ring[(i + 1) % n];
+        if ((a.y <= y) != (b.y <= y)) xs.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+      const int c0 = std::max(0, static_cast<int>(std::ceil(xs[i] - 0.5)));
+      const int c1 = std::min(grid.width - 1, static_cast<int>(std::floor(xs[i + 1] - 0.5)));
+      for (int c = c0; c <= c1; ++c) {
+        grid.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(grid.width) +
+                   static_cast<std::size_t>(c)] = value;
+      }
+    }
+  }
+}
+
 OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m) {
   const Box box = bounding_box(map);
   OccupancyGrid g;
@@ -263,32 +294,7 @@ OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m
   g.height = static_cast<int>(std::ceil((box.max.y - box.min.y + 2 * margin_m) / resolution_m));
   g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height),
                  kCellOccupied);
-  // Even–odd scanlines through the cell centres of each row.
-  std::vector<double> xs;
-  for (int row = 0; row < g.height; ++row) {
-    const double y = g.origin.p.y + (row + 0.5) * resolution_m;
-    xs.clear();
-    for (const PolygonData& part : map.parts) {
-      for (std::size_t r = 0; r < part.ring_count(); ++r) {
-        const Ring& ring = part.ring(r);
-        for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-          const Vec2 a = ring[i];
-          const Vec2 b = ring[(i + 1) % n];
-          if ((a.y <= y) != (b.y <= y)) xs.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
-        }
-      }
-    }
-    std::sort(xs.begin(), xs.end());
-    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
-      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[i] - g.origin.p.x) / resolution_m - 0.5)));
-      const int c1 = std::min(g.width - 1,
-                              static_cast<int>(std::floor((xs[i + 1] - g.origin.p.x) / resolution_m - 0.5)));
-      for (int c = c0; c <= c1; ++c) {
-        g.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width) +
-                static_cast<std::size_t>(c)] = kCellFree;
-      }
-    }
-  }
+  for (const PolygonData& part : map.parts) fill_polygon(g, part, kCellFree);
   return g;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/map_io.hpp"
@@ -142,4 +144,24 @@ TEST(Planner, BadEndpointsAndConfigThrow) {
                Error);
   EXPECT_THROW(plan_route(room, with(Method::kAuto, -1.0), Endpoints{Vec2{1, 1}, Vec2{8, 8}}),
                Error);
+}
+
+TEST(Planner, WarehouseGridRouteTurnsOnlyWhereItTurns) {
+  // maps/warehouse.yaml: a 2°-turned SLAM-like grid, so every wall is a pixel staircase.
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
+  const PlanResult r = plan_route(map, PlannerConfig{});
+  ASSERT_TRUE(r.ok) << r.message;
+  expect_valid(map, r.route);
+  const auto line = r.route.polyline();
+  int turns = 0;
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    const Vec2 a = line[i] - line[i - 1];
+    const Vec2 b = line[i + 1] - line[i];
+    if (std::abs(std::atan2(cross(a, b), dot(a, b))) > 10.0 * 3.14159265358979 / 180) ++turns;
+    EXPECT_GE(std::sqrt(dot(a, a)), 0.6) << "sub-goal " << i << " is within 2 ε_success of the last";
+  }
+  const double legs = std::ceil(r.route.length_m / PlannerConfig{}.lmax_m);
+  EXPECT_LE(static_cast<double>(r.route.subgoals.size()), 1.5 * legs + turns)
+      << r.route.subgoals.size() << " sub-goals, " << turns << " turns, " << r.route.length_m << " m";
+  EXPECT_LE(turns, 6);  // out of the bay, into the aisle, the cross aisle, the west aisle
 }

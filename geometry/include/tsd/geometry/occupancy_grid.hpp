@@ -77,6 +77,10 @@ MapYaml read_map_yaml(const std::string& path);
 /// empty, or has more than kMaxGridCells cells (checked before decoding).
 OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_path);
 
+/// Sets every cell of `grid` whose centre lies in `poly` (map frame, even–odd over its rings) to
+/// `value`. For tests and the map generator.
+void fill_polygon(OccupancyGrid& grid, const PolygonData& poly, std::int8_t value);
+
 /// A grid of `map`: a cell is free when its centre is in the free space, occupied otherwise;
 /// `margin_m` of occupied cells around the map's bounding box. Origin yaw 0. For tests and
 /// the map generator.
