@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tsd/core/version.hpp"
+#include "geojson_crs.hpp"
 #include "tsd/planning/writers.hpp"
 
 namespace tsd::planning {
@@ -158,7 +159,8 @@ std::string route_to_geojson(const Route& route) {
   meta["clearance_m"] = metres(route.clearance_m);
 
   // One feature per line: compact, yet a change to the route shows as a readable diff.
-  std::string out = "{\"type\":\"FeatureCollection\",\"tsd\":" + meta.dump() + ",\"features\":[\n";
+  std::string out = std::string("{\"type\":\"FeatureCollection\",\"crs\":") + detail::kGeoJsonCrs +
+                    ",\"tsd\":" + meta.dump() + ",\"features\":[\n";
   for (std::size_t i = 0; i < features.size(); ++i) {
     out += features[i].dump();
     out += i + 1 < features.size() ? ",\n" : "\n";

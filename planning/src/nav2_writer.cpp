@@ -11,8 +11,9 @@
 //  - nav2_route/graphs/aws_graph.geojson and the GeoJsonGraphFileSaver: top-level "type":
 //    "FeatureCollection", "name": "graph", "crs" {"type": "name", "properties": {"name":
 //    "urn:ogc:def:crs:EPSG::3857"}}, then "features"; one feature per line; edge geometry
-//    [[[x0, y0], [x1, y1]]]. The crs member is copied as the samples have it: the loader ignores
-//    it and the coordinates are metres in the frame named by each node's "frame".
+//    [[[x0, y0], [x1, y1]]]. The crs member is the samples' (geojson_crs.hpp; the route GeoJSON
+//    declares the same): the loader ignores it and the coordinates are metres in the frame
+//    named by each node's "frame".
 
 #include <cmath>
 #include <string>
@@ -20,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geojson_crs.hpp"
 #include "tsd/planning/writers.hpp"
 
 namespace tsd::planning {
@@ -84,10 +86,8 @@ std::string route_to_nav2_graph(const Route& route) {
     features.push_back(edge_feature(nodes.size() + i, i, i + 1, nodes[i], nodes[i + 1]));
   }
 
-  std::string out =
-      "{\"type\":\"FeatureCollection\",\"name\":\"graph\","
-      "\"crs\":{\"type\":\"name\",\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::3857\"}},"
-      "\"features\":[\n";
+  std::string out = std::string("{\"type\":\"FeatureCollection\",\"name\":\"graph\",\"crs\":") +
+                    detail::kGeoJsonCrs + ",\"features\":[\n";
   for (std::size_t i = 0; i < features.size(); ++i) {
     out += features[i].dump();
     out += i + 1 < features.size() ? ",\n" : "\n";

@@ -156,6 +156,7 @@ for m in corridor simple_polygon complex_polygon maze; do
 done
 
 parses() { "$PY" -c 'import json,sys; json.load(open(sys.argv[1]))' "$1" 2>/dev/null; }
+ogr_3857() { ogrinfo -ro -al -so "$1" 2>&1 | grep -q 'ID\["EPSG",3857\]'; }
 ogr_lists() { ogrinfo -ro -al -so "$1" >"$T/ogr" 2>&1 && grep -qE 'Feature Count: [1-9]' "$T/ogr"; }
 renders() { rsvg-convert "$1" -o "$T/x.png" 2>/dev/null && [ -s "$T/x.png" ]; }
 only_outputs() { [ "$(ls -A "$OUT" | tr '\n' ' ')" = "r.geojson r.nav2.json r.svg " ]; }
@@ -183,6 +184,8 @@ for spec in "corridor 21.5 2.5" "complex_polygon 28 15.5"; do
   check "$1 nav2 graph: python json parses" parses "$OUT/r.nav2.json"
   check "$1 GeoJSON: ogrinfo lists features" ogr_lists "$OUT/r.geojson"
   check "$1 nav2 graph: ogrinfo lists features" ogr_lists "$OUT/r.nav2.json"
+  check "$1 GeoJSON: GDAL reads its CRS as EPSG:3857 (metres)" ogr_3857 "$OUT/r.geojson"
+  check "$1 nav2 graph: the same CRS" ogr_3857 "$OUT/r.nav2.json"
   check "$1 SVG: rsvg-convert renders a non-empty PNG" renders "$OUT/r.svg"
   check "$1 GeoJSON: $n subgoals, the last one is the goal ($2 $3)" subgoals_end_at_goal "$OUT/r.geojson" "$2" "$3" "$n"
   mkdir -p first && cp "$OUT"/* first/
