@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(tsdbench bench_plan.cpp bench_path_engines.cpp bench_sim.cpp bench_learning.cpp)
+add_executable(tsdbench bench_plan.cpp bench_grid.cpp bench_path_engines.cpp bench_sim.cpp bench_learning.cpp)
 target_include_directories(tsdbench PRIVATE ${CMAKE_SOURCE_DIR}/planning/src ${CMAKE_SOURCE_DIR}/learning/src)
 target_link_libraries(tsdbench PRIVATE tsd::planning tsd::sim tsd::learning benchmark::benchmark)
 target_compile_definitions(tsdbench PRIVATE TSD_MAPS_DIR="${CMAKE_SOURCE_DIR}/maps")
