@@ -42,7 +42,24 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
                            ? 0.0
                            : 1.0 - std::cos(std::numbers::pi / (4.0 * quadrant_segments));
   tolerance_m_ = kSimplify + clearance_m * (0.01 + chord);
-  const GeomPtr simplified = detail::make_geos_polygon(ctx, simplify_polygon(polygon, kSimplify));
+  PolygonData base = simplify_polygon(polygon, kSimplify);
+  // A noisy ring (a scan vectorised cell by cell: vertices centimetres apart, zig-zagging) makes
+  // the raw offset curves loop over each other and GEOS's noding of them grows far beyond
+  // n log n (a 20,000-vertex zig-zag room: 21 s, 1 GB). When simplifying by kNoise · clearance
+  // drops more than a tenth of the vertices, that simplified ring is eroded by clearance +
+  // kNoise · clearance instead: it lies within that distance of the real walls, so the region
+  // stays inside the exact one (a little smaller, never nearer the walls). Clean rings, whose
+  // vertices are all real corners, are eroded as before.
+  const double noise = kNoise * clearance_m;
+  double erode_by = clearance_m;
+  if (noise > kSimplify) {
+    PolygonData coarse = simplify_polygon(polygon, noise);
+    if (10 * coarse.vertex_count() < 9 * base.vertex_count()) {
+      base = std::move(coarse);
+      erode_by += noise;
+    }
+  }
+  const GeomPtr simplified = detail::make_geos_polygon(ctx, base);
   GEOSBufferParams* params = GEOSBufferParams_create_r(ctx);
   GEOSBufferParams_setQuadrantSegments_r(ctx, params, quadrant_segments);
   if (corners == CornerStyle::kMitre) {
@@ -52,7 +69,7 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   } else {
     GEOSBufferParams_setJoinStyle_r(ctx, params, GEOSBUF_JOIN_ROUND);
   }
-  GeomPtr eroded(GEOSBufferWithParams_r(ctx, simplified.get(), params, -clearance_m), {ctx});
+  GeomPtr eroded(GEOSBufferWithParams_r(ctx, simplified.get(), params, -erode_by), {ctx});
   GEOSBufferParams_destroy_r(ctx, params);
   if (!eroded) {
     throw Error(ErrorKind::kInternal, "", "GEOS buffer failed: " + impl_->ctx.take_error());

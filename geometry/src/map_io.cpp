@@ -23,6 +23,11 @@ using detail::GeosContext;
 /// Deeper nesting than any map needs; GEOS's recursive reader would overflow the stack on
 /// tens of thousands of levels.
 constexpr int kMaxNesting = 32;
+/// Maps with more vertices are refused before they are validated: planning costs about 35 µs
+/// and 1 KB per vertex (200,000 vertices of a noisy ring: 7.8 s, 173 MB), so this bounds a plan
+/// to minutes and about a gigabyte. Its WKT text is bounded accordingly.
+constexpr int kMaxVertices = 1'000'000;
+constexpr std::size_t kMaxWktBytes = 100'000'000;
 /// Coordinates beyond this are not a floor plan in metres, and distances there lose precision.
 constexpr double kMaxCoordinate = 1e6;
 
@@ -147,6 +152,11 @@ Vec2 read_point(GeosContext& ctx, const GEOSGeometry* g, const std::string& sour
 Map parse_map_wkt(std::string_view wkt, const std::string& source) {
   if (wkt.find_first_not_of(" \t\r\n") == std::string_view::npos) fail(source, "the file is empty");
   if (wkt.find('\0') != std::string_view::npos) fail(source, "the file is not text (NUL byte)");
+  if (wkt.size() > kMaxWktBytes) {
+    throw Error(ErrorKind::kInvalidData, source,
+                fmt::format("map too large: {} bytes of WKT, more than the {} tsd reads", wkt.size(),
+                            kMaxWktBytes));
+  }
   check_structure(wkt, source);
   GeosContext ctx;
   GEOSWKTReader* reader = GEOSWKTReader_create_r(ctx.get());
@@ -158,6 +168,11 @@ Map parse_map_wkt(std::string_view wkt, const std::string& source) {
     fail(source, e.empty() ? "not WKT" : e);
   }
 
+  if (const int n = GEOSGetNumCoordinates_r(ctx.get(), geom.get()); n > kMaxVertices) {
+    throw Error(ErrorKind::kInvalidData, source,
+                fmt::format("map too large: {} coordinates, more than the {} tsd plans in", n,
+                            kMaxVertices));
+  }
   Map map;
   std::vector<const GEOSGeometry*> points;
   if (GEOSGeomTypeId_r(ctx.get(), geom.get()) == GEOS_GEOMETRYCOLLECTION) {

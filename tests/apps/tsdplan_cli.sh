@@ -88,6 +88,16 @@ awk 'BEGIN { for (i = 0; i < 30000; i++) printf "GEOMETRYCOLLECTION("; printf "P
 echo "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0)) garbage" >trailing.wkt
 awk 'BEGIN { m = 199998; printf "POLYGON((";
   for (i = 0; i < m; i++) printf "%.3f %.3f, ", i * 0.001, (i % 2) * 0.001; printf "%.3f 10, 0 10, 0 0))\n", (m - 1) * 0.001 }' >comb.wkt
+# a 60 x 40 m room whose walls zig-zag by up to 3 cm, 20,000 vertices (a scan vectorised cell by
+# cell), and a ring of 1,000,001 vertices (over the limit)
+awk 'BEGIN { srand(1); per = 5000; printf "GEOMETRYCOLLECTION(POLYGON((";
+  for (s = 0; s < 4; s++) { L = s % 2 ? 40 : 60; for (i = 0; i < per; i++) { t = i / per;
+    j = (t * L > 0.1 && t * L < L - 0.1) ? 0.03 * rand() : 0;
+    if (s == 0) printf "%.5f %.5f, ", 60 * t, j; else if (s == 1) printf "%.5f %.5f, ", 60 - j, 40 * t;
+    else if (s == 2) printf "%.5f %.5f, ", 60 - 60 * t, 40 - j; else printf "%.5f %.5f, ", j, 40 - 40 * t } }
+  print "0 0)), POINT(3 3), POINT(57 37))" }' >zigzag_room.wkt
+awk 'BEGIN { n = 1000001; pi = atan2(0, -1); printf "POLYGON((";
+  for (i = 0; i < n; i++) printf "%.9f %.9f, ", 100 * cos(2 * pi * i / n), 100 * sin(2 * pi * i / n); print "100 0))" }' >million.wkt
 
 # ---- bad input data, bad usage, bad files -------------------------------------------------
 fail_case "empty file" 65 "empty" empty.wkt --start 1,1 --goal 8,8
@@ -140,6 +150,9 @@ run rounded.wkt --start -5,0 --goal 5,0 --json
 check "200,000-vertex rounded circle: exit 0 within 60 s (got $RC)" is_rc 0
 run comb20k.wkt --start 10,5 --goal 15,5 --json
 check "20,000-vertex comb: start 5 m from the walls is routed (got $RC)" is_rc 0
+run zigzag_room.wkt --json
+check "20,000-vertex zig-zag room: routed (got $RC)" is_rc 0
+fail_case "1,000,001 vertices" 65 "map too large: 1000002 coordinates, more than the 1000000 tsd plans in" million.wkt
 
 # ---- success ------------------------------------------------------------------------------
 JSON_RE='^\{"subgoals":[0-9]+,"length_m":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"plan_ms":[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?,"method":"auto"\}$'

@@ -25,12 +25,16 @@ class ClearanceMap {
  public:
   /// m: the ring is simplified by this much before eroding (simplify_polygon).
   static constexpr double kSimplify = 0.005;
+  /// Of the clearance: a ring that simplifying by this much thins by more than a tenth is
+  /// noise, and is eroded simplified by it, by the clearance plus it (conservative).
+  static constexpr double kNoise = 0.05;
 
   /// Erodes `polygon` by `clearance_m` (≥ 0). Arcs around wall corners are drawn with
   /// `quadrant_segments` chords per quarter circle, the ring is first simplified by kSimplify,
   /// and GEOS simplifies it again by up to 1% of the distance, so the region may reach
   /// tolerance() nearer the walls than `clearance_m` (14 mm for the pallet at 16 chords), never
-  /// less near. With CornerStyle::kMitre only the simplifications remain.
+  /// less near. With CornerStyle::kMitre only the simplifications remain. A noisy ring (kNoise)
+  /// is eroded, simplified by kNoise · clearance, by (1 + kNoise) · clearance.
   ClearanceMap(const PolygonData& polygon, double clearance_m, int quadrant_segments = 16,
                CornerStyle corners = CornerStyle::kRound);
   ~ClearanceMap();
