@@ -2,6 +2,8 @@
 // vectorisation into the polygon tsd plans in (tsd::geometry::read_map_file); items = maps.
 // BM_Plan/<grid map>: planning on the vectorised map. `site_100m` is generated here: a
 // 2,000 × 2,000-cell grid (100 × 100 m at 5 cm) of rack blocks, pillars and specks, turned 2°.
+// BM_Plan/zigzag_room/<n>: a 60 × 40 m room whose n-vertex walls zig-zag by up to 3 cm (a scan
+// vectorised cell by cell, the hard case for GEOS's erosion).
 
 #include <benchmark/benchmark.h>
 
@@ -61,6 +63,31 @@ std::string write_site() {
   return yaml;
 }
 
+/// The zig-zag room: n vertices, start (3, 3), goal (57, 37).
+Map zigzag_room(int n) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(0.0, 0.03);
+  Map m;
+  PolygonData room;
+  const int per = n / 4;
+  for (int side = 0; side < 4; ++side) {
+    const double len = side % 2 == 0 ? 60 : 40;
+    for (int i = 0; i < per; ++i) {
+      const double t = static_cast<double>(i) / per;
+      const double j = t * len > 0.1 && t * len < len - 0.1 ? jitter(rng) : 0.0;
+      const Vec2 p = side == 0   ? Vec2{60 * t, j}
+                     : side == 1 ? Vec2{60 - j, 40 * t}
+                     : side == 2 ? Vec2{60 - 60 * t, 40 - j}
+                                 : Vec2{j, 40 - 40 * t};
+      room.outer.push_back(p);
+    }
+  }
+  m.parts.push_back(std::move(room));
+  m.start = Vec2{3, 3};
+  m.goal = Vec2{57, 37};
+  return m;
+}
+
 void import(benchmark::State& state, const std::string& yaml) {
   std::size_t vertices = 0;
   for (auto _ : state) {
@@ -92,6 +119,12 @@ const bool registered = [] {
   for (const auto& [name, path] : {std::pair{"warehouse", warehouse}, std::pair{"site_100m", site}}) {
     const Map map = read_map_file(path);
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(), [map](benchmark::State& s) { plan(s, map); })
+        ->Unit(benchmark::kMillisecond);
+  }
+  for (int n : {20'000, 200'000}) {
+    const Map map = zigzag_room(n);
+    benchmark::RegisterBenchmark(("BM_Plan/zigzag_room/" + std::to_string(n)).c_str(),
+                                 [map](benchmark::State& s) { plan(s, map); })
         ->Unit(benchmark::kMillisecond);
   }
   return true;
