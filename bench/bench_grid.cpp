@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -100,6 +102,13 @@ void import(benchmark::State& state, const std::string& yaml) {
   state.counters["vertices"] = static_cast<double>(vertices);
 }
 
+/// The process's peak resident memory so far, MB (meaningful for one benchmark run alone).
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
 void plan(benchmark::State& state, const Map& map) {
   for (auto _ : state) {
     auto r = planning::plan_route(map, planning::PlannerConfig{});
@@ -107,6 +116,7 @@ void plan(benchmark::State& state, const Map& map) {
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["peak_rss_mb"] = peak_rss_mb();
 }
 
 const bool registered = [] {
