@@ -60,4 +60,19 @@ std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax
   return out;
 }
 
+void merge_close_waypoints(std::vector<Vec2>& waypoints, const geometry::ClearanceMap& clearance,
+                           double min_gap_m) {
+  if (waypoints.size() < 3) return;
+  std::vector<Vec2> kept{waypoints.front()};
+  for (std::size_t i = 1; i + 1 < waypoints.size(); ++i) {
+    const Vec2 d = waypoints[i] - kept.back();
+    if (dot(d, d) < min_gap_m * min_gap_m && clearance.segment_clear(kept.back(), waypoints[i + 1])) {
+      continue;
+    }
+    kept.push_back(waypoints[i]);
+  }
+  kept.push_back(waypoints.back());
+  waypoints = std::move(kept);
+}
+
 }  // namespace tsd::planning

@@ -29,6 +29,13 @@ std::optional<std::vector<Vec2>> order_midpoints(const geometry::ClearanceMap& c
 std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax_m,
                                  geometry::SplitRule rule);
 
+/// Ours (auto): interior waypoints nearer than `min_gap_m` to the waypoint kept before them are
+/// dropped where the leg from that waypoint to the next one still keeps the clearance, so no two
+/// turns sit within the sub-goal radius of each other (corners of a pillar, a wall's kink a few
+/// centimetres long). Start and goal always stay. O(n) clearance tests.
+void merge_close_waypoints(std::vector<Vec2>& waypoints, const geometry::ClearanceMap& clearance,
+                           double min_gap_m);
+
 /// The narrowest passage that separates start and goal when the clearance disconnects them.
 struct Bottleneck {
   double width_m = 0.0;  ///< m, twice the largest clearance that still connects them
