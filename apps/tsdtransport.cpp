@@ -12,6 +12,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/planning/writers.hpp"
 #include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
@@ -106,6 +107,10 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "write the summary JSON here ('-' for stdout)");
   app.add_option("--svg", svg_path, "draw ten trials' trajectories here");
   app.add_option("--trajectories", trajectories_path, "write every pose of every trial (CSV)");
+  std::string plan_only;
+  app.add_option("--plan-only", plan_only,
+                 "write the route these flags would push (GeoJSON, as tsdplan's; '-' for stdout) "
+                 "and stop: no trial runs, no model is needed");
   auto* leg_steps_opt =
       app.add_option("--leg-steps", config.leg_step_limit,
                      "control steps one leg may take (default 1000; 3000 with --end-to-end)")
@@ -136,7 +141,7 @@ int main(int argc, char** argv) {
                  "TurtleBot3 waffle and the 1.2 x 0.8 m pallet)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
-    if (model_opt->count() == 0 && policy_opt->count() == 0) {
+    if (model_opt->count() == 0 && policy_opt->count() == 0 && plan_only.empty()) {
       throw Error(ErrorKind::kUsage, "", "give --model DIR or --policy scripted");
     }
     if (act_epsilon >= 0 && model_opt->count() == 0) {
@@ -230,6 +235,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     const planning::Route& route = plan.route;
+    if (!plan_only.empty()) {
+      write_files_atomic({{plan_only, planning::route_to_geojson(route)}});
+      return 0;
+    }
     transport::TransportTask task;
     task.env.sim = world;
     task.workspace = route.workspace;

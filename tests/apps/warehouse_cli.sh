@@ -25,5 +25,14 @@ check "goal inside a rack: one line" one_line "--goal: goal (4.70 15.00) is on a
 run "$TRANSPORT" "$MAPS/warehouse.yaml" --model "$MODELS/sle12" --trials 100 --seed 1 --json "$T/t.json" --quiet
 check "tsdtransport warehouse: exit 0" is_rc 0
 check "tsdtransport warehouse: ≥ 95 of 100 trials succeed" $PY -c "import json,sys; d=json.load(open('$T/t.json')); print(d['successes'], 'of', d['trials'], 'pallet', d['mean_object_distance_m'], 'robot', d['mean_robot_distance_m'], 'time', d['mean_time_s']); sys.exit(d['successes'] < 95)"
+run "$TRANSPORT" "$MAPS/warehouse.yaml" --plan-only "$T/pushed.geojson" --quiet
+check "tsdtransport --plan-only: exit 0 without a model" is_rc 0
+check "--plan-only: the route the run pushed (same sub-goals, same length)" $PY -c "
+import json, sys
+run = json.load(open('$T/t.json'))['run']
+route = json.load(open('$T/pushed.geojson'))
+n = sum(1 for f in route['features'] if f['properties']['kind'] == 'subgoal')
+length = [f['properties']['length_m'] for f in route['features'] if f['properties']['kind'] == 'route'][0]
+sys.exit(not (n == run['subgoals'] and abs(length - run['route_length_m']) < 1e-3))"
 
 finish
