@@ -6,6 +6,8 @@
 
 #include "tsd/core/error.hpp"
 #include "tsd/core/version.hpp"
+#include "tsd/geometry/map_io.hpp"
+#include "tsd/geometry/occupancy_grid.hpp"
 
 namespace tsd::apps {
 
@@ -74,6 +76,13 @@ void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid) {
       ->default_val(grid.tolerance_m)
       ->check(CLI::NonNegativeNumber)
       ->group(group);
+}
+
+void warn_about_map(const std::string& program, const std::string& path) {
+  if (!geometry::is_grid_map(path)) return;
+  if (const auto w = geometry::unknown_grey_warning(geometry::read_map_yaml(path))) {
+    std::cerr << format_error_line(program, path, "warning: " + *w) << '\n';
+  }
 }
 
 int run_main(const std::string& program, CLI::App& app, int argc, char** argv,

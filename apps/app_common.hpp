@@ -54,6 +54,10 @@ CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction);
 /// Adds --min-obstacle, --min-gap and --grid-tolerance (how a map.yaml's grid is traced).
 void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 
+/// Prints "program: path: warning: …" to stderr when `path` is a map.yaml that reads
+/// map_saver's unknown grey as free (geometry::unknown_grey_warning).
+void warn_about_map(const std::string& program, const std::string& path);
+
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,
                  const std::string& message);

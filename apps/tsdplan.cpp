@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     read.start = ends.start;
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
+    if (!quiet) tsd::apps::warn_about_map(program, map_path);
     if (!wkt_path.empty()) {
       // The map as tsd sees it, written before planning: also for a map that has no route.
       geometry::Map seen = map;

@@ -202,6 +202,7 @@ int main(int argc, char** argv) {
     read.start = ends.start;
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
+    if (!quiet) tsd::apps::warn_about_map(program, map_path);
     if (end_to_end) {
       // One leg from the start straight to the goal: the planner only checks the endpoints.
       plan_config.lmax_m = 1e6;

@@ -220,6 +220,15 @@ MapYaml read_map_yaml(const std::string& path) {
   return y;
 }
 
+std::optional<std::string> unknown_grey_warning(const MapYaml& yaml) {
+  const double grey = yaml.negate ? 205.0 / 255 : 1.0 - 205.0 / 255;
+  if (yaml.mode != GridMode::kTrinary || !(grey < yaml.free_thresh)) return std::nullopt;
+  return fmt::format(
+      "free_thresh {:g} reads grey 205, which map_saver writes for unknown cells, as free (as nav2 "
+      "does): unexplored space counts as floor; free_thresh 0.196 keeps it unknown",
+      yaml.free_thresh);
+}
+
 OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_path) {
   const std::string& image = yaml.image;
   if (std::error_code ec; !std::filesystem::is_regular_file(image, ec)) {

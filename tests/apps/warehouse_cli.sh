@@ -22,6 +22,14 @@ run "$PLAN" "$MAPS/warehouse.yaml" --goal 4.7,15
 check "goal inside a rack (unknown cells): exit 64" is_rc 64
 check "goal inside a rack: one line" one_line "--goal: goal (4.70 15.00) is on an unknown cell"
 
+sed 's/^free_thresh: 0.196/free_thresh: 0.25/' "$MAPS/warehouse.yaml" >"$T/saver.yaml"
+cp "$MAPS/warehouse.pgm" "$T/warehouse.pgm"
+run "$PLAN" "$T/saver.yaml" --json
+check "free_thresh 0.25 (nav2 map_saver's): planned, exit 0" is_rc 0
+check "free_thresh 0.25: one warning line that unknown grey reads as free" one_line "warning: free_thresh 0.25 reads grey 205"
+run "$PLAN" "$MAPS/warehouse.yaml" --json
+check "free_thresh 0.196: no warning" test ! -s "$T/err"
+
 run "$TRANSPORT" "$MAPS/warehouse.yaml" --model "$MODELS/sle12" --trials 100 --seed 1 --json "$T/t.json" --quiet
 check "tsdtransport warehouse: exit 0" is_rc 0
 check "tsdtransport warehouse: ≥ 95 of 100 trials succeed" $PY -c "import json,sys; d=json.load(open('$T/t.json')); print(d['successes'], 'of', d['trials'], 'pallet', d['mean_object_distance_m'], 'robot', d['mean_robot_distance_m'], 'time', d['mean_time_s']); sys.exit(d['successes'] < 95)"

@@ -71,6 +71,11 @@ struct OccupancyGrid {
 /// occupied, an unknown mode.
 MapYaml read_map_yaml(const std::string& path);
 
+/// map_saver writes unknown cells as grey 205 (occupancy 50/255 ≈ 0.196). With a trinary
+/// free_thresh above that (nav2's map_saver writes 0.25), nav2, and so tsd, read them as free
+/// and plan through unexplored space: a warning saying so, or none.
+std::optional<std::string> unknown_grey_warning(const MapYaml& yaml);
+
 /// Loads the image a map.yaml names and thresholds it as nav2's loadMapFromFile does (the mean
 /// of the colour channels, in trinary mode with the alpha channel averaged in; 8- or 16-bit).
 /// Throws Error: kNoInput for a missing image; kInvalidData for one that is not an image, is
