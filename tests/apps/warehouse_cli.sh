@@ -1,7 +1,7 @@
 # maps/warehouse.yaml end to end: the shipped files are make_warehouse's output, tsdplan reads
 # and exports it, and tsdtransport pushes the pallet through it with the shipped 12 m model.
-# Usage: warehouse_cli.sh MAKE_WAREHOUSE TSDPLAN TSDTRANSPORT MAPS_DIR MODELS_DIR
-MAKE=$1 PLAN=$2 TRANSPORT=$3 MAPS=$4 MODELS=$5
+# Usage: warehouse_cli.sh MAKE_WAREHOUSE TSDPLAN TSDTRANSPORT TSDSIM MAPS_DIR MODELS_DIR
+MAKE=$1 PLAN=$2 TRANSPORT=$3 SIM=$4 MAPS=$5 MODELS=$6
 . "$(dirname "$0")/cli_lib.sh"
 
 run "$MAKE" "$T/warehouse.yaml"
@@ -42,5 +42,42 @@ route = json.load(open('$T/pushed.geojson'))
 n = sum(1 for f in route['features'] if f['properties']['kind'] == 'subgoal')
 length = [f['properties']['length_m'] for f in route['features'] if f['properties']['kind'] == 'route'][0]
 sys.exit(not (n == run['subgoals'] and abs(length - run['route_length_m']) < 1e-3))"
+
+# An ASCII PGM (P2) with comment lines, 24 x 24 cells of 0.5 m: an 11 m room inside walls.
+{
+  echo P2; echo '# written by hand'; echo 24 24; echo '# maxval next'; echo 255
+  for r in $(seq 0 23); do
+    row=""
+    for c in $(seq 0 23); do
+      if [ "$r" = 0 ] || [ "$r" = 23 ] || [ "$c" = 0 ] || [ "$c" = 23 ]; then row="$row 0"; else row="$row 254"; fi
+    done
+    echo "$row"
+  done
+} >"$T/room.pgm"
+printf 'image: room.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nstart: [3, 3]\ngoal: [9, 9]\n' >"$T/room.yaml"
+run "$PLAN" "$T/room.yaml" --export-wkt "$T/room.wkt" --json
+check "P2 PGM with comments: planned, exit 0" is_rc 0
+check "P2 PGM: the traced room is the 11 x 11 m inside the walls" grep -qF 'POLYGON ((0.5 0.5, 11.5 0.5, 11.5 11.5, 0.5 11.5, 0.5 0.5))' "$T/room.wkt"
+run "$SIM" --map "$T/room.yaml" --policy scripted --episodes 1 --seed 1 --json
+check "tsdsim --map room.yaml: exit 0" is_rc 0
+
+# Bad map.yaml files: one line naming the file and the rule, the documented exit code, nothing written.
+sed 's/^image: room.pgm/image: gone.pgm/' "$T/room.yaml" >"$T/gone.yaml"
+run "$PLAN" "$T/gone.yaml" --geojson "$T/bad.geojson"
+check "image missing: exit 66" is_rc 66
+check "image missing: one line naming the image" one_line "gone.pgm: cannot read the image"
+check "image missing: no output file" test ! -e "$T/bad.geojson"
+printf 'image: [room.pgm\n' >"$T/broken.yaml"
+run "$PLAN" "$T/broken.yaml" --geojson "$T/bad.geojson"
+check "not YAML: exit 65" is_rc 65
+check "not YAML: one line" one_line "broken.yaml: invalid map.yaml: not YAML"
+sed 's/^free_thresh: 0.196/free_thresh: 0.9/' "$T/room.yaml" >"$T/thresh.yaml"
+run "$PLAN" "$T/thresh.yaml" --geojson "$T/bad.geojson"
+check "free_thresh above occupied_thresh: exit 65" is_rc 65
+check "free_thresh above occupied_thresh: one line" one_line "'free_thresh' 0.9 is not below 'occupied_thresh' 0.65"
+run "$PLAN" "$T/room.yaml" --start 19,9 --geojson "$T/bad.geojson"
+check "--start outside the image: exit 64" is_rc 64
+check "--start outside the image: one line" one_line "--start: start (19.00 9.00) is outside the grid"
+check "bad inputs: no output file written" test ! -e "$T/bad.geojson"
 
 finish
