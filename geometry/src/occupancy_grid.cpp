@@ -233,7 +233,8 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
   const std::string& image = yaml.image;
   if (std::error_code ec; !std::filesystem::is_regular_file(image, ec)) {
     throw Error(ErrorKind::kNoInput, image,
-                fmt::format("cannot read the image {} names: no such file", yaml_path));
+                fmt::format("cannot read the image {} names: {}", yaml_path,
+                            std::filesystem::exists(image, ec) ? "not a file" : "no such file"));
   }
   if (const auto size = header_size(image)) check_cells(size->first, size->second, image);
 
