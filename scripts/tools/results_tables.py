@@ -231,6 +231,21 @@ for key in ("spiral", "zigzag", "pillared_room"):
     d = load(f"unseen_{key}_scripted")
     o, r = travel(d)
     lines.append(f"| {key} | scripted | 2 m | {rate(d)} | {o} / {r} |")
+lines += ["", "### A ROS occupancy grid: the warehouse", "",
+          "`maps/warehouse.yaml` (`docs/maps.md`: a SLAM-like 0.05 m grid, 51.2 m from the loading bay",
+          "to the far corner). `tsdtransport`'s defaults (the paper's midpoints do not connect there, so",
+          "`auto`; L_max 4 m; turn room, recovery, pursuit) with each shipped model; as the paper",
+          "(`--method paper --turn-room 0 --no-recovery --lookahead 0`: no route, exit 1); the scripted",
+          "pusher on sub-goals. Pallet speed: the pallet's travel over the time, over successful trials.", "",
+          "| policy | success | object / robot | robot / object | pallet speed |", "| --- | --- | --- | --- | --- |"]
+for name, title in (("grid_warehouse_6", "`sle6`, defaults"), ("grid_warehouse_8", "`sle8`, defaults"),
+                    ("grid_warehouse_12", "`sle12`, defaults"),
+                    ("grid_warehouse_paper_12_4", "`sle12`, as the paper (L_max 4 m)"),
+                    ("grid_warehouse_scripted", "scripted, sub-goals")):
+    d = load(name)
+    o, r = travel(d)
+    cell = "no route (the paper's midpoint graph does not connect)" if d.get("failed") and "paper" in name else rate(d)
+    lines.append(f"| {title} | {cell} | {o} / {r} | {ratio(d)} | {speed(d)} |")
 lines.append("<!-- reproduce:end -->")
 block = "\n".join(lines) + "\n"
 
