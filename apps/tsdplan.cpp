@@ -60,22 +60,26 @@ int main(int argc, char** argv) {
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
     if (!quiet) tsd::apps::warn_about_map(program, map_path);
-    if (!wkt_path.empty()) {
-      // The map as tsd sees it, written before planning: also for a map that has no route.
-      geometry::Map seen = map;
-      if (ends.start) seen.start = ends.start;
-      if (ends.goal) seen.goal = ends.goal;
-      write_file_atomic(wkt_path, geometry::to_wkt(seen) + "\n");
-      if (!seen.start || !seen.goal) return 0;  // nothing to plan
+    // The map as tsd sees it: written with the route, or alone when there is nothing to plan
+    // or no route (exit 1), never after bad input.
+    geometry::Map seen = map;
+    if (ends.start) seen.start = ends.start;
+    if (ends.goal) seen.goal = ends.goal;
+    const OutputFile seen_wkt{wkt_path, geometry::to_wkt(seen) + "\n"};
+    if (!wkt_path.empty() && (!seen.start || !seen.goal)) {
+      write_files_atomic({seen_wkt});
+      return 0;
     }
     const planning::PlanResult result =
         tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, config, ends); });
     if (!result.ok) {
+      if (!wkt_path.empty()) write_files_atomic({seen_wkt});
       tsd::apps::print_error(program, map_path, result.message);
       return 1;
     }
     const planning::Route& route = result.route;
     std::vector<OutputFile> outputs;
+    if (!wkt_path.empty()) outputs.push_back(seen_wkt);
     if (!geojson_path.empty()) {
       outputs.emplace_back(geojson_path, planning::route_to_geojson(route));
     }

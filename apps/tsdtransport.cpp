@@ -110,7 +110,10 @@ int main(int argc, char** argv) {
   std::string plan_only;
   app.add_option("--plan-only", plan_only,
                  "write the route these flags would push (GeoJSON, as tsdplan's; '-' for stdout) "
-                 "and stop: no trial runs, no model is needed");
+                 "and stop: no trial runs, no model is needed")
+      ->excludes("--json")
+      ->excludes("--svg")
+      ->excludes("--trajectories");
   auto* leg_steps_opt =
       app.add_option("--leg-steps", config.leg_step_limit,
                      "control steps one leg may take (default 1000; 3000 with --end-to-end)")

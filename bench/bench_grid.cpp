@@ -56,7 +56,7 @@ std::string write_site() {
   for (int i = 0; i < 3000; ++i) {
     const int x = c(rng);
     const int y = c(rng);
-    if (g.at(x, y) == kCellFree) g.cells[static_cast<std::size_t>(y) * 2000 + static_cast<std::size_t>(x)] = kCellOccupied;
+    if (g.at(x, y) == kCellFree) g.at(x, y) = kCellOccupied;
   }
   const auto dir = std::filesystem::temp_directory_path() / "tsdbench_site";
   std::filesystem::create_directories(dir);

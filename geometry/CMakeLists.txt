@@ -13,6 +13,7 @@ add_library(tsd_geometry
   src/navmesh.cpp
   src/generators.cpp
   src/occupancy_grid.cpp
+  src/grid_raster.cpp
   src/grid_vectorise.cpp)
 add_library(tsd::geometry ALIAS tsd_geometry)
 target_include_directories(tsd_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -45,7 +45,7 @@ ClearanceMap::ClearanceMap(const PolygonData& polygon, double clearance_m, int q
   PolygonData base = simplify_polygon(polygon, kSimplify);
   // A noisy ring (a scan vectorised cell by cell: vertices centimetres apart, zig-zagging) makes
   // the raw offset curves loop over each other and GEOS's noding of them grows far beyond
-  // n log n (a 20,000-vertex zig-zag room: 21 s, 1 GB). When simplifying by kNoise · clearance
+  // n log n (docs/performance.md, "Noisy rings"). When simplifying by kNoise · clearance
   // drops more than a tenth of the vertices, that simplified ring is eroded by clearance +
   // kNoise · clearance instead: it lies within that distance of the real walls, so the region
   // stays inside the exact one (a little smaller, never nearer the walls). Clean rings, whose

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geos_context.hpp"
@@ -48,8 +49,8 @@ cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const Grid
   }
   const cv::Point cell(x + kPad, y + kPad);
   if (labels.at<int>(cell) == 0) {
-    throw error(fmt::format("on free space narrower than the robot (closed as a gap), at cell "
-                            "({}, {})",
+    throw error(fmt::format("at cell ({}, {}), where a disc as wide as --min-gap does not fit "
+                            "(a gap narrower than the robot, or too near a wall)",
                             x, y));
   }
   return cell;
@@ -118,9 +119,20 @@ void GridVectoriseConfig::validate() const {
   }
 }
 
-Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
-                   std::optional<GridPoint> start, std::optional<GridPoint> goal) {
-  config.validate();
+namespace {
+
+/// Widest structuring element, cells: an opening costs O(cells × its width).
+constexpr int kMaxKernel = 255;
+
+/// The cells of `mask` 4-connected to `cell` (which is one of them), as a mask.
+cv::Mat region_at(const cv::Mat& mask, cv::Point cell) {
+  cv::Mat labels;
+  cv::connectedComponents(mask, labels, 4, CV_32S);
+  return labels == labels.at<int>(cell);
+}
+
+Map vectorise(const OccupancyGrid& grid, const GridVectoriseConfig& config,
+              const std::optional<GridPoint>& start, const std::optional<GridPoint>& goal) {
   const double res = grid.resolution_m;
   cv::Mat free(grid.height + 2 * kPad, grid.width + 2 * kPad, CV_8U, cv::Scalar(0));
   for (int y = 0; y < grid.height; ++y) {
@@ -136,7 +148,8 @@ Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
   cv::Mat stats;
   cv::Mat centroids;
   // Sensor specks: obstacle blobs (8-connected) that fit in a min_obstacle_m square.
-  if (const int s = static_cast<int>(std::floor(config.min_obstacle_m / res + 1e-9)); s >= 1) {
+  const double speck_cells = std::min(config.min_obstacle_m / res + 1e-9, 1e9);
+  if (const int s = static_cast<int>(std::floor(speck_cells)); s >= 1) {
     const cv::Mat obstacles = free == 0;
     const int n = cv::connectedComponentsWithStats(obstacles, labels, stats, centroids, 8, CV_32S);
     std::vector<unsigned char> speck(static_cast<std::size_t>(n), 0);
@@ -152,45 +165,66 @@ Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
       }
     }
   }
-  // Gaps narrower than min_gap_m: an opening keeps exactly the cells some disc of that width
-  // covers while lying in free space. It also rounds every convex corner of the free space by
-  // the disc's radius; the free cells within (√2 − 1)·radius + 1 cell of what it kept are given
-  // back, so corners of 90° and more stay sharp while a closed gap keeps closed beyond a stub of
-  // that length at each end.
-  if (const int k = static_cast<int>(std::ceil(config.min_gap_m / res - 1e-9)); k >= 2) {
-    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
-    cv::Mat opened;
-    cv::morphologyEx(free, opened, cv::MORPH_OPEN, disc, cv::Point(-1, -1), 1,
-                     cv::BORDER_CONSTANT, cv::Scalar(0));
-    const int back = static_cast<int>(std::ceil(0.5 * k * (std::sqrt(2.0) - 1))) + 1;
-    cv::Mat near;
-    cv::dilate(opened, near,
-               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * back + 1, 2 * back + 1)),
-               cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-    free &= near;
-  }
 
-  const int n = cv::connectedComponentsWithStats(free, labels, stats, centroids, 8, CV_32S);
-  int keep = 0;
+  // Gaps narrower than min_gap_m: a disc that wide (an odd number of cells, centred on its
+  // anchor) passes between two places when its centre can move from one to the other, so the
+  // regions are the pieces of the free space eroded by it (8-connected), and a region's cells
+  // are those its discs cover — an opening, piece by piece. Cells that discs of two regions
+  // cover (a door narrower than the disc in a thin wall) belong to neither.
+  const double gap_cells = config.min_gap_m / res;
+  if (gap_cells > kMaxKernel) {
+    throw Error(ErrorKind::kUsage, "--min-gap",
+                fmt::format("{:g} m is {:.0f} cells at this map's {:g} m resolution, more than {}",
+                            config.min_gap_m, gap_cells, res, kMaxKernel));
+  }
+  int k = static_cast<int>(std::ceil(gap_cells - 1e-9));
+  if (k % 2 == 0) ++k;
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+  auto grow = [](const cv::Mat& m, const cv::Mat& by) {
+    cv::Mat out;
+    cv::dilate(m, out, by, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    return out;
+  };
+  cv::Mat centres;
+  cv::erode(free, centres, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const int n = cv::connectedComponentsWithStats(centres, labels, stats, centroids, 8, CV_32S);
+  cv::Point start_cell;
   if (start) {
-    keep = labels.at<int>(free_cell(grid, labels, *start, "start"));
+    start_cell = free_cell(grid, labels, *start, "start");
   } else {
+    int largest = 0;
     for (int i = 1; i < n; ++i) {
-      if (keep == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(keep, cv::CC_STAT_AREA)) {
-        keep = i;
+      if (largest == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
+        largest = i;
       }
     }
+    if (largest == 0) {
+      throw Error(ErrorKind::kInvalidData, "",
+                  fmt::format("invalid map: no free space is wider than the robot ({:g} m)",
+                              config.min_gap_m));
+    }
+    start_cell = {stats.at<int>(largest, cv::CC_STAT_LEFT), stats.at<int>(largest, cv::CC_STAT_TOP)};
+    while (labels.at<int>(start_cell) != largest) ++start_cell.x;  // the region's first cell
   }
-  if (keep == 0) {
-    throw Error(ErrorKind::kInvalidData, "",
-                fmt::format("invalid map: no free space is wider than the robot ({:g} m)",
-                            config.min_gap_m));
-  }
-  const int goal_region = goal ? labels.at<int>(free_cell(grid, labels, *goal, "goal")) : keep;
-  const cv::Mat mask = (labels == keep) | (labels == goal_region);
+  const std::optional<cv::Point> goal_cell =
+      goal ? std::optional(free_cell(grid, labels, *goal, "goal")) : std::nullopt;
+  // Covering the corners: a disc cannot reach into a convex corner of the free space, so its
+  // region loses a rounded tip there. Free cells within (√2 − 1)·radius + 1 cell of a region,
+  // and not that near another one, are given back: corners of 90° and more stay sharp.
+  const int back = static_cast<int>(std::ceil(0.5 * k * (std::sqrt(2.0) - 1))) + 1;
+  const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * back + 1, 2 * back + 1));
+  auto region_of = [&](cv::Point cell) {
+    const cv::Mat mine = labels == labels.at<int>(cell);
+    const cv::Mat theirs = grow(centres & ~mine, disc);
+    const cv::Mat covered = grow(mine, disc) & ~theirs;
+    return region_at(covered | (free & grow(covered, reach) & ~grow(theirs, reach)), cell);
+  };
+  cv::Mat keep = region_of(start_cell);
+  if (goal_cell && labels.at<int>(*goal_cell) != labels.at<int>(start_cell)) keep |= region_of(*goal_cell);
 
   GeosContext ctx;
-  const GeomPtr traced = trace(ctx, mask);
+  const GeomPtr traced = trace(ctx, keep);
+  if (!traced) throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
   const GeomPtr simple(
       GEOSTopologyPreserveSimplify_r(ctx.get(), traced.get(), config.tolerance_m / res),
       {ctx.get()});
@@ -198,6 +232,21 @@ Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
 
   Map map;
   map.parts = detail::read_geos_polygons(ctx.get(), simple.get());
+  std::size_t vertices = 0;
+  for (const PolygonData& part : map.parts) vertices += part.vertex_count();
+  if (vertices > kMaxMapVertices) {
+    throw Error(ErrorKind::kInvalidData, "",
+                fmt::format("map too large: the grid traces into {} vertices, more than the {} "
+                            "tsd plans in (raise --min-obstacle, --min-gap or --grid-tolerance)",
+                            vertices, kMaxMapVertices));
+  }
+  // The start's part first (tsdsim and tsdtrain take the first part as the arena).
+  const Vec2 s{start_cell.x - kPad + 0.5, start_cell.y - kPad + 0.5};
+  std::stable_partition(map.parts.begin(), map.parts.end(), [&ctx, s](const PolygonData& part) {
+    const GeomPtr poly = detail::make_geos_polygon(ctx.get(), part);
+    const GeomPtr point = detail::make_geos_point(ctx.get(), s);
+    return GEOSContains_r(ctx.get(), poly.get(), point.get()) == 1;
+  });
   for (PolygonData& part : map.parts) {
     for (std::size_t r = 0; r < part.ring_count(); ++r) {
       Ring& ring = r == 0 ? part.outer : part.holes[r - 1];
@@ -207,6 +256,18 @@ Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
   if (start) map.start = start->p;
   if (goal) map.goal = goal->p;
   return map;
+}
+
+}  // namespace
+
+Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
+                   std::optional<GridPoint> start, std::optional<GridPoint> goal) {
+  config.validate();
+  try {
+    return vectorise(grid, config, start, goal);
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorKind::kInternal, "", "OpenCV failed while tracing the grid: " + e.err);
+  }
 }
 
 }  // namespace tsd::geometry

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "geos_context.hpp"
@@ -23,10 +24,7 @@ using detail::GeosContext;
 /// Deeper nesting than any map needs; GEOS's recursive reader would overflow the stack on
 /// tens of thousands of levels.
 constexpr int kMaxNesting = 32;
-/// Maps with more vertices are refused before they are validated: planning costs about 35 µs
-/// and 1 KB per vertex (200,000 vertices of a noisy ring: 7.8 s, 173 MB), so this bounds a plan
-/// to minutes and about a gigabyte. Its WKT text is bounded accordingly.
-constexpr int kMaxVertices = 1'000'000;
+/// WKT longer than this is refused before it is read: kMaxMapVertices coordinates need less.
 constexpr std::size_t kMaxWktBytes = 100'000'000;
 /// Coordinates beyond this are not a floor plan in metres, and distances there lose precision.
 constexpr double kMaxCoordinate = 1e6;
@@ -168,10 +166,11 @@ Map parse_map_wkt(std::string_view wkt, const std::string& source) {
     fail(source, e.empty() ? "not WKT" : e);
   }
 
-  if (const int n = GEOSGetNumCoordinates_r(ctx.get(), geom.get()); n > kMaxVertices) {
+  if (const int n = GEOSGetNumCoordinates_r(ctx.get(), geom.get());
+      n > static_cast<int>(kMaxMapVertices)) {
     throw Error(ErrorKind::kInvalidData, source,
                 fmt::format("map too large: {} coordinates, more than the {} tsd plans in", n,
-                            kMaxVertices));
+                            kMaxMapVertices));
   }
   Map map;
   std::vector<const GEOSGeometry*> points;
@@ -210,7 +209,15 @@ bool is_grid_map(const std::string& path) {
 }
 
 Map read_map_file(const std::string& path, const MapReadOptions& options) {
-  if (!is_grid_map(path)) return parse_map_wkt(read_file(path), path);
+  if (!is_grid_map(path)) {
+    std::error_code ec;
+    if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxWktBytes) {
+      throw Error(ErrorKind::kInvalidData, path,
+                  fmt::format("map too large: {} bytes of WKT, more than the {} tsd reads", size,
+                              kMaxWktBytes));
+    }
+    return parse_map_wkt(read_file(path), path);
+  }
   const MapYaml yaml = read_map_yaml(path);
   const OccupancyGrid grid = load_occupancy_grid(yaml, path);
   auto point = [](std::optional<Vec2> flag, std::optional<Vec2> file) -> std::optional<GridPoint> {

@@ -52,26 +52,38 @@ std::optional<Vec2> optional_point(const YAML::Node& doc, const char* key,
   return Vec2{v[0], v[1]};
 }
 
-/// Width and height from a PNG or PNM header, before anything is decoded; none for other
-/// formats (OpenCV's own limit of 2^30 pixels holds for them until the grid limit is checked).
-std::optional<std::pair<std::int64_t, std::int64_t>> header_size(const std::string& path) {
+/// What an image's header says, read before anything is decoded.
+struct Header {
+  std::int64_t width = 0;
+  std::int64_t height = 0;
+  int maxval = 0;       ///< a binary PNM's white (P5, P6), which OpenCV does not scale; else 0
+};
+
+/// The header of a PNG, PNM or BMP image (the formats map_saver writes); none for anything else.
+std::optional<Header> read_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
+  auto byte = [&head](std::size_t at) { return static_cast<std::int64_t>(static_cast<unsigned char>(head[at])); };
   if (head.size() >= 24 && head.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
-    auto be32 = [&head](std::size_t at) {
-      std::int64_t v = 0;
-      for (std::size_t i = 0; i < 4; ++i) v = v * 256 + static_cast<unsigned char>(head[at + i]);
-      return v;
+    auto be32 = [&](std::size_t at) { return ((byte(at) * 256 + byte(at + 1)) * 256 + byte(at + 2)) * 256 + byte(at + 3); };
+    return Header{be32(16), be32(20), 0};
+  }
+  if (head.size() >= 26 && head.compare(0, 2, "BM") == 0) {
+    auto le32 = [&](std::size_t at) {
+      const std::int64_t u = ((byte(at + 3) * 256 + byte(at + 2)) * 256 + byte(at + 1)) * 256 + byte(at);
+      return u >= (std::int64_t{1} << 31) ? u - (std::int64_t{1} << 32) : u;
     };
-    return std::pair{be32(16), be32(20)};
+    return Header{le32(18), std::abs(le32(22)), 0};  // a negative height is a top-down image
   }
   if (head.size() >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6') {
+    const bool bitmap = head[1] == '1' || head[1] == '4';
+    const bool binary = head[1] == '5' || head[1] == '6';
     in.clear();
     in.seekg(2);
-    std::int64_t dims[2] = {0, 0};
-    for (std::int64_t& d : dims) {
+    std::int64_t fields[3] = {0, 0, 0};
+    for (int i = 0; i < (bitmap ? 2 : 3); ++i) {
       // Whitespace and comment lines (# … to the end of the line) may precede each number.
       for (int c = in.peek(); in && (std::isspace(c) || c == '#'); c = in.peek()) {
         if (c == '#') {
@@ -80,19 +92,20 @@ std::optional<std::pair<std::int64_t, std::int64_t>> header_size(const std::stri
           in.get();
         }
       }
-      if (!(in >> d)) return std::nullopt;  // OpenCV will say the image is bad
+      if (!(in >> fields[i])) return Header{0, 0, 0};  // an empty or broken header
     }
-    return std::pair{dims[0], dims[1]};
+    return Header{fields[0], fields[1],
+                  binary ? static_cast<int>(std::clamp<std::int64_t>(fields[2], 0, 65535)) : 0};
   }
   return std::nullopt;
 }
 
 void check_cells(std::int64_t w, std::int64_t h, const std::string& image) {
   if (w <= 0 || h <= 0) fail(image, fmt::format("the image is empty ({} × {} cells)", w, h));
-  if (w * h > kMaxGridCells) {
+  if (w > kMaxGridCells / h) {
     throw Error(ErrorKind::kInvalidData, image,
-                fmt::format("map too large: {} × {} = {} cells, more than the {} tsd reads", w, h,
-                            w * h, kMaxGridCells));
+                fmt::format("map too large: {} × {} cells, more than the {} tsd reads", w, h,
+                            kMaxGridCells));
   }
 }
 
@@ -182,6 +195,9 @@ MapYaml read_map_yaml(const std::string& path) {
   for (double v : origin) {
     if (!std::isfinite(v)) fail(path, "'origin' has a value that is not a finite number");
   }
+  if (std::abs(origin[0]) > 1e6 || std::abs(origin[1]) > 1e6) {
+    fail(path, fmt::format("'origin' ({:.6g}, {:.6g}) is beyond 1e6 m", origin[0], origin[1]));
+  }
   y.origin = {{origin[0], origin[1]}, origin[2]};
 
   y.free_thresh = finite_field(doc, "free_thresh", path);
@@ -236,17 +252,25 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
                 fmt::format("cannot read the image {} names: {}", yaml_path,
                             std::filesystem::exists(image, ec) ? "not a file" : "no such file"));
   }
-  if (const auto size = header_size(image)) check_cells(size->first, size->second, image);
+  const std::optional<Header> header = read_header(image);
+  if (!header) {
+    fail(image, "not a PGM/PPM/PBM, PNG or BMP image (the formats map_server maps come in)");
+  }
+  check_cells(header->width, header->height, image);
 
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   cv::Mat img;
   try {
     img = cv::imread(image, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
-    fail(image, "not an image OpenCV can read: " + e.msg);
+    fail(image, "not an image OpenCV can read: " + e.err);
   }
-  if (img.empty()) fail(image, "not an image OpenCV can read (PGM, PNG, ...), or an empty one");
+  if (img.empty()) fail(image, "a broken image: OpenCV cannot decode it");
   check_cells(img.cols, img.rows, image);
+  if (std::max(img.cols, img.rows) * yaml.resolution_m > 1e6) {
+    fail(yaml_path, fmt::format("'resolution' {:g} m makes the grid span more than 1e6 m",
+                                yaml.resolution_m));
+  }
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
     fail(image, "the image is neither 8- nor 16-bit per channel");
   }
@@ -256,80 +280,15 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
   grid.resolution_m = yaml.resolution_m;
   grid.origin = yaml.origin;
   grid.cells.resize(static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height));
+  // OpenCV keeps a binary PNM's values as they are; its maxval is white, as GraphicsMagick
+  // (nav2's reader) scales it.
+  const int maxval = header->maxval;
   if (img.depth() == CV_8U) {
-    threshold_rows<unsigned char>(img, 255.0, yaml, grid);
+    threshold_rows<unsigned char>(img, maxval > 0 && maxval < 256 ? maxval : 255.0, yaml, grid);
   } else {
-    threshold_rows<unsigned short>(img, 65535.0, yaml, grid);
+    threshold_rows<unsigned short>(img, maxval > 255 ? maxval : 65535.0, yaml, grid);
   }
   return grid;
-}
-
-void fill_polygon(OccupancyGrid& grid, const PolygonData& poly, std::int8_t value) {
-  // Even–odd scanlines through the cell centres of each row, in the grid frame.
-  std::vector<Ring> rings;
-  for (std::size_t r = 0; r < poly.ring_count(); ++r) {
-    Ring ring;
-    for (Vec2 p : poly.ring(r)) ring.push_back(grid.to_grid(p));
-    rings.push_back(std::move(ring));
-  }
-  std::vector<double> xs;
-  for (int row = 0; row < grid.height; ++row) {
-    const double y = row + 0.5;
-    xs.clear();
-    for (const Ring& ring : rings) {
-      for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-        const Vec2 a = ring[i];
-        const Vec2 b = ring[(i + 1) % n];
-        if ((a.y <= y) != (b.y <= y)) xs.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
-      }
-    }
-    std::sort(xs.begin(), xs.end());
-    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
-      const int c0 = std::max(0, static_cast<int>(std::ceil(xs[i] - 0.5)));
-      const int c1 = std::min(grid.width - 1, static_cast<int>(std::floor(xs[i + 1] - 0.5)));
-      for (int c = c0; c <= c1; ++c) {
-        grid.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(grid.width) +
-                   static_cast<std::size_t>(c)] = value;
-      }
-    }
-  }
-}
-
-OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m) {
-  const Box box = bounding_box(map);
-  OccupancyGrid g;
-  g.resolution_m = resolution_m;
-  g.origin = {{box.min.x - margin_m, box.min.y - margin_m}, 0.0};
-  g.width = static_cast<int>(std::ceil((box.max.x - box.min.x + 2 * margin_m) / resolution_m));
-  g.height = static_cast<int>(std::ceil((box.max.y - box.min.y + 2 * margin_m) / resolution_m));
-  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height),
-                 kCellOccupied);
-  for (const PolygonData& part : map.parts) fill_polygon(g, part, kCellFree);
-  return g;
-}
-
-std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid, const std::string& yaml_path,
-                                             const std::string& image_name,
-                                             std::optional<Vec2> start, std::optional<Vec2> goal) {
-  cv::Mat img(grid.height, grid.width, CV_8U);
-  for (int y = 0; y < grid.height; ++y) {
-    auto* row = img.ptr<unsigned char>(grid.height - 1 - y);
-    for (int x = 0; x < grid.width; ++x) {
-      const std::int8_t v = grid.at(x, y);
-      row[x] = v == kCellFree ? 254 : v == kCellUnknown ? 205 : 0;
-    }
-  }
-  std::vector<unsigned char> bytes;
-  cv::imencode(".pgm", img, bytes);
-  std::string yaml = fmt::format(
-      "image: {}\nmode: trinary\nresolution: {}\norigin: [{}, {}, {}]\nnegate: 0\n"
-      "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
-      image_name, grid.resolution_m, grid.origin.p.x, grid.origin.p.y, grid.origin.theta);
-  if (start) yaml += fmt::format("start: [{}, {}]\n", start->x, start->y);
-  if (goal) yaml += fmt::format("goal: [{}, {}]\n", goal->x, goal->y);
-  const std::filesystem::path image_path =
-      std::filesystem::path(yaml_path).parent_path() / image_name;
-  return {{image_path.string(), std::string(bytes.begin(), bytes.end())}, {yaml_path, yaml}};
 }
 
 }  // namespace tsd::geometry

@@ -82,8 +82,7 @@ int main(int argc, char** argv) {
     const int size = placed % 3 == 0 ? 2 : 1;
     for (int dy = 0; dy < size; ++dy) {
       for (int dx = 0; dx < size; ++dx) {
-        g.cells[static_cast<std::size_t>(y + dy) * static_cast<std::size_t>(g.width) +
-                static_cast<std::size_t>(x + dx)] = kCellOccupied;
+        g.at(x + dx, y + dy) = kCellOccupied;
       }
     }
     ++placed;

@@ -71,7 +71,15 @@ void merge_close_waypoints(std::vector<Vec2>& waypoints, const geometry::Clearan
     }
     kept.push_back(waypoints[i]);
   }
-  kept.push_back(waypoints.back());
+  // The goal stays; the turn before it goes too when it is that near and the leg allows.
+  const Vec2 goal = waypoints.back();
+  if (kept.size() >= 2) {
+    const Vec2 d = goal - kept.back();
+    if (dot(d, d) < min_gap_m * min_gap_m && clearance.segment_clear(kept[kept.size() - 2], goal)) {
+      kept.pop_back();
+    }
+  }
+  kept.push_back(goal);
   waypoints = std::move(kept);
 }
 

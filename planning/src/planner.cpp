@@ -18,9 +18,6 @@ namespace {
 
 /// More sub-goals than any robot will follow: a sign of an --lmax far too small for the map.
 constexpr double kMaxSubgoals = 1e6;
-/// m: turns of an auto route nearer than this (2 ε_success, the paper's 0.3 m sub-goal radius)
-/// are merged where the clearance allows.
-constexpr double kMinTurnGap = 0.6;
 
 std::string where(Vec2 p) {
   return fmt::format("({:.2f} {:.2f})", p.x, p.y);
@@ -147,7 +144,7 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
       path = std::move(sharp);
     }
     waypoints = std::move(*path);
-    merge_close_waypoints(waypoints, clearance, kMinTurnGap);
+    merge_close_waypoints(waypoints, clearance, config.min_turn_gap_m);
   }
   if (config.turn_room_m > 0) {
     detail::make_turn_room(waypoints, clearance, config.turn_room_m, config.turn_shift_m);

@@ -32,6 +32,10 @@ void PlannerConfig::validate() const {
                 fmt::format("turn room and shift must be non-negative metres, got {} and {}",
                             turn_room_m, turn_shift_m));
   }
+  if (!std::isfinite(min_turn_gap_m) || min_turn_gap_m < 0) {
+    throw Error(ErrorKind::kUsage, "min_turn_gap_m",
+                fmt::format("must be non-negative metres, got {}", min_turn_gap_m));
+  }
   if (arc_segments < 2 || arc_segments > 256) {
     throw Error(ErrorKind::kUsage, "arc_segments",
                 fmt::format("must be in [2, 256], got {}", arc_segments));

@@ -32,7 +32,8 @@ std::vector<Vec2> subgoals_along(const std::vector<Vec2>& waypoints, double lmax
 /// Ours (auto): interior waypoints nearer than `min_gap_m` to the waypoint kept before them are
 /// dropped where the leg from that waypoint to the next one still keeps the clearance, so no two
 /// turns sit within the sub-goal radius of each other (corners of a pillar, a wall's kink a few
-/// centimetres long). Start and goal always stay. O(n) clearance tests.
+/// centimetres long); the last turn goes too when it is that near the goal. Start and goal
+/// always stay. O(n) clearance tests.
 void merge_close_waypoints(std::vector<Vec2>& waypoints, const geometry::ClearanceMap& clearance,
                            double min_gap_m);
 

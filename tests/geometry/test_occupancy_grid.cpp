@@ -116,6 +116,17 @@ TEST_F(GridFiles, AlphaAndSixteenBitAsNav2) {
   EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)), (std::vector<int>{0, 100, -1}));
 }
 
+TEST_F(GridFiles, APnmsMaxvalIsWhiteAsGraphicsMagickReadsIt) {
+  // P5 with maxval 100: 100 is white (free), 0 black (occupied), 50 mid grey (unknown).
+  std::ofstream(path("map.pgm"), std::ios::binary) << "P5\n# maxval 100\n3 1\n100\n"
+                                                   << std::string{100, 0, 50};
+  const std::string y = write(yaml());
+  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)), (std::vector<int>{0, 100, -1}));
+  // The same as ASCII (P2), which OpenCV scales itself: not scaled twice.
+  std::ofstream(path("map.pgm"), std::ios::trunc) << "P2\n3 1\n100\n100 0 50\n";
+  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)), (std::vector<int>{0, 100, -1}));
+}
+
 TEST_F(GridFiles, OriginYawRotatesTheGrid) {
   cv::Mat img(4, 4, CV_8U, cv::Scalar(254));
   std::string text = yaml();
@@ -125,6 +136,19 @@ TEST_F(GridFiles, OriginYawRotatesTheGrid) {
   const Vec2 far = g.to_map({4, 0});  // 2 m along the grid's x: the map's +y
   EXPECT_NEAR(far.x, 1.0, 1e-12);
   EXPECT_NEAR(far.y, 4.0, 1e-12);
+  const Vec2 back = g.to_grid({1.0, 4.0});
+  EXPECT_NEAR(back.x, 4.0, 1e-12);
+  EXPECT_NEAR(back.y, 0.0, 1e-12);
+  // Traced, the 2 × 2 m free square lies at x in [-1, 1], y in [2, 4] of the map frame.
+  GridVectoriseConfig keep;
+  keep.min_gap_m = 0;
+  const Map m = vectorise_grid(g, keep, GridPoint{{0.0, 3.0}}, std::nullopt);
+  ASSERT_EQ(m.parts.size(), 1u);
+  const Box box = bounding_box(m);
+  EXPECT_NEAR(box.min.x, -1.0, 1e-9);
+  EXPECT_NEAR(box.max.x, 1.0, 1e-9);
+  EXPECT_NEAR(box.min.y, 2.0, 1e-9);
+  EXPECT_NEAR(box.max.y, 4.0, 1e-9);
 }
 
 TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
@@ -154,6 +178,7 @@ TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
     double perimeter = 0;
     GEOSLength_r(ctx.get(), a.get(), &perimeter);
     EXPECT_LE(hausdorff, 1.5 * kCell) << name;
+    EXPECT_LE(back.parts[0].vertex_count(), wkt.parts[0].vertex_count() + 1) << name;
     EXPECT_LE(diff_area, 0.5 * kCell * perimeter) << name;
     std::printf("%s: Hausdorff %.3f m, symmetric difference %.3f m² (perimeter %.1f m), %zu -> %zu vertices\n",
                 name, hausdorff, diff_area, perimeter, wkt.parts[0].vertex_count(),
@@ -195,12 +220,17 @@ TEST_F(GridFiles, BadFilesAreOneErrorNamingTheFieldOrRule) {
   fs::remove(path("map.pgm"));
   expect(yaml(), ErrorKind::kNoInput, "no such file");
   std::ofstream(path("map.pgm")) << "not an image at all";
-  expect(yaml(), ErrorKind::kInvalidData, "not an image");
+  expect(yaml(), ErrorKind::kInvalidData, "not a PGM/PPM/PBM, PNG or BMP image");
   std::ofstream(path("map.pgm"), std::ios::trunc).close();
-  expect(yaml(), ErrorKind::kInvalidData, "not an image");
+  expect(yaml(), ErrorKind::kInvalidData, "not a PGM/PPM/PBM, PNG or BMP image");
+  std::ofstream(path("map.pgm"), std::ios::trunc) << "P5\n4 4\n255\n";  // no pixels
+  expect(yaml(), ErrorKind::kInvalidData, "a broken image");
+  // 4294967296 × 4294967296 overflows a product of 64-bit integers; the limit holds.
+  std::ofstream(path("map.pgm"), std::ios::trunc) << "P5\n4294967296 4294967296\n255\n";
+  expect(yaml(), ErrorKind::kInvalidData, "map too large: 4294967296 × 4294967296");
   // A header claiming 50,000 × 50,000 cells is refused before anything is decoded.
   std::ofstream(path("map.pgm"), std::ios::trunc) << "P5\n# big\n50000 50000\n255\n";
-  expect(yaml(), ErrorKind::kInvalidData, "map too large: 50000 × 50000");
+  expect(yaml(), ErrorKind::kInvalidData, "map too large: 50000 × 50000 cells");
   std::vector<unsigned char> png;
   cv::imencode(".png", img, png);
   for (int i = 0; i < 2; ++i) {  // IHDR width and height, big-endian
@@ -211,7 +241,7 @@ TEST_F(GridFiles, BadFilesAreOneErrorNamingTheFieldOrRule) {
   }
   std::ofstream(path("big.png"), std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
                                                           static_cast<std::streamsize>(png.size()));
-  expect(yaml("", "big.png"), ErrorKind::kInvalidData, "map too large: 50000 × 50000");
+  expect(yaml("", "big.png"), ErrorKind::kInvalidData, "map too large: 50000 × 50000 cells");
 
   expect(yaml(), ErrorKind::kInvalidData, "no free cell", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
   // The YAML's own start in unknown space, and outside the image.
@@ -251,6 +281,13 @@ TEST_F(GridFiles, SpecksGoGapsCloseTheStartsRegionStays) {
   const Map raw = read_map_file(y, keep);
   ASSERT_EQ(raw.parts.size(), 1u);  // through the slot
   EXPECT_EQ(raw.parts[0].holes.size(), 2u);
+  // A door 0.2 m wide (narrower than the robot) through a wall one cell thick stays closed.
+  cv::Mat wall(80, 140, CV_8U, cv::Scalar(0));
+  wall(cv::Rect(10, 10, 120, 60)).setTo(254);
+  wall(cv::Rect(70, 10, 1, 60)).setTo(0);
+  wall(cv::Rect(70, 38, 1, 4)).setTo(254);
+  const Map two = read_map_file(write(text + "start: [1, 2]\ngoal: [5, 2]\n", wall));
+  EXPECT_EQ(two.parts.size(), 2u);
   // No start: the largest region.
   const Map largest = read_map_file(write(yaml(), img));
   ASSERT_EQ(largest.parts.size(), 1u);

@@ -172,8 +172,8 @@ TEST(Planner, TurnsWithinTwoSuccessRadiiMergeWhereTheClearanceAllows) {
   const geometry::ClearanceMap clear(room.parts[0], 0.82);
   std::vector<Vec2> w{{0, 0}, {5, 0}, {5.3, 0.1}, {5.5, 0.3}, {10, 0}, {10.2, 0}};
   merge_close_waypoints(w, clear, 0.6);
-  // (5.3, 0.1) and (5.5, 0.3) are within 0.6 m of (5, 0); the goal stays however near.
-  EXPECT_EQ(w, (std::vector<Vec2>{{0, 0}, {5, 0}, {10, 0}, {10.2, 0}}));
+  // (5.3, 0.1) and (5.5, 0.3) are within 0.6 m of (5, 0), (10, 0) of the goal, which stays.
+  EXPECT_EQ(w, (std::vector<Vec2>{{0, 0}, {5, 0}, {10.2, 0}}));
   // A shortcut that would leave the clearance keeps the turn: (0, 3.9) to (0.3, 0) crosses the hole.
   std::vector<Vec2> blocked{{0, 0}, {0, 3.9}, {0.3, 3.9}, {0.3, 0}};
   const geometry::Map notch = geometry::parse_map_wkt(

@@ -31,6 +31,11 @@ struct Map {
   std::optional<Vec2> goal;   ///< m, the object's goal
 };
 
+/// Maps with more vertices (coordinates, for WKT) are refused (exit 65): planning costs grow
+/// about linearly in them (docs/performance.md, "Noisy rings"), and this bounds a plan to
+/// minutes and about a gigabyte.
+inline constexpr std::size_t kMaxMapVertices = 1'000'000;
+
 /// Axis-aligned bounding box, m.
 struct Box {
   Vec2 min;

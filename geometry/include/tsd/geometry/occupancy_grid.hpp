@@ -26,9 +26,9 @@ inline constexpr std::int8_t kCellFree = 0;
 inline constexpr std::int8_t kCellOccupied = 100;
 inline constexpr std::int8_t kCellUnknown = -1;
 
-/// Grids larger than this are refused before their image is decoded (one byte per cell while
-/// vectorising, a few more for OpenCV's labels): 10,000 × 10,000 cells, e.g. 500 m × 500 m at
-/// 5 cm.
+/// Grids larger than this are refused before their image is decoded (tracing holds about 13
+/// bytes per cell: the grid, masks and OpenCV's 4-byte labels): e.g. 10,000 × 10,000 cells,
+/// 500 m × 500 m at 5 cm.
 inline constexpr std::int64_t kMaxGridCells = 100'000'000;
 
 /// The fields of a map.yaml (nav2's LoadParameters), validated.
@@ -53,9 +53,11 @@ struct OccupancyGrid {
   Pose origin;     ///< map-frame pose of the lower-left corner of cell (0, 0)
   std::vector<std::int8_t> cells;
 
-  std::int8_t at(int x, int y) const {
-    return cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                 static_cast<std::size_t>(x)];
+  std::int8_t at(int x, int y) const { return cells[index(x, y)]; }
+  std::int8_t& at(int x, int y) { return cells[index(x, y)]; }
+  /// Row-major index of cell (x, y).
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
   }
   /// A point of the grid frame (cells, from the origin's corner) in the map frame, m.
   Vec2 to_map(Vec2 grid) const;
@@ -77,9 +79,10 @@ MapYaml read_map_yaml(const std::string& path);
 std::optional<std::string> unknown_grey_warning(const MapYaml& yaml);
 
 /// Loads the image a map.yaml names and thresholds it as nav2's loadMapFromFile does (the mean
-/// of the colour channels, in trinary mode with the alpha channel averaged in; 8- or 16-bit).
-/// Throws Error: kNoInput for a missing image; kInvalidData for one that is not an image, is
-/// empty, or has more than kMaxGridCells cells (checked before decoding).
+/// of the colour channels, in trinary mode with the alpha channel averaged in; 8- or 16-bit; a
+/// binary PNM's maxval is its white). Throws Error: kNoInput for a missing image; kInvalidData
+/// for one that is not a PGM/PPM/PBM, PNG or BMP image, is broken or empty, has more than
+/// kMaxGridCells cells (checked from the header, before decoding), or spans more than 1e6 m.
 OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_path);
 
 /// Sets every cell of `grid` whose centre lies in `poly` (map frame, even–odd over its rings) to

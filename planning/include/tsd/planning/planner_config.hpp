@@ -36,6 +36,9 @@ struct PlannerConfig {
   /// has to get round the pallet at a turn. 0: off (the paper's and auto's own waypoints).
   double turn_room_m = 0.0;
   double turn_shift_m = 1.5;  ///< m (≥ 0)
+  /// m, auto: turns nearer than this to the turn before them (or to the goal) are merged where
+  /// the clearance allows; 2 ε_success, the paper's 0.3 m sub-goal radius (≥ 0; 0: off).
+  double min_turn_gap_m = 0.6;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
