@@ -232,7 +232,7 @@ for key in ("spiral", "zigzag", "pillared_room"):
     o, r = travel(d)
     lines.append(f"| {key} | scripted | 2 m | {rate(d)} | {o} / {r} |")
 lines += ["", "### A ROS occupancy grid: the warehouse", "",
-          "`maps/warehouse.yaml` (`docs/maps.md`: a SLAM-like 0.05 m grid, 51.2 m from the loading bay",
+          "`maps/warehouse.yaml` (`docs/maps.md`: a SLAM-like 0.05 m grid, about 52 m from the loading bay",
           "to the far corner). `tsdtransport`'s defaults (the paper's midpoints do not connect there, so",
           "`auto`; L_max 4 m; turn room, recovery, pursuit) with each shipped model; as the paper",
           "(`--method paper --turn-room 0 --no-recovery --lookahead 0`: no route, exit 1); the scripted",
