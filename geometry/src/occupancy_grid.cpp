@@ -6,8 +6,12 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -19,6 +23,36 @@ namespace {
 [[noreturn]] void fail(const std::string& source, const std::string& why) {
   throw Error(ErrorKind::kInvalidData, source, "invalid map.yaml: " + why);
 }
+
+[[noreturn]] void fail_image(const std::string& image, const std::string& why) {
+  throw Error(ErrorKind::kInvalidData, image, "invalid map image: " + why);
+}
+
+/// Sends stderr to /dev/null while it lives: libpng prints its own errors ("libpng error: …")
+/// before OpenCV reports a broken image, and a program's error is one line. Decoding runs
+/// before any worker thread starts.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 std::string mark_of(const YAML::Mark& m) {
   return m.is_null() ? std::string() : fmt::format(" (line {}, column {})", m.line + 1, m.column + 1);
@@ -101,7 +135,7 @@ std::optional<Header> read_header(const std::string& path) {
 }
 
 void check_cells(std::int64_t w, std::int64_t h, const std::string& image) {
-  if (w <= 0 || h <= 0) fail(image, fmt::format("the image is empty ({} × {} cells)", w, h));
+  if (w <= 0 || h <= 0) fail_image(image, fmt::format("the image is empty ({} × {} cells)", w, h));
   if (w > kMaxGridCells / h) {
     throw Error(ErrorKind::kInvalidData, image,
                 fmt::format("map too large: {} × {} cells, more than the {} tsd reads", w, h,
@@ -254,25 +288,26 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
   }
   const std::optional<Header> header = read_header(image);
   if (!header) {
-    fail(image, "not a PGM/PPM/PBM, PNG or BMP image (the formats map_server maps come in)");
+    fail_image(image, "not a PGM/PPM/PBM, PNG or BMP image (the formats map_server maps come in)");
   }
   check_cells(header->width, header->height, image);
 
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   cv::Mat img;
   try {
+    const QuietStderr quiet;
     img = cv::imread(image, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
-    fail(image, "not an image OpenCV can read: " + e.err);
+    fail_image(image, "not an image OpenCV can read: " + e.err);
   }
-  if (img.empty()) fail(image, "a broken image: OpenCV cannot decode it");
+  if (img.empty()) fail_image(image, "a broken image: OpenCV cannot decode it");
   check_cells(img.cols, img.rows, image);
   if (std::max(img.cols, img.rows) * yaml.resolution_m > 1e6) {
     fail(yaml_path, fmt::format("'resolution' {:g} m makes the grid span more than 1e6 m",
                                 yaml.resolution_m));
   }
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
-    fail(image, "the image is neither 8- nor 16-bit per channel");
+    fail_image(image, "the image is neither 8- nor 16-bit per channel");
   }
   OccupancyGrid grid;
   grid.width = img.cols;

@@ -75,6 +75,17 @@ sed 's/^free_thresh: 0.196/free_thresh: 0.9/' "$T/room.yaml" >"$T/thresh.yaml"
 run "$PLAN" "$T/thresh.yaml" --geojson "$T/bad.geojson"
 check "free_thresh above occupied_thresh: exit 65" is_rc 65
 check "free_thresh above occupied_thresh: one line" one_line "'free_thresh' 0.9 is not below 'occupied_thresh' 0.65"
+# A PNG cut short: libpng's own complaint must not reach stderr.
+$PY -c "
+import struct, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+raw = b''.join(b'\\x00' + bytes([254] * 40) for _ in range(40))
+png = b'\\x89PNG\\r\\n\\x1a\\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 40, 40, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw))
+open('$T/cut.png', 'wb').write(png[:60])"
+sed 's/^image: room.pgm/image: cut.png/' "$T/room.yaml" >"$T/cut.yaml"
+run "$PLAN" "$T/cut.yaml" --geojson "$T/bad.geojson"
+check "a PNG cut short: exit 65" is_rc 65
+check "a PNG cut short: one line" one_line "cut.png: invalid map image: a broken image"
 run "$PLAN" "$T/room.yaml" --start 19,9 --geojson "$T/bad.geojson"
 check "--start outside the image: exit 64" is_rc 64
 check "--start outside the image: one line" one_line "--start: start (19.00 9.00) is outside the grid"
