@@ -61,6 +61,16 @@ check "P2 PGM: the traced room is the 11 x 11 m inside the walls" grep -qF 'POLY
 run "$SIM" --map "$T/room.yaml" --policy scripted --episodes 1 --seed 1 --json
 check "tsdsim --map room.yaml: exit 0" is_rc 0
 
+# Two rooms whose only door (one cell, 0.5 m) is narrower than the robot can pass at --min-gap
+# 0.6: start and goal lie in different regions, a "no route" answer naming both.
+awk 'NR == 1, NR == 5' "$T/room.pgm" >"$T/split.pgm"
+awk 'NR > 5 { n = split($0, v, " "); row = ""; for (c = 1; c <= n; c++) {
+  x = v[c]; if (c == 13 && !(NR == 17)) x = 0; row = row " " x } print row }' "$T/room.pgm" >>"$T/split.pgm"
+sed 's/^image: room.pgm/image: split.pgm/' "$T/room.yaml" >"$T/split.yaml"
+run "$PLAN" "$T/split.yaml" --min-gap 0.6 --geojson "$T/bad.geojson"
+check "start and goal in different regions: exit 1" is_rc 1
+check "different regions: one line naming both points" one_line "start (3.00 3.00) and goal (9.00 9.00) lie in different parts of the map"
+
 # Bad map.yaml files: one line naming the file and the rule, the documented exit code, nothing written.
 sed 's/^image: room.pgm/image: gone.pgm/' "$T/room.yaml" >"$T/gone.yaml"
 run "$PLAN" "$T/gone.yaml" --geojson "$T/bad.geojson"
