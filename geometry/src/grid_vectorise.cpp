@@ -44,8 +44,10 @@ cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const Grid
   const int y = static_cast<int>(cy);
   const std::int8_t v = grid.at(x, y);
   if (v != kCellFree) {
-    throw error(fmt::format("on {} cell ({}, {}), not a free one",
-                            v == kCellUnknown ? "an unknown" : "an occupied", x, y));
+    const std::string kind = v == kCellUnknown    ? "an unknown cell"
+                             : v == kCellOccupied ? "an occupied cell"
+                                                  : fmt::format("a cell of occupancy {}", v);
+    throw error(fmt::format("on {} ({}, {}), not a free one", kind, x, y));
   }
   const cv::Point cell(x + kPad, y + kPad);
   if (labels.at<int>(cell) == 0) {

@@ -15,8 +15,9 @@ struct GridVectoriseConfig {
   /// m: obstacles (blobs of occupied and unknown cells) whose bounding box fits in a square this
   /// wide are dropped as sensor specks (≥ 0; 0 keeps every obstacle).
   double min_obstacle_m = 0.1;
-  /// m: free space narrower than this is closed (a morphological opening with a disc this
-  /// wide): the robot, 0.306 m wide, cannot pass it (≥ 0; 0 closes nothing).
+  /// m: free space narrower than this is closed (regions are where a disc this wide can move;
+  /// docs/maps.md): the robot, 0.306 m wide, cannot pass it (≥ 0; 0 closes nothing; at most
+  /// 255 cells of the map).
   double min_gap_m = 0.31;
   /// m: the traced walls are simplified (topology kept) and move by at most this; pixel
   /// staircases within it become straight walls (≥ 0; 0 keeps the staircases).
@@ -33,15 +34,16 @@ struct GridPoint {
 };
 
 /// Traces `grid`'s free cells (value 0; occupied and unknown are walls) into a map. Cells are
-/// cleaned by `config` (specks dropped, then narrow gaps closed); the free region (8-connected)
-/// holding `start` is kept, or the largest when no start is given; when `goal` lies in another
-/// free region that region is kept too, as a second part, so planning answers "no route"
-/// naming both. Rings follow the cells' edges exactly, then are simplified within
+/// cleaned by `config` (specks dropped, then narrow gaps closed); the free region holding
+/// `start` is kept (the map's first part), or the largest when no start is given; when `goal`
+/// lies in another free region that region is kept too, as a second part, so planning answers
+/// "no route" naming both. Rings follow the cells' edges exactly, then are simplified within
 /// config.tolerance_m. The map's start and goal are the given points.
 /// Throws Error (kUsage for flag points, kInvalidData otherwise) when start or goal lies
 /// outside the grid, on a cell that is not free, or on free space the cleaning closed; and
-/// kInvalidData when the grid has no free cell. Complexity: O(cells) for the cleaning, then
-/// O(n log n) in the traced vertices.
+/// kInvalidData when the grid has no free cell or traces into more than kMaxMapVertices;
+/// kUsage for a min_gap_m of more than 255 cells. Complexity: O(cells × the disc's width) for
+/// the cleaning, then O(n log n) in the runs of cells traced.
 Map vectorise_grid(const OccupancyGrid& grid, const GridVectoriseConfig& config,
                    std::optional<GridPoint> start, std::optional<GridPoint> goal);
 
