@@ -56,10 +56,17 @@ int main(int argc, char** argv) {
     planning::Endpoints ends;
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");
+    config.validate();  // before the map is read
     read.start = ends.start;
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
-    if (!quiet) tsd::apps::warn_about_map(program, map_path);
+    if (!quiet) {
+      tsd::apps::warn_about_map(program, map_path);
+      if (const auto w = planning::clearance_warning(config.clearance_m, planning::kPalletLength,
+                                                     planning::kPalletWidth)) {
+        std::cerr << program << ": warning: " << *w << '\n';
+      }
+    }
     // The map as tsd sees it: written with the route, or alone when there is nothing to plan
     // or no route (exit 1), never after bad input.
     geometry::Map seen = map;

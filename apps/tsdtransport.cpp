@@ -205,7 +205,13 @@ int main(int argc, char** argv) {
     read.start = ends.start;
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
-    if (!quiet) tsd::apps::warn_about_map(program, map_path);
+    if (!quiet) {
+      tsd::apps::warn_about_map(program, map_path);
+      if (const auto w = planning::clearance_warning(plan_config.clearance_m, world.pallet_length_m,
+                                                     world.pallet_width_m)) {
+        std::cerr << program << ": warning: " << *w << '\n';
+      }
+    }
     if (end_to_end) {
       // One leg from the start straight to the goal: the planner only checks the endpoints.
       plan_config.lmax_m = 1e6;

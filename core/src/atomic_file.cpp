@@ -30,6 +30,37 @@ std::string stage(const std::filesystem::path& tmp, std::string_view content) {
   return ok && closed ? "" : "cannot write: short write (disk full?)";
 }
 
+/// `path` with symbolic links followed (so /dev/stdout becomes what fd 1 is), or `path` itself
+/// when it names nothing yet. A rename then replaces the link's target, never the link.
+std::string resolved(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec))) return path;
+  const auto target = std::filesystem::canonical(path, ec);
+  return ec ? path : target.string();
+}
+
+/// True when `path` names something that is there and is not a regular file (a device such as
+/// /dev/null, a FIFO): it is written in place, never replaced by a rename.
+bool special(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  return !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+         !std::filesystem::is_directory(st);
+}
+
+/// Writes `content` straight into `path`, or throws Error(kCantCreate) with the reason.
+void write_in_place(const std::string& path, std::string_view content) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) throw Error(ErrorKind::kCantCreate, path, std::string("cannot write: ") + std::strerror(errno));
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    throw Error(ErrorKind::kCantCreate, path,
+                std::string("cannot write: ") + std::strerror(ok ? errno : write_errno));
+  }
+}
+
 }  // namespace
 
 void write_files_atomic(const std::vector<OutputFile>& files) {
@@ -38,20 +69,32 @@ void write_files_atomic(const std::vector<OutputFile>& files) {
     std::error_code ec;
     for (const auto& t : staged) std::filesystem::remove(t, ec);
   };
-  for (const auto& [path, content] : files) {
-    if (path == "-") continue;
+  for (const auto& [given, content] : files) {
+    if (given == "-") continue;
+    const std::string path = resolved(given);
+    if (special(path)) continue;
     const auto tmp = temp_beside(path);
     const std::string why = stage(tmp, content);
     staged.push_back(tmp);
     if (!why.empty()) {
       discard();
-      throw Error(ErrorKind::kCantCreate, path, why);
+      throw Error(ErrorKind::kCantCreate, given, why);
     }
   }
   std::size_t next = 0;
-  for (const auto& [path, content] : files) {
-    if (path == "-") {
+  for (const auto& [given, content] : files) {
+    if (given == "-") {
+      errno = 0;
       std::cout << content << std::flush;
+      if (!std::cout) {
+        throw Error(ErrorKind::kCantCreate, "stdout",
+                    std::string("cannot write: ") + std::strerror(errno != 0 ? errno : EIO));
+      }
+      continue;
+    }
+    const std::string path = resolved(given);
+    if (special(path)) {
+      write_in_place(path, content);
       continue;
     }
     std::error_code ec;
@@ -59,7 +102,7 @@ void write_files_atomic(const std::vector<OutputFile>& files) {
     if (ec) {
       staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(next));
       discard();
-      throw Error(ErrorKind::kCantCreate, path, "cannot write: " + ec.message());
+      throw Error(ErrorKind::kCantCreate, given, "cannot write: " + ec.message());
     }
     ++next;
   }

@@ -89,8 +89,9 @@ PolygonData read_polygon(GeosContext& ctx, const GEOSGeometry* poly, const std::
   if (signed_area(data.outer) < 0) std::reverse(data.outer.begin(), data.outer.end());
   const int holes = GEOSGetNumInteriorRings_r(ctx.get(), poly);
   for (int h = 0; h < holes; ++h) {
-    Ring ring = read_ring(ctx, GEOSGetInteriorRingN_r(ctx.get(), poly, h), source,
-                          fmt::format("{} hole {}", where, h + 1));
+    const GEOSGeometry* hole = GEOSGetInteriorRingN_r(ctx.get(), poly, h);
+    if (GEOSisEmpty_r(ctx.get(), hole) == 1) continue;  // "EMPTY": valid, and no obstacle
+    Ring ring = read_ring(ctx, hole, source, fmt::format("{} hole {}", where, h + 1));
     if (signed_area(ring) > 0) std::reverse(ring.begin(), ring.end());
     data.holes.push_back(std::move(ring));
   }

@@ -8,6 +8,14 @@
 
 namespace tsd::planning {
 
+std::optional<std::string> clearance_warning(double clearance_m, double length_m, double width_m) {
+  const double half_diagonal = 0.5 * std::hypot(length_m, width_m);
+  if (clearance_m >= half_diagonal) return std::nullopt;
+  return fmt::format("--clearance {:g} m is less than the {:g} × {:g} m object's half-diagonal "
+                     "({:.2f} m): it cannot turn on the spot where the route passes walls",
+                     clearance_m, length_m, width_m, half_diagonal);
+}
+
 const char* method_name(Method m) {
   return m == Method::kPaper ? "paper" : "auto";
 }
@@ -18,9 +26,10 @@ void PlannerConfig::validate() const {
                 fmt::format("must be a number of metres ≥ {:g} (the sub-goal spacing), got {:g}",
                             kMinLmax, lmax_m));
   }
-  if (!std::isfinite(clearance_m) || clearance_m < 0) {
+  if (!std::isfinite(clearance_m) || clearance_m <= 0) {
     throw Error(ErrorKind::kUsage, "--clearance",
-                fmt::format("must be a non-negative number of metres, got {}", clearance_m));
+                fmt::format("must be a positive number of metres (object centre to walls), got {}",
+                            clearance_m));
   }
   if (!std::isfinite(mitre_detour) || mitre_detour < 1.0) {
     throw Error(ErrorKind::kUsage, "mitre_detour",

@@ -146,6 +146,10 @@ fail_case "--lmax 1e-9 (far below the sub-goal tolerance)" 64 "--lmax" room.wkt 
 fail_case "--start 1e308,1 (beyond any floor plan)" 64 "--start" room.wkt --start 1e308,1 --goal 17,17
 check "--start 1e308: the error line stays short" test "$(wc -c <"$T/stderr")" -lt 200
 fail_case "--method 0 (not a method name)" 64 "--method" room.wkt --start 3,3 --goal 17,17 --method 0
+fail_case "--clearance 0 (the pallet would touch the walls)" 64 "--clearance: must be a positive number" room.wkt --start 3,3 --goal 17,17 --clearance 0
+run room.wkt --start 3,3 --goal 17,17 --clearance 0.1 --json
+check "--clearance 0.1: planned (exit 0)" is_rc 0
+check "--clearance 0.1: one warning line that the pallet cannot turn" one_err_line "warning: --clearance 0.1 m is less than the 1.2 × 0.8 m object's half-diagonal"
 run rounded.wkt --start -5,0 --goal 5,0 --json
 check "200,000-vertex rounded circle: exit 0 within 60 s (got $RC)" is_rc 0
 run comb20k.wkt --start 10,5 --goal 15,5 --json
@@ -211,6 +215,24 @@ done
 run "$MAPS/corridor.wkt"
 check "no output flags: exit 0" is_rc 0
 check "no output flags: the GeoJSON on stdout parses" parses "$T/stdout"
+# ---- outputs that are not plain files --------------------------------------------------------
+timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --json >/dev/full 2>"$T/stderr"; RC=$?
+check "a full stdout: exit 73" is_rc 73
+check "a full stdout: one line" one_err_line "stdout: cannot write: No space left on device"
+timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/full 2>"$T/stderr"; RC=$?
+check "--geojson /dev/full: exit 73" is_rc 73
+check "--geojson /dev/full: one line with the real reason" one_err_line "/dev/full: cannot write: No space left on device"
+timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --svg /dev/null 2>"$T/stderr"; RC=$?
+check "--svg /dev/null: exit 0" is_rc 0
+check "--svg /dev/null: /dev/null is still the device" test -c /dev/null
+timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/stdout >"$T/piped" 2>"$T/stderr"; RC=$?
+check "--geojson /dev/stdout: the GeoJSON reaches stdout" parses "$T/piped"
+check "--geojson /dev/stdout: /dev/stdout is still a link" test -L /dev/stdout
+echo old >"$T/target.geojson"
+ln -s "$T/target.geojson" "$T/link.geojson"
+run "$MAPS/corridor.wkt" --geojson "$T/link.geojson"
+check "--geojson through a symbolic link: the link stays, its target is written" sh -c "test -L '$T/link.geojson' && grep -q FeatureCollection '$T/target.geojson'"
+
 run --help
 check "--help: exit 0" is_rc 0
 check "--help: prints usage" grep -q 'Usage' "$T/stdout"

@@ -104,3 +104,11 @@ TEST(MapIo, MissingFileIsNoInput) {
     EXPECT_EQ(e.kind(), ErrorKind::kNoInput);
   }
 }
+
+TEST(MapIo, AnEmptyHoleIsNoObstacle) {
+  // GEOS's validity suite (TestValid.xml): valid, and once a SIGFPE in tsdplan.
+  const Map m = parse_map_wkt("POLYGON ((60 280, 260 180, 60 80, 60 280), EMPTY)", "t");
+  ASSERT_EQ(m.parts.size(), 1u);
+  EXPECT_EQ(m.parts[0].holes.size(), 0u);
+  EXPECT_EQ(m.parts[0].outer.size(), 3u);
+}

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+#include <string>
+
 namespace tsd::planning {
 
 /// Which route builder runs.
@@ -8,9 +11,16 @@ enum class Method {
   kAuto,   ///< shortest path that keeps the clearance, legs split evenly (our default)
 };
 
+/// A warning when `clearance_m` is less than the half-diagonal of an object `length_m` ×
+/// `width_m`: the object cannot turn on the spot where the route passes; none otherwise.
+std::optional<std::string> clearance_warning(double clearance_m, double length_m, double width_m);
+
 /// "paper" / "auto".
 const char* method_name(Method m);
 
+/// The default object, the paper's pallet: length and width, m (the world file's defaults).
+inline constexpr double kPalletLength = 1.2;
+inline constexpr double kPalletWidth = 0.8;
 /// The pallet's half-diagonal, m: sqrt(0.6² + 0.4²), the radius it sweeps turning in place.
 inline constexpr double kPalletHalfDiagonal = 0.7211102550927979;
 /// Added to the half-diagonal for the default clearance, m. Equal to the paper's ε_margin.
@@ -23,7 +33,7 @@ inline constexpr double kMinLmax = 0.1;
 /// Everything the planner needs besides the map.
 struct PlannerConfig {
   double lmax_m = 4.0;  ///< m, L_max^w: longest leg between sub-goals (≥ kMinLmax)
-  double clearance_m = kPalletHalfDiagonal + kClearanceMargin;  ///< m, object centre to walls (≥ 0)
+  double clearance_m = kPalletHalfDiagonal + kClearanceMargin;  ///< m, object centre to walls (> 0)
   Method method = Method::kAuto;
   int arc_segments = 16;  ///< chords per quarter circle when eroding the free space (≥ 2)
   /// auto: the route through the mitred erosion (one turn per wall corner, a little farther
