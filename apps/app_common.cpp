@@ -60,6 +60,17 @@ Vec2 parse_point(const std::string& text, const std::string& flag) {
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }
 
+void add_seed_flag(CLI::App& app, std::uint64_t& seed) {
+  app.add_option("--seed", seed, "seed of every random choice")
+      ->default_val(seed)
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return text.find('-') == std::string::npos ? std::string()
+                                                       : "a seed is a non-negative integer";
+          },
+          "SEED"));
+}
+
 void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid) {
   const char* group = "Occupancy grids (map.yaml)";
   app.add_option("--min-obstacle", grid.min_obstacle_m,

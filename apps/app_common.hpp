@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ auto naming_file(const std::string& path, Body&& body) {
     throw;
   }
 }
+
+/// Adds --seed N (every random choice; 0 ≤ N < 2^64, a negative N is refused rather than
+/// wrapped), stored in `seed`.
+void add_seed_flag(CLI::App& app, std::uint64_t& seed);
 
 /// Adds --act-epsilon (how a model acts) to `app`, stored in `value`; −1 (not given) means
 /// the model's own (model.json act_epsilon).

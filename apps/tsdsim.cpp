@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "number of episodes")
       ->required()
       ->check(CLI::Range(1, 1000000));
-  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  tsd::apps::add_seed_flag(app, seed);
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_option("--svg", svg_path, "draw the trajectories here");
   app.add_flag("--quiet", quiet, "no progress output");

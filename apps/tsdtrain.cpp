@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides,
                  "NAME=VALUE: change one training field of the preset (names as model.json's "
                  "\"config\"); repeatable");
-  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  tsd::apps::add_seed_flag(app, seed);
   app.add_option("--threads", threads,
                  "threads for the learner, demonstrations and measurements, or for --eval's "
                  "episodes (results never depend on it)")

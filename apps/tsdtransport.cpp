@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--trials", trials, "number of trials")
       ->default_val(trials)
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
-  app.add_option("--seed", seed, "seed of every random choice")->default_val(seed);
+  tsd::apps::add_seed_flag(app, seed);
   app.add_option("--threads", threads, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   app.add_option("--shard", shard_text, "run only the trials t with t mod N == I")
