@@ -101,10 +101,8 @@ int main(int argc, char** argv) {
       if (courses > 0) where += fmt::format(" and {} courses", courses);
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
-      if (!map.start || !map.goal) {
-        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points (a map.yaml gives them as start: [x, y] and goal: [x, y])");
-      }
-      env = sim::PushEnv::on_map(map.parts.front(), *map.start, *map.goal, config);
+      env = sim::PushEnv::on_map(geometry::start_part(map, map_path), *map.start, *map.goal,
+                                 config);
       where = map_path;
     }
     const sim::RolloutSummary summary =

@@ -212,11 +212,10 @@ int main(int argc, char** argv) {
       out_dir = resume;
     } else if (end_to_end) {
       const geometry::Map map = geometry::read_map_file(map_path);
-      if (!map.start || !map.goal) {
-        throw Error(ErrorKind::kInvalidData, map_path, "the map has no start and goal points (a map.yaml gives them as start: [x, y] and goal: [x, y])");
-      }
       out = training::train_end_to_end(
-          req, training::EndToEndTask{map_path, map.parts.front(), *map.start, *map.goal},
+          req,
+          training::EndToEndTask{map_path, geometry::start_part(map, map_path), *map.start,
+                                 *map.goal},
           progress);
     } else {
       out = training::train_in_sle(req, progress);

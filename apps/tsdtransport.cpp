@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!plan.ok) {
-      tsd::apps::print_error(program, map_path, "no feasible route: " + plan.message);
+      tsd::apps::print_error(program, map_path, plan.message);  // it says "no feasible route"
       return 1;
     }
     const planning::Route& route = plan.route;

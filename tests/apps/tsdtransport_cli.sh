@@ -116,6 +116,7 @@ printf 'GEOMETRYCOLLECTION(POLYGON((0 0, 20 0, 20 3, 10 3, 10 0.9, 9.5 0.9, 9.5 
 run "$TSDT" "$T/narrow.wkt" --policy scripted --trials 1
 check "no feasible route: exit 1" is_rc 1
 check "no feasible route: one line" one_line "no feasible route"
+check "no feasible route: said once" test "$(grep -o 'no feasible route' "$T/err" | wc -l)" = 1
 run "$TSDT" "$T/missing.wkt" --policy scripted
 check "a missing map: exit 66" is_rc 66
 run "$TSDT" "$C" --policy scripted --trials 1 --json /nonexistent/dir/x.json

@@ -293,11 +293,12 @@ SleTrainingOutcome resume_training(
     if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");
-      geometry::Map map = geometry::read_map_file(e.at("map").get<std::string>());
-      task = EndToEndTask{e.at("map").get<std::string>(),
-                          map.parts.front(),
-                          {e.at("start").at(0).get<double>(), e.at("start").at(1).get<double>()},
-                          {e.at("goal").at(0).get<double>(), e.at("goal").at(1).get<double>()}};
+      const std::string map_path = e.at("map").get<std::string>();
+      geometry::Map map = geometry::read_map_file(map_path);
+      const Vec2 start{e.at("start").at(0).get<double>(), e.at("start").at(1).get<double>()};
+      map.start = start;
+      map.goal = Vec2{e.at("goal").at(0).get<double>(), e.at("goal").at(1).get<double>()};
+      task = EndToEndTask{map_path, geometry::start_part(map, map_path), start, *map.goal};
     }
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, info_path, std::string("corrupt: ") + e.what());

@@ -45,6 +45,14 @@ struct Box {
 /// Signed area of a ring, m²: positive when counter-clockwise (shoelace formula).
 double signed_area(const Ring& ring);
 
+/// The part of `map` whose free space holds `p` (inside its outer ring, in none of its holes;
+/// even–odd crossings), or none. O(vertices).
+std::optional<std::size_t> part_holding(const Map& map, Vec2 p);
+
+/// The part holding the map's start, for programs that simulate in one part; throws
+/// Error(kInvalidData, naming `source`) when the map has no start or the start is in no part.
+const PolygonData& start_part(const Map& map, const std::string& source);
+
 /// Bounding box of every ring of every part. Precondition: at least one vertex.
 Box bounding_box(const Map& map);
 
