@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--trials", trials, "number of trials")
       ->default_val(trials)
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+      ->check(CLI::Range(std::size_t{1}, transport::kMaxTrials));
   tsd::apps::add_seed_flag(app, seed);
   app.add_option("--threads", threads, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));

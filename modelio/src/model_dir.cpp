@@ -1,5 +1,7 @@
 #include "tsd/modelio/model_dir.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <cstring>
 #include <filesystem>
@@ -7,6 +9,7 @@
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/json_int.hpp"
 
 namespace tsd::modelio {
 namespace {
@@ -14,6 +17,10 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "safetensors are little-endian");
 
 using nlohmann::json;
+
+/// Widest layer and most hidden layers a model.json may declare (the shipped ones: 256 and 3).
+constexpr int kMaxWidth = 1 << 16;
+constexpr std::size_t kMaxLayers = 64;
 
 [[noreturn]] void corrupt(const std::string& file, const std::string& why) {
   throw Error(ErrorKind::kInvalidData, file, "invalid model: " + why);
@@ -103,9 +110,16 @@ LoadedModel load_model(const std::string& dir) {
   try {
     if (meta.at("format") != "tsd-model") corrupt(meta_path, "format is not tsd-model");
     const auto& layout = meta.at("layout");
-    info.shape.inputs = layout.at("inputs").get<int>();
-    info.shape.hidden = layout.at("hidden").get<std::vector<int>>();
-    info.shape.outputs = layout.at("outputs").get<int>();
+    info.shape.inputs = json_int(layout.at("inputs"), "layout.inputs", 1, kMaxWidth, meta_path);
+    info.shape.hidden.clear();
+    for (const json& h : layout.at("hidden")) {
+      info.shape.hidden.push_back(json_int(h, "layout.hidden", 1, kMaxWidth, meta_path));
+    }
+    if (info.shape.hidden.size() > kMaxLayers) {
+      corrupt(meta_path, fmt::format("layout.hidden has {} layers, more than {}",
+                                     info.shape.hidden.size(), kMaxLayers));
+    }
+    info.shape.outputs = json_int(layout.at("outputs"), "layout.outputs", 1, kMaxWidth, meta_path);
     info.sle_m = meta.at("sle_m").get<double>();
     info.command = meta.value("command", "");
     info.seed = meta.value("seed", std::uint64_t{0});
@@ -144,6 +158,19 @@ LoadedModel load_model(const std::string& dir) {
   }
   const std::size_t data_begin = 8 + n;
   const std::size_t data_size = bytes.size() - data_begin;
+  // The layout's weights must fit in the file before any of them is allocated.
+  std::uint64_t floats = 0;
+  int width = info.shape.inputs;
+  for (std::size_t l = 0; l <= info.shape.hidden.size(); ++l) {
+    const int next = l < info.shape.hidden.size() ? info.shape.hidden[l] : info.shape.outputs;
+    floats += static_cast<std::uint64_t>(width + 1) * static_cast<std::uint64_t>(next);
+    width = next;
+  }
+  if (floats * sizeof(float) > data_size) {
+    corrupt(weights_path, fmt::format("truncated: the layout needs {} bytes of weights, the file "
+                                      "holds {}",
+                                      floats * sizeof(float), data_size));
+  }
   learning::Mlp net(info.shape, 0);
   auto read = [&](const std::string& name, long rows, long cols, float* dst, bool transpose) {
     if (!header.contains(name)) corrupt(weights_path, "tensor " + name + " is missing");

@@ -35,6 +35,19 @@ check "merge with a shard twice: exit 65" is_rc 65
 run "$TSDT" "$C" --policy scripted --trials 4 --seed 4 --shard 1/2 --json "$T/other.json"
 run "$TSDT" merge "$T/s0.json" "$T/other.json"
 check "merge of two runs: exit 65" is_rc 65
+# Numbers out of range in a summary: refused before the table of trials is sized from them.
+for case in 'trials_total=-1' 'trials_total=1e12' 'trials_total=5e7' 'steps=1e30'; do
+  key=${case%%=*} value=${case#*=}
+  "$PY" -c '
+import json, sys
+d = json.load(open(sys.argv[1])); key, value = sys.argv[3], float(sys.argv[4])
+if key == "steps": d["trial_results"][0]["steps"] = value
+else: d["run"][key] = value
+json.dump(d, open(sys.argv[2], "w"))' "$T/s0.json" "$T/range.json" "$key" "$value"
+  run "$TSDT" merge "$T/range.json"
+  check "merge, $case: exit 65" is_rc 65
+  check "merge, $case: one line naming the field" one_line "must be an integer in"
+done
 echo '{"trials": 2' >"$T/bad.json"
 run "$TSDT" merge "$T/bad.json"
 check "merge of a non-summary: exit 65" is_rc 65
@@ -44,6 +57,10 @@ run "$TSDT" "$C" --policy scripted --trials 2 --json -
 check "--json - prints the JSON on stdout" json_is 'd["trials"]==2' "$T/out"
 
 "$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
+"$MAKE" "$T/model12" 12 3 || { echo "cannot make the test model" >&2; exit 70; }
+run "$TSDT" "$C" --model "$T/model12" --trials 1
+check "a model of 12 inputs and 3 outputs: exit 65" is_rc 65
+check "a model of 12 inputs and 3 outputs: one line" one_line "its layout has 12 inputs and 3 outputs"
 run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --json "$T/m1.json"
 check "a model runs: exit 0" is_rc 0
 check "a model in its own world: no warning" bash -c '! grep -q warning "$1"' _ "$T/err"

@@ -93,3 +93,42 @@ TEST(ModelDir, RefusesTruncatedCorruptAndMismatchedModels) {
   EXPECT_EQ(load_error(dir + "/nonexistent"), ErrorKind::kNoInput);
   std::filesystem::remove_all(dir);
 }
+
+TEST(ModelDir, RefusesLayoutNumbersOutOfRangeBeforeAllocating) {
+  const learning::Mlp net(learning::MlpShape{18, {16}, 8}, 5);
+  const std::string dir = temp_dir("layout");
+  save_model(dir, net, info_of(net));
+  const std::string meta = read_file(dir + "/model.json");
+  auto with_layout = [&](const std::string& from, const std::string& to) {
+    std::string m = meta;
+    const std::size_t at = m.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    m.replace(at, from.size(), to);
+    write_file_atomic(dir + "/model.json", m);
+  };
+  auto message = [&dir] {
+    try {
+      load_model(dir);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidData);
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  // 1e30 inputs: once cast to int unchecked (-2147483648).
+  with_layout("\"inputs\": 18", "\"inputs\": 1e30");
+  EXPECT_NE(message().find("layout.inputs must be an integer in [1, 65536], got 1e+30"), std::string::npos)
+      << message();
+  with_layout("\"inputs\": 18", "\"inputs\": 18.5");
+  EXPECT_NE(message().find("layout.inputs must be an integer"), std::string::npos) << message();
+  // Two 20,000-wide layers (1.6 GB of weights) over a file of a few kilobytes: refused first.
+  std::string wide = meta;
+  const std::size_t h = wide.find("\"hidden\"");
+  ASSERT_NE(h, std::string::npos);
+  wide.replace(h, wide.find(']', h) - h + 1, "\"hidden\": [20000, 20000]");
+  write_file_atomic(dir + "/model.json", wide);
+  EXPECT_NE(message().find("truncated: the layout needs 1602240032 bytes of weights, the file holds"),
+            std::string::npos)
+      << message();
+  std::filesystem::remove_all(dir);
+}

@@ -314,8 +314,28 @@ SleTrainingOutcome resume_training(
   }
 }
 
+namespace {
+
+/// Throws Error(kInvalidData, naming the model) unless its network reads the simulator's
+/// observation (eq. 3: 6 values per stacked frame) and answers its eight actions (eq. 4).
+void check_fits_the_mdp(const modelio::LoadedModel& model, const std::string& model_dir) {
+  const sim::MdpConfig mdp;
+  const auto inputs = static_cast<std::size_t>(model.net.shape().inputs);
+  const auto outputs = static_cast<std::size_t>(model.net.shape().outputs);
+  if (inputs != 6 * static_cast<std::size_t>(mdp.frames) || outputs != sim::kActionCount) {
+    throw Error(ErrorKind::kInvalidData, model_dir,
+                fmt::format("invalid model: its layout has {} inputs and {} outputs; the "
+                            "observation (eq. 3, {} frames of 6) has {} and the actions (eq. 4) "
+                            "are {}",
+                            inputs, outputs, mdp.frames, 6 * mdp.frames, sim::kActionCount));
+  }
+}
+
+}  // namespace
+
 sim::PolicyFactory model_policy(const std::string& model_dir, std::optional<double> act_epsilon) {
   modelio::LoadedModel model = modelio::load_model(model_dir);
+  check_fits_the_mdp(model, model_dir);
   return sim::with_random_actions(
       greedy_policy(std::make_shared<const learning::Mlp>(std::move(model.net))),
       act_epsilon.value_or(model.info.act_epsilon));

@@ -5,14 +5,19 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/json_int.hpp"
 #include "tsd/transport/report.hpp"
 
 namespace tsd::transport {
 namespace {
+
+/// The most sub-goals a summary may name (the planner refuses routes of more).
+constexpr std::size_t kMaxSubgoalCount = 1'000'000;
 
 using Json = nlohmann::ordered_json;
 
@@ -106,8 +111,10 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.pass_radius_m = run.value("pass_radius_m", 0.0);
         info.lookahead_m = run.value("lookahead_m", 0.0);
         info.lookahead_gain = run.value("lookahead_gain", 0.0);
-        info.trials_total = run.at("trials_total").get<std::size_t>();
-        info.subgoals = run.at("subgoals").get<std::size_t>();
+        // The counts are checked before the run's table of trials is sized from them.
+        info.trials_total =
+            json_int(run.at("trials_total"), "run.trials_total", std::size_t{1}, kMaxTrials, f);
+        info.subgoals = json_int(run.at("subgoals"), "run.subgoals", std::size_t{0}, kMaxSubgoalCount, f);
         info.route_length_m = run.at("route_length_m").get<double>();
         out.seed = j.at("seed").get<std::uint64_t>();
         owner.assign(info.trials_total, "");
@@ -120,12 +127,13 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
       wall += j.at("wall_s").get<double>();
       for (const Json& t : j.at("trial_results")) {
         TrialRecord r;
-        r.index = t.at("trial").get<std::size_t>();
+        r.index = json_int(t.at("trial"), "trial", std::size_t{0}, kMaxTrials, f);
         r.success = t.at("success").get<bool>();
         r.reason = t.at("reason").get<std::string>();
-        r.steps = t.at("steps").get<int>();
-        r.legs_done = t.at("legs_done").get<int>();
-        r.recoveries = t.at("recoveries").get<int>();
+        r.steps = json_int(t.at("steps"), "steps", 0, std::numeric_limits<int>::max(), f);
+        r.legs_done = json_int(t.at("legs_done"), "legs_done", 0, std::numeric_limits<int>::max(), f);
+        r.recoveries =
+            json_int(t.at("recoveries"), "recoveries", 0, std::numeric_limits<int>::max(), f);
         r.object_distance_m = t.at("object_distance_m").get<double>();
         r.robot_distance_m = t.at("robot_distance_m").get<double>();
         r.robot_approach_m = t.value("robot_approach_m", 0.0);

@@ -9,6 +9,9 @@
 
 namespace tsd::transport {
 
+/// Most trials one run holds (tsdtransport --trials; a merged summary is checked against it).
+inline constexpr std::size_t kMaxTrials = 1'000'000;
+
 /// What was run, so merged shards can be checked to belong together.
 struct RunInfo {
   std::string map;         ///< the map file as given
