@@ -1,5 +1,8 @@
 #include "app_common.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -89,10 +92,20 @@ void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid) {
       ->group(group);
 }
 
-void warn_about_map(const std::string& program, const std::string& path) {
-  if (!geometry::is_grid_map(path)) return;
-  if (const auto w = geometry::unknown_grey_warning(geometry::read_map_yaml(path))) {
-    std::cerr << format_error_line(program, path, "warning: " + *w) << '\n';
+void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map) {
+  if (geometry::is_grid_map(path)) {
+    if (const auto w = geometry::unknown_grey_warning(geometry::read_map_yaml(path))) {
+      std::cerr << format_error_line(program, path, "warning: " + *w) << '\n';
+    }
+  }
+  const geometry::Box b = geometry::bounding_box(map);
+  if (const double span = std::max(b.max.x - b.min.x, b.max.y - b.min.y); span > 2000) {
+    std::cerr << format_error_line(
+                     program, path,
+                     fmt::format("warning: the map spans {:.1f} km; its coordinates are read as "
+                                 "metres (a plan in millimetres needs scaling by 0.001)",
+                                 span / 1000))
+              << '\n';
   }
 }
 

@@ -11,6 +11,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/core/vec2.hpp"
 #include "tsd/geometry/grid_vectorise.hpp"
+#include "tsd/geometry/map.hpp"
 
 namespace tsd::apps {
 
@@ -60,8 +61,9 @@ CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction);
 void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 
 /// Prints "program: path: warning: …" to stderr when `path` is a map.yaml that reads
-/// map_saver's unknown grey as free (geometry::unknown_grey_warning).
-void warn_about_map(const std::string& program, const std::string& path);
+/// map_saver's unknown grey as free (geometry::unknown_grey_warning), and when `map` spans more
+/// than 2 km (a floor plan in millimetres read as metres).
+void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map);
 
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
     if (!quiet) {
-      tsd::apps::warn_about_map(program, map_path);
+      tsd::apps::warn_about_map(program, map_path, map);
       if (const auto w = planning::clearance_warning(config.clearance_m, planning::kPalletLength,
                                                      planning::kPalletWidth)) {
         std::cerr << program << ": warning: " << *w << '\n';

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   std::string map_path;
   bool end_to_end = false;
   int max_units = 0;
-  app.add_option("--sle", sle, "side of the square SLE, m")->check(CLI::Range(3.0, 100.0));
+  app.add_option("--sle", sle, "side of the square SLE, m (with --eval: the model's own)")
+      ->check(CLI::Range(3.0, 100.0));
   app.add_option("--out", out_dir, "the model directory to write");
   auto* preset_opt =
       app.add_option("--preset", preset,
@@ -131,6 +132,17 @@ int main(int argc, char** argv) {
     if (end_to_end && (sle > 0 || !eval_dir.empty())) {
       throw Error(ErrorKind::kUsage, "--end-to-end",
                   "trains in a map: no --sle; evaluate with tsdtransport --end-to-end");
+    }
+    if (!eval_dir.empty()) {
+      // The model's own SLE unless --sle says otherwise; a larger one than it learned in is
+      // refused (it never saw such distances), a smaller one is allowed.
+      const double learned = training::model_sle(eval_dir);
+      if (sle <= 0) sle = learned;
+      if (learned > 0 && sle > learned + 1e-9) {
+        throw Error(ErrorKind::kUsage, "--sle",
+                    fmt::format("{:g} m is larger than the {:g} m SLE {} was trained in", sle,
+                                learned, eval_dir));
+      }
     }
     if (sle <= 0 && !end_to_end && resume.empty()) {
       throw Error(ErrorKind::kUsage, "--sle", "give the SLE side in metres");

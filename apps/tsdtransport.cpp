@@ -73,8 +73,15 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_option("MAP", map_path, "map file (WKT in metres, or a ROS map_server map.yaml) with start and goal")->required();
   auto* model_opt = app.add_option("--model", model_dir, "model directory (tsdtrain --out)");
-  auto* policy_opt = app.add_option("--policy", policy_name, "scripted: the scripted pusher")
-                         ->check(CLI::IsMember({"scripted"}));
+  auto* policy_opt =
+      app.add_option("--policy", policy_name, "scripted: the scripted pusher")
+          ->check(CLI::Validator(
+              [](const std::string& v) {
+                return v == "scripted" ? std::string()
+                                       : "'" + v + "' is not a policy: --policy takes 'scripted'; "
+                                                   "a model directory goes with --model";
+              },
+              "scripted"));
   model_opt->excludes(policy_opt);
   double act_epsilon = -1;
   tsd::apps::add_act_epsilon_flag(app, act_epsilon);
@@ -206,7 +213,7 @@ int main(int argc, char** argv) {
     read.goal = ends.goal;
     const geometry::Map map = geometry::read_map_file(map_path, read);
     if (!quiet) {
-      tsd::apps::warn_about_map(program, map_path);
+      tsd::apps::warn_about_map(program, map_path, map);
       if (const auto w = planning::clearance_warning(plan_config.clearance_m, world.pallet_length_m,
                                                      world.pallet_width_m)) {
         std::cerr << program << ": warning: " << *w << '\n';

@@ -146,6 +146,12 @@ fail_case "--lmax 1e-9 (far below the sub-goal tolerance)" 64 "--lmax" room.wkt 
 fail_case "--start 1e308,1 (beyond any floor plan)" 64 "--start" room.wkt --start 1e308,1 --goal 17,17
 check "--start 1e308: the error line stays short" test "$(wc -c <"$T/stderr")" -lt 200
 fail_case "--method 0 (not a method name)" 64 "--method" room.wkt --start 3,3 --goal 17,17 --method 0
+echo '{"type": "FeatureCollection", "features": []}' >geo.geojson
+fail_case "GeoJSON given as the map" 65 "this looks like JSON (GeoJSON?)" geo.geojson --start 1,1 --goal 8,8
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 23000 0, 23000 4000, 0 4000, 0 0)), POINT(1500 1500), POINT(21500 2500))' >millimetres.wkt
+run millimetres.wkt --json
+check "a map in millimetres: planned (exit 0)" is_rc 0
+check "a map in millimetres: one warning line" one_err_line "warning: the map spans 23.0 km"
 fail_case "--clearance 0 (the pallet would touch the walls)" 64 "--clearance: must be a positive number" room.wkt --start 3,3 --goal 17,17 --clearance 0
 run room.wkt --start 3,3 --goal 17,17 --clearance 0.1 --json
 check "--clearance 0.1: planned (exit 0)" is_rc 0

@@ -29,8 +29,11 @@ run "$TSDTRAIN" --eval "$T/corrupt" --sle 6 --trials 2
 check "a corrupt model.json: exit 65" is_rc 65
 run "$TSDTRAIN" --eval "$T/none" --sle 6 --trials 2
 check "a missing model: exit 66" is_rc 66
-run "$TSDTRAIN" --eval "$T/model" --trials 2
-check "--eval without --sle: exit 64" is_rc 64
+run "$TSDTRAIN" --eval "$T/model" --trials 2 --json
+check "--eval without --sle: the model's own 6 m SLE (exit 0)" is_rc 0
+run "$TSDTRAIN" --eval "$T/model" --sle 12 --trials 2
+check "--eval --sle 12 of a 6 m model: exit 64" is_rc 64
+check "--eval --sle 12 of a 6 m model: one line" one_line "12 m is larger than the 6 m SLE"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 7 --seed 2 --json
 cp "$T/out" "$T/eval1.json"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 7 --seed 2 --threads 3 --json

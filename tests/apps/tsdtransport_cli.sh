@@ -58,6 +58,9 @@ check "--json - prints the JSON on stdout" json_is 'd["trials"]==2' "$T/out"
 
 "$MAKE" "$T/model" || { echo "cannot make the test model" >&2; exit 70; }
 "$MAKE" "$T/model12" 12 3 || { echo "cannot make the test model" >&2; exit 70; }
+run "$TSDT" "$C" --policy "$T/model" --trials 1
+check "--policy given a model directory: exit 64" is_rc 64
+check "--policy given a model directory: one line pointing to --model" one_line "a model directory goes with --model"
 run "$TSDT" "$C" --model "$T/model12" --trials 1
 check "a model of 12 inputs and 3 outputs: exit 65" is_rc 65
 check "a model of 12 inputs and 3 outputs: one line" one_line "its layout has 12 inputs and 3 outputs"
