@@ -113,6 +113,7 @@ int run_main(const std::string& program, CLI::App& app, int argc, char** argv,
              const std::function<int()>& body) {
   try {
     try {
+      app.name(program);  // the usage line names the program, not the path it was run by
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
       std::cout << app.help();

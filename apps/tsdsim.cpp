@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress output");
   int threads = 1;
   app.add_option("--threads", threads, "episodes on this many threads (results never depend on it)")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   std::string world_path;
   app.add_option("--world", world_path,
                  "the robot and the object, a JSON world file (docs/world.md; default: the "

@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
       app.add_option("--preset", preset,
                      "paper (Table 2), fast (ours, learns from the scripted pusher's "
                      "demonstrations) or rl (ours, reinforcement learning alone)")
-          ->check(CLI::IsMember({"paper", "fast", "rl"}));
+          ->check(CLI::IsMember({"paper", "fast", "rl"}))
+          ->capture_default_str();
   int goal_chain = 1;
   app.add_option("--goal-chain", goal_chain,
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
@@ -81,10 +82,13 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads,
                  "threads for the learner, demonstrations and measurements, or for --eval's "
                  "episodes (results never depend on it)")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   app.add_option("--resume", resume, "continue from a checkpoint directory");
   app.add_option("--eval", eval_dir, "evaluate this model directory instead of training");
-  app.add_option("--trials", trials, "episodes for --eval")->check(CLI::Range(1, 1000000));
+  app.add_option("--trials", trials, "episodes for --eval")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_flag("--quiet", quiet, "no progress output");
   app.add_option("--map", map_path, "a map, for --end-to-end");

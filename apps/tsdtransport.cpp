@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   const std::string program = "tsdtransport";
   CLI::App app{
       "Pushes the pallet through a map via its planned sub-goals (Algorithm 5), over seeded "
-      "trials. 'tsdtransport merge F...' joins shard outputs."};
+      "trials.\n'tsdtransport merge F... [--json F]' joins the --json outputs of --shard runs "
+      "into the summary one run gives."};
   tsd::apps::add_version_flag(app, program);
   std::string map_path;
   std::string model_dir;
@@ -107,8 +108,9 @@ int main(int argc, char** argv) {
       ->default_val(trials)
       ->check(CLI::Range(std::size_t{1}, transport::kMaxTrials));
   tsd::apps::add_seed_flag(app, seed);
-  app.add_option("--threads", threads, "worker threads (results do not depend on it)")
-      ->check(CLI::Range(1, 256));
+  app.add_option("--threads", threads, "worker threads (results do not depend on it; default: the cores)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   app.add_option("--shard", shard_text, "run only the trials t with t mod N == I")
       ->default_val(shard_text);
   app.add_option("--json", json_path, "write the summary JSON here ('-' for stdout)");
