@@ -82,3 +82,9 @@ add_test(NAME cli.warehouse
           $<TARGET_FILE:tsdplan> $<TARGET_FILE:tsdtransport> $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR}
           ${CMAKE_SOURCE_DIR}/models)
 set_tests_properties(cli.warehouse PROPERTIES TIMEOUT 300)
+
+# docs/cli.md names every flag the programs' --help lists.
+add_test(NAME cli.docs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/docs_cli.sh ${CMAKE_SOURCE_DIR}/docs/cli.md
+          $<TARGET_FILE:tsdplan> $<TARGET_FILE:tsdsim> $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdtransport>)
+set_tests_properties(cli.docs PROPERTIES TIMEOUT 120)
