@@ -8,6 +8,7 @@
 #include "app_common.hpp"
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/rate.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/world_file.hpp"
@@ -119,9 +120,9 @@ int main(int argc, char** argv) {
     write_files_atomic(outputs);
     if (!quiet && !json) {
       std::cerr << fmt::format(
-          "{}: {} policy: {}/{} successes ({:.2f}), {} control steps in {:.2f} s\n", where,
-          policy_name, summary.successes, summary.trials, summary.success_rate,
-          summary.control_steps, summary.wall_s);
+          "{}: {} policy: {} successes, {} control steps in {:.2f} s\n", where, policy_name,
+          format_successes(summary.successes, summary.trials), summary.control_steps,
+          summary.wall_s);
     }
     return 0;
   });

@@ -8,6 +8,7 @@
 
 #include "app_common.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/rate.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/world_file.hpp"
@@ -177,8 +178,8 @@ int main(int argc, char** argv) {
           trials, seed, false, threads);
       if (json) std::cout << sim::summary_json(s) << '\n';
       if (!quiet && !json) {
-        std::cerr << fmt::format("{}: {}/{} successes ({:.2f}) in the {:g} m SLE{}\n", eval_dir,
-                                 s.successes, s.trials, s.success_rate, sle,
+        std::cerr << fmt::format("{}: {} successes in the {:g} m SLE{}\n", eval_dir,
+                                 format_successes(s.successes, s.trials), sle,
                                  courses > 0 ? fmt::format(" and {} courses", courses) : "");
       }
       return 0;

@@ -10,6 +10,7 @@
 #include "app_common.hpp"
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/rate.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/planning/writers.hpp"
@@ -322,8 +323,8 @@ int main(int argc, char** argv) {
     write_files_atomic(outputs);
     if (!quiet) {
       std::cerr << fmt::format(
-          "{}: {}/{} successes ({:.2f}), {} recoveries, {} control steps in {:.2f} s\n", map_path,
-          summary.successes, summary.trials, summary.success_rate, summary.recoveries,
+          "{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n", map_path,
+          format_successes(summary.successes, summary.trials), summary.recoveries,
           summary.control_steps, summary.wall_s);
     }
     return 0;

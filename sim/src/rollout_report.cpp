@@ -17,9 +17,13 @@ std::string summary_json(const RolloutSummary& s) {
   j["trials"] = s.trials;
   j["successes"] = s.successes;
   j["success_rate"] = round6(s.success_rate);
-  j["mean_object_distance_m"] = round6(s.mean_object_distance_m);
-  j["mean_robot_distance_m"] = round6(s.mean_robot_distance_m);
-  j["mean_time_s"] = round6(s.mean_time_s);
+  // Means over the successful episodes: none without one.
+  auto mean = [&](double v) {
+    return s.successes > 0 ? nlohmann::ordered_json(round6(v)) : nlohmann::ordered_json(nullptr);
+  };
+  j["mean_object_distance_m"] = mean(s.mean_object_distance_m);
+  j["mean_robot_distance_m"] = mean(s.mean_robot_distance_m);
+  j["mean_time_s"] = mean(s.mean_time_s);
   j["failures"] = nlohmann::ordered_json::object();
   for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
   j["seed"] = s.seed;

@@ -87,6 +87,8 @@ check "--world missing: exit 66" is_rc 66
 printf 'GEOMETRYCOLLECTION(MULTIPOLYGON(((0 0, 5 0, 5 5, 0 5, 0 0)), ((10 0, 22 0, 22 12, 10 12, 10 0))), POINT(13 3), POINT(19 9))' >"$T/two_parts.wkt"
 run --map "$T/two_parts.wkt" --policy scripted --episodes 1 --seed 1 --json
 check "--map with the start in its second part: runs there (exit 0)" is_rc 0
+run --sle 12 --policy random --episodes 2 --seed 1 --json
+check "no success: the means are null, not 0" "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["successes"] == 0 and d["mean_time_s"] is None and d["mean_object_distance_m"] is None else 1)' "$T/out"
 run --sle 6 --policy scripted --episodes 1 --seed -1 --json
 check "--seed -1: exit 64, not wrapped to 2^64 - 1" is_rc 64
 check "--seed -1: one line" one_line "--seed: a seed is a non-negative integer"

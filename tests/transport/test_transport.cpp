@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tsd/core/rate.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -354,3 +356,11 @@ TEST(Transport, PathsAreKeptOnlyWhereAsked) {
 
 }  // namespace
 }  // namespace tsd::transport
+
+TEST(Report, SuccessCountsKeepTheirThirdDecimal) {
+  // 197/200 is 0.985: once printed as "(0.98)".
+  EXPECT_EQ(tsd::format_successes(197, 200), "197/200 (0.985)");
+  EXPECT_EQ(tsd::format_successes(200, 200), "200/200 (1.00)");
+  EXPECT_EQ(tsd::format_successes(163, 200), "163/200 (0.815)");
+  EXPECT_EQ(tsd::format_successes(9, 10), "9/10 (0.90)");
+}

@@ -10,6 +10,7 @@
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/rate.hpp"
 #include "tsd/core/json_int.hpp"
 #include "tsd/transport/report.hpp"
 
@@ -51,11 +52,13 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
   j["trials"] = s.trials;
   j["successes"] = s.successes;
   j["success_rate"] = round6(s.success_rate);
-  j["mean_object_distance_m"] = round6(s.mean_object_distance_m);
-  j["mean_robot_distance_m"] = round6(s.mean_robot_distance_m);
-  j["mean_robot_approach_m"] = round6(s.mean_robot_approach_m);
-  j["mean_robot_still_m"] = round6(s.mean_robot_still_m);
-  j["mean_time_s"] = round6(s.mean_time_s);
+  // Means over the successful trials: none without one.
+  auto mean = [&](double v) { return s.successes > 0 ? Json(round6(v)) : Json(nullptr); };
+  j["mean_object_distance_m"] = mean(s.mean_object_distance_m);
+  j["mean_robot_distance_m"] = mean(s.mean_robot_distance_m);
+  j["mean_robot_approach_m"] = mean(s.mean_robot_approach_m);
+  j["mean_robot_still_m"] = mean(s.mean_robot_still_m);
+  j["mean_time_s"] = mean(s.mean_time_s);
   j["failures"] = Json::object();
   for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
   j["seed"] = s.seed;
@@ -186,8 +189,8 @@ std::string table_row(const TransportSummary& s, const RunInfo& info) {
                                                       : std::string("end-to-end");
   const std::string lmax = info.lmax_m > 0 ? fmt::format("{:g} m", info.lmax_m) : "-";
   const bool any = s.successes > 0;
-  return fmt::format("| {} | {} | {} | {}/{} ({:.2f}) | {} | {} |\n", env, sle, lmax, s.successes,
-                     s.trials, s.success_rate,
+  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", env, sle, lmax,
+                     format_successes(s.successes, s.trials),
                      any ? fmt::format("{:.2f} m", s.mean_object_distance_m) : "-",
                      any ? fmt::format("{:.2f} m", s.mean_robot_distance_m) : "-");
 }
