@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -61,6 +65,24 @@ Vec2 parse_point(const std::string& text, const std::string& flag) {
                 "expected X,Y in metres, got '" + text.substr(0, 40) + "'");
   }
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+std::function<void(std::size_t, std::size_t)> progress_line(const std::string& what, bool quiet) {
+  if (quiet || ::isatty(STDERR_FILENO) == 0) return [](std::size_t, std::size_t) {};
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = std::make_shared<Clock::time_point>(start - std::chrono::seconds(1));
+  return [what, start, last](std::size_t done, std::size_t total) {
+    const auto now = Clock::now();
+    if (done < total && now - *last < std::chrono::milliseconds(250)) return;
+    *last = now;
+    const double s = std::chrono::duration<double>(now - start).count();
+    const double rate = s > 0 ? static_cast<double>(done) / s : 0.0;
+    const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    std::cerr << fmt::format("\r{} {}/{} | {:.1f}/s | {:.0f} s, {:.0f} s left   ", what, done, total,
+                             rate, s, left)
+              << (done == total ? "\n" : "") << std::flush;
+  };
 }
 
 void add_seed_flag(CLI::App& app, std::uint64_t& seed) {

@@ -65,6 +65,11 @@ void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 /// than 2 km (a floor plan in millimetres read as metres).
 void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map);
 
+/// A progress line for `what` ("trials", "episodes") on stderr — done/total, rate and time
+/// left, redrawn at most four times a second — when stderr is a terminal and not `quiet`;
+/// otherwise a function that prints nothing. Call it with (done, total) after each item.
+std::function<void(std::size_t, std::size_t)> progress_line(const std::string& what, bool quiet);
+
 /// Prints one error line to stderr.
 void print_error(const std::string& program, const std::string& subject,
                  const std::string& message);

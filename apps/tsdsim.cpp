@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
       where = map_path;
     }
     const sim::RolloutSummary summary =
-        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty(), threads);
+        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty(), threads,
+                          tsd::apps::progress_line("episodes", quiet));
     std::vector<OutputFile> outputs;
     if (!svg_path.empty()) {
       const std::string title =

@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
         std::cerr << program << ": " << *w << '\n';
       const sim::RolloutSummary s = sim::run_episodes(
           *env, training::model_policy(eval_dir, tsd::apps::act_epsilon_override(act_epsilon)),
-          trials, seed, false, threads);
+          trials, seed, false, threads, tsd::apps::progress_line("episodes", quiet));
       if (json) std::cout << sim::summary_json(s) << '\n';
       if (!quiet && !json) {
         std::cerr << fmt::format("{}: {} successes in the {:g} m SLE{}\n", eval_dir,

@@ -301,7 +301,8 @@ int main(int argc, char** argv) {
     const std::size_t draw_limit = shard.index + 10 * shard.count;
     const transport::TransportSummary summary = transport::run_trials(
         task, policy, config, trials, seed, threads, shard,
-        [&](std::size_t t) { return every_pose || (draw && t < draw_limit); });
+        [&](std::size_t t) { return every_pose || (draw && t < draw_limit); },
+        tsd::apps::progress_line("trials", quiet));
 
     std::vector<OutputFile> outputs;
     if (draw) {

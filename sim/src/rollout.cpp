@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
 
@@ -53,7 +54,8 @@ EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& make_policy, std::s
 }  // namespace
 
 RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std::size_t episodes,
-                            std::uint64_t seed, bool keep_paths, int threads) {
+                            std::uint64_t seed, bool keep_paths, int threads,
+                            const std::function<void(std::size_t, std::size_t)>& on_episode) {
   const auto t0 = std::chrono::steady_clock::now();
   RolloutSummary s;
   s.seed = seed;
@@ -63,9 +65,15 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
   // moves along a chain) once episodes run in it.
   std::vector<std::unique_ptr<PushEnv>> others(static_cast<std::size_t>(std::max(threads, 1)));
   for (std::size_t w = 1; w < others.size() && w < episodes; ++w) others[w] = env.fresh();
+  std::mutex progress_lock;
+  std::size_t done = 0;
   parallel_for(episodes, std::max(threads, 1), [&](int worker, std::size_t i) {
     PushEnv* e = worker > 0 ? others[static_cast<std::size_t>(worker)].get() : &env;
     s.episodes[i] = run_episode(*e, make_policy, i, episode_seed(seed, i), keep_paths);
+    if (on_episode) {
+      const std::lock_guard<std::mutex> hold(progress_lock);
+      on_episode(++done, episodes);
+    }
   });
   // Totals in episode order, so they do not depend on which thread ran what.
   for (const EpisodeRecord& rec : s.episodes) {

@@ -258,7 +258,8 @@ void summarise(TransportSummary& s) {
 TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,
                             const TransportConfig& config, std::size_t trials, std::uint64_t seed,
                             int threads, Shard shard,
-                            const std::function<bool(std::size_t)>& keep_paths) {
+                            const std::function<bool(std::size_t)>& keep_paths,
+                            const TrialProgress& on_trial) {
   config.validate();
   if (task.subgoals.empty()) throw Error(ErrorKind::kUsage, "", "a transport needs a sub-goal");
   if (threads < 1) {
@@ -284,6 +285,8 @@ TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory&
   sim::EnvConfig env_config = task.env;
   env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
   std::vector<std::unique_ptr<sim::PushEnv>> envs(static_cast<std::size_t>(threads));
+  std::mutex progress_lock;
+  std::size_t done = 0;
   parallel_for(mine.size(), threads, [&](int worker, std::size_t j) {
     auto& env = envs[static_cast<std::size_t>(worker)];
     if (!env) {
@@ -292,6 +295,10 @@ TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory&
     const std::size_t t = mine[j];
     s.records[j] = run_trial(*env, shared, policy, config, trial_seed(seed, t), t,
                              keep_paths && keep_paths(t));
+    if (on_trial) {
+      const std::lock_guard<std::mutex> hold(progress_lock);
+      on_trial(++done, mine.size());
+    }
   });
   summarise(s);
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -130,14 +130,18 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
                       const sim::PolicyFactory& policy, const TransportConfig& config,
                       std::uint64_t seed, std::size_t index, bool keep_paths);
 
+/// Called after each trial with the trials done and the shard's total, one call at a time.
+using TrialProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 /// Trials 0..trials−1 of the shard, on `threads` threads (each with its own environment).
-/// `keep_paths(index)` says which trials keep every pose. The result does not depend on
-/// `threads`. `policy` and `task.replan` must be safe to call from several threads (the
-/// re-planner is called under a lock).
+/// `keep_paths(index)` says which trials keep every pose; `on_trial`, when set, hears of each
+/// trial done. The result does not depend on `threads`. `policy` and `task.replan` must be safe
+/// to call from several threads (the re-planner is called under a lock).
 TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,
                             const TransportConfig& config, std::size_t trials, std::uint64_t seed,
                             int threads, Shard shard,
-                            const std::function<bool(std::size_t)>& keep_paths);
+                            const std::function<bool(std::size_t)>& keep_paths,
+                            const TrialProgress& on_trial = {});
 
 /// Recomputes the totals and means of `s` from its records.
 void summarise(TransportSummary& s);
