@@ -242,8 +242,12 @@ int main(int argc, char** argv) {
       fallback.method = planning::Method::kAuto;
       if (planning::PlanResult second = plan_with(fallback); second.ok) {
         if (!quiet) {
-          std::cerr << "tsdtransport: " << map_path << ": " << plan.message
-                    << "; planning with --method auto instead\n";
+          // A note, not an error: the default falls back by design.
+          const std::string why = plan.message.rfind("no feasible route: ", 0) == 0
+                                      ? plan.message.substr(19)
+                                      : plan.message;
+          std::cerr << "tsdtransport: " << map_path << ": note: the paper's method has no route ("
+                    << why.substr(0, why.find(';')) << "); planning with --method auto\n";
         }
         plan = std::move(second);
         plan_config = fallback;
