@@ -8,7 +8,7 @@ check() {
   local what=$1; shift
   if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what (exit $RC; $(head -c 300 "$T/err"))" >&2; fi
 }
-run() { timeout 300 "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+run() { timeout $((300 * ${TSD_TIMEOUT_SCALE:-1})) "$@" >"$T/out" 2>"$T/err"; RC=$?; }
 is_rc() { [ "$RC" -eq "$1" ]; }
 # One error line on stderr that contains the text.
 one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -qF -- "$1" "$T/err"; }

@@ -29,7 +29,7 @@ check() { # check DESCRIPTION COMMAND... : records the result and continues
 run() { # run ARGS... : fresh empty output folder, tsdplan under a timeout
   rm -rf "$OUT" && mkdir "$OUT"
   LAST="tsdplan $*"
-  timeout 60 "$TSDPLAN" "$@" >"$T/stdout" 2>"$T/stderr"
+  timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$@" >"$T/stdout" 2>"$T/stderr"
   RC=$?
 }
 is_rc() { [ "$RC" -eq "$1" ]; }
@@ -222,16 +222,16 @@ run "$MAPS/corridor.wkt"
 check "no output flags: exit 0" is_rc 0
 check "no output flags: the GeoJSON on stdout parses" parses "$T/stdout"
 # ---- outputs that are not plain files --------------------------------------------------------
-timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --json >/dev/full 2>"$T/stderr"; RC=$?
+timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --json >/dev/full 2>"$T/stderr"; RC=$?
 check "a full stdout: exit 73" is_rc 73
 check "a full stdout: one line" one_err_line "stdout: cannot write: No space left on device"
-timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/full 2>"$T/stderr"; RC=$?
+timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/full 2>"$T/stderr"; RC=$?
 check "--geojson /dev/full: exit 73" is_rc 73
 check "--geojson /dev/full: one line with the real reason" one_err_line "/dev/full: cannot write: No space left on device"
-timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --svg /dev/null 2>"$T/stderr"; RC=$?
+timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --svg /dev/null 2>"$T/stderr"; RC=$?
 check "--svg /dev/null: exit 0" is_rc 0
 check "--svg /dev/null: /dev/null is still the device" test -c /dev/null
-timeout 60 "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/stdout >"$T/piped" 2>"$T/stderr"; RC=$?
+timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/stdout >"$T/piped" 2>"$T/stderr"; RC=$?
 check "--geojson /dev/stdout: the GeoJSON reaches stdout" parses "$T/piped"
 check "--geojson /dev/stdout: /dev/stdout is still a link" test -L /dev/stdout
 echo old >"$T/target.geojson"

@@ -5,7 +5,7 @@ set -u
 TSDSIM=${1:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
 MAPS=${2:?usage: tsdsim_cli.sh PATH_TO_TSDSIM MAPS_DIR}
 source "$(dirname "$0")/cli_lib.sh"
-run() { timeout 120 "$TSDSIM" "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+run() { timeout $((120 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDSIM" "$@" >"$T/out" 2>"$T/err"; RC=$?; }
 one_line() { [ "$(awk 'END { print NR }' "$T/err")" = 1 ] && grep -q '^tsdsim: ' "$T/err" && grep -qF -- "$1" "$T/err"; }
 json_ok() { # the summary object with the contract's fields, trials N
   "$PY" - "$1" "$T/out" <<'PYEOF'

@@ -98,7 +98,7 @@ check "--resume without a checkpoint: one line" one_line "no checkpoint"
 # nothing (CONTRACTS.md). Both train with a heavier pallet (--world), which the resumed run must
 # take from its checkpoint.
 echo '{"object": {"mass_kg": 20}}' >"$T/world.json"
-timeout 600 "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" --set target_period_episodes=5 2>"$T/straight.err"
+timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" --set target_period_episodes=5 2>"$T/straight.err"
 check "model.json records the world" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["world"]["object"]["mass_kg"] == 20 else 1)' "$T/straight/model.json"
 check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"unit_episodes":100,.*"max_units":2' "$T/straight.err"
 check "model.json records a --set field in its config" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["config"]["target_period_episodes"] == 5 else 1)' "$T/straight/model.json"
@@ -122,7 +122,7 @@ run "$TSDTRAIN" --eval "$T/straight" --sle 4 --trials 2 --json
 check "--eval in another world: a warning naming the difference" grep -q "warning: trained in another world (object.mass_kg 20.0 → 15.0)" "$T/err"
 # A warm start on courses: a unit of the rl preset from the model just trained, on three
 # corridors; model.json says where it started and what it trained on.
-timeout 600 "$TSDTRAIN" --sle 4 --out "$T/warm" --preset rl --init "$T/straight" --courses 3 --course-fraction 0.5 --start-gap 0.2 --max-units 1 --world "$T/world.json" --set unit_episodes=10 --set test_episodes=10 --set confirm_episodes=10 --quiet 2>"$T/warm.err"
+timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/warm" --preset rl --init "$T/straight" --courses 3 --course-fraction 0.5 --start-gap 0.2 --max-units 1 --world "$T/world.json" --set unit_episodes=10 --set test_episodes=10 --set confirm_episodes=10 --quiet 2>"$T/warm.err"
 check "--init --courses: exit 0" test -f "$T/warm/model.json"
 check "model.json records the start and the courses" "$PY" -c '
 import json, sys
