@@ -51,7 +51,9 @@ bool special(const std::string& path) {
 /// Writes `content` straight into `path`, or throws Error(kCantCreate) with the reason.
 void write_in_place(const std::string& path, std::string_view content) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) throw Error(ErrorKind::kCantCreate, path, std::string("cannot write: ") + std::strerror(errno));
+  if (f == nullptr) {
+    throw Error(ErrorKind::kCantCreate, path, std::string("cannot write: ") + std::strerror(errno));
+  }
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const int write_errno = errno;
   const bool closed = std::fclose(f) == 0;
@@ -82,19 +84,31 @@ void write_files_atomic(const std::vector<OutputFile>& files) {
     }
   }
   std::size_t next = 0;
+  // The temporaries not yet renamed go when an output fails half-way.
+  auto fail_after = [&](const Error& e) {
+    staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(next));
+    discard();
+    throw e;
+  };
+  // Stdout first: it cannot be taken back, so a failure there leaves no file either.
   for (const auto& [given, content] : files) {
-    if (given == "-") {
-      errno = 0;
-      std::cout << content << std::flush;
-      if (!std::cout) {
-        throw Error(ErrorKind::kCantCreate, "stdout",
-                    std::string("cannot write: ") + std::strerror(errno != 0 ? errno : EIO));
-      }
-      continue;
+    if (given != "-") continue;
+    errno = 0;
+    std::cout << content << std::flush;
+    if (!std::cout) {
+      fail_after(Error(ErrorKind::kCantCreate, "stdout",
+                       std::string("cannot write: ") + std::strerror(errno != 0 ? errno : EIO)));
     }
+  }
+  for (const auto& [given, content] : files) {
+    if (given == "-") continue;
     const std::string path = resolved(given);
     if (special(path)) {
-      write_in_place(path, content);
+      try {
+        write_in_place(path, content);
+      } catch (const Error& e) {
+        fail_after(e);
+      }
       continue;
     }
     std::error_code ec;

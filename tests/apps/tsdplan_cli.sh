@@ -225,6 +225,9 @@ check "no output flags: the GeoJSON on stdout parses" parses "$T/stdout"
 timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --json >/dev/full 2>"$T/stderr"; RC=$?
 check "a full stdout: exit 73" is_rc 73
 check "a full stdout: one line" one_err_line "stdout: cannot write: No space left on device"
+timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --json --svg "$T/beside.svg" >/dev/full 2>"$T/stderr"; RC=$?
+check "a full stdout: the --svg beside it is not written either" test ! -e "$T/beside.svg"
+check "a full stdout: no temporary file left" sh -c "! ls -A '$T' | grep -q '^\.beside'"
 timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/full 2>"$T/stderr"; RC=$?
 check "--geojson /dev/full: exit 73" is_rc 73
 check "--geojson /dev/full: one line with the real reason" one_err_line "/dev/full: cannot write: No space left on device"
