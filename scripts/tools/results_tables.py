@@ -35,10 +35,16 @@ def load(name):
         return json.load(f)
 
 
+def successes(k, n):
+    """k/n (r), r with two decimals or three when the third is not 0 (as the programs print)."""
+    thousandths = round(1000 * k / n)
+    return f"{k}/{n} ({thousandths / 1000:.2f})" if thousandths % 10 == 0 else f"{k}/{n} ({thousandths / 1000:.3f})"
+
+
 def rate(d):
     if d.get("failed"):
         return "failed or not run"
-    return f"{d['successes']}/{d['trials']} ({d['success_rate']:.2f})"
+    return successes(d["successes"], d["trials"])
 
 
 def travel(d):
@@ -49,6 +55,7 @@ def travel(d):
 
 def paper_cell(p, n=200):
     k, o, r = p
+    # The paper printed its rates with two decimals: its cells keep them.
     return f"{k}/{n} ({k / n:.2f})", "-" if o is None else f"{o:.2f} m", "-" if r is None else f"{r:.2f} m"
 
 
