@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 #include "tsd/core/error.hpp"
 #include "tsd/core/version.hpp"
@@ -79,8 +79,8 @@ std::function<void(std::size_t, std::size_t)> progress_line(const std::string& w
     const double s = std::chrono::duration<double>(now - start).count();
     const double rate = s > 0 ? static_cast<double>(done) / s : 0.0;
     const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-    std::cerr << fmt::format("\r{} {}/{} | {:.1f}/s | {:.0f} s, {:.0f} s left   ", what, done, total,
-                             rate, s, left)
+    std::cerr << fmt::format("\r{} {}/{} | {:.1f}/s | {:.0f} s, {:.0f} s left   ", what, done,
+                             total, rate, s, left)
               << (done == total ? "\n" : "") << std::flush;
   };
 }
@@ -129,6 +129,17 @@ void warn_about_map(const std::string& program, const std::string& path, const g
                                  span / 1000))
               << '\n';
   }
+}
+
+geometry::Map read_map(const std::string& program, const std::string& path,
+                       const geometry::MapReadOptions& read, bool quiet) {
+  geometry::Map map = geometry::read_map_file(path, read);
+  if (!quiet) warn_about_map(program, path, map);
+  return map;
+}
+
+void print_warning(const std::string& program, const std::optional<std::string>& warning) {
+  if (warning) std::cerr << program << ": warning: " << *warning << '\n';
 }
 
 int run_main(const std::string& program, CLI::App& app, int argc, char** argv,

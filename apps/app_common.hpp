@@ -12,6 +12,7 @@
 #include "tsd/core/vec2.hpp"
 #include "tsd/geometry/grid_vectorise.hpp"
 #include "tsd/geometry/map.hpp"
+#include "tsd/geometry/map_io.hpp"
 
 namespace tsd::apps {
 
@@ -64,6 +65,14 @@ void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 /// map_saver's unknown grey as free (geometry::unknown_grey_warning), and when `map` spans more
 /// than 2 km (a floor plan in millimetres read as metres).
 void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map);
+
+/// Reads `path` with `read` (its start and goal those of the flags) and, unless `quiet`,
+/// prints the map's warnings (warn_about_map).
+geometry::Map read_map(const std::string& program, const std::string& path,
+                       const geometry::MapReadOptions& read, bool quiet);
+
+/// Prints "program: warning: …" to stderr when there is a warning.
+void print_warning(const std::string& program, const std::optional<std::string>& warning);
 
 /// A progress line for `what` ("trials", "episodes") on stderr — done/total, rate and time
 /// left, redrawn at most four times a second — when stderr is a terminal and not `quiet`;

@@ -59,13 +59,11 @@ int main(int argc, char** argv) {
     config.validate();  // before the map is read
     read.start = ends.start;
     read.goal = ends.goal;
-    const geometry::Map map = geometry::read_map_file(map_path, read);
+    const geometry::Map map = tsd::apps::read_map(program, map_path, read, quiet);
     if (!quiet) {
-      tsd::apps::warn_about_map(program, map_path, map);
-      if (const auto w = planning::clearance_warning(config.clearance_m, planning::kPalletLength,
-                                                     planning::kPalletWidth)) {
-        std::cerr << program << ": warning: " << *w << '\n';
-      }
+      tsd::apps::print_warning(
+          program, planning::clearance_warning(config.clearance_m, planning::kPalletLength,
+                                               planning::kPalletWidth));
     }
     // The map as tsd sees it: written with the route, or alone when there is nothing to plan
     // or no route (exit 1), never after bad input.

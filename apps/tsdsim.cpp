@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   auto* sle_opt = app.add_option("--sle", sle, "side of the square SLE, m (goal at its centre)")
                       ->check(CLI::Range(3.0, 100.0));
   auto* map_opt = app.add_option(
-      "--map", map_path, "a map (WKT, or a map_server map.yaml): the pallet starts at its start, the goal is its goal");
+      "--map", map_path,
+      "a map (WKT, or a map_server map.yaml): the pallet starts at its start, the goal is its "
+      "goal");
   sle_opt->excludes(map_opt);
   app.add_option("--policy", policy_name, "random, scripted, or a model directory")->required();
   app.add_option("--episodes", episodes, "number of episodes")
@@ -103,8 +105,8 @@ int main(int argc, char** argv) {
       if (courses > 0) where += fmt::format(" and {} courses", courses);
     } else {
       const geometry::Map map = geometry::read_map_file(map_path);
-      env = sim::PushEnv::on_map(geometry::start_part(map, map_path), *map.start, *map.goal,
-                                 config);
+      env =
+          sim::PushEnv::on_map(geometry::start_part(map, map_path), *map.start, *map.goal, config);
       where = map_path;
     }
     const sim::RolloutSummary summary =
@@ -120,10 +122,9 @@ int main(int argc, char** argv) {
     if (json) outputs.emplace_back("-", sim::summary_json(summary) + "\n");
     write_files_atomic(outputs);
     if (!quiet && !json) {
-      std::cerr << fmt::format(
-          "{}: {} policy: {} successes, {} control steps in {:.2f} s\n", where, policy_name,
-          format_successes(summary.successes, summary.trials), summary.control_steps,
-          summary.wall_s);
+      std::cerr << fmt::format("{}: {} policy: {} successes, {} control steps in {:.2f} s\n", where,
+                               policy_name, format_successes(summary.successes, summary.trials),
+                               summary.control_steps, summary.wall_s);
     }
     return 0;
   });

@@ -107,11 +107,11 @@ int main(int argc, char** argv) {
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     std::string command;
     for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-    if (!resume.empty() && (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end ||
-                            !eval_dir.empty() || !world_path.empty() || !overrides.empty() ||
-                            goal_chain != 1 || courses != 0 || fraction_opt->count() > 0 ||
-                            start_gap_opt->count() > 0 ||
-                            !init_model.empty() || preset_opt->count() > 0 || max_units > 0)) {
+    if (!resume.empty() &&
+        (sle > 0 || !out_dir.empty() || !map_path.empty() || end_to_end || !eval_dir.empty() ||
+         !world_path.empty() || !overrides.empty() || goal_chain != 1 || courses != 0 ||
+         fraction_opt->count() > 0 || start_gap_opt->count() > 0 || !init_model.empty() ||
+         preset_opt->count() > 0 || max_units > 0)) {
       throw Error(ErrorKind::kUsage, "--resume",
                   "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
                   "--map, --world, --preset, --max-units, --set, --goal-chain, --start-gap, "

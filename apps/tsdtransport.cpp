@@ -73,17 +73,20 @@ int main(int argc, char** argv) {
   bool no_recovery = false;
   bool end_to_end = false;
   bool quiet = false;
-  app.add_option("MAP", map_path, "map file (WKT in metres, or a ROS map_server map.yaml) with start and goal")->required();
+  app.add_option("MAP", map_path,
+                 "map file (WKT in metres, or a ROS map_server map.yaml) with start and goal")
+      ->required();
   auto* model_opt = app.add_option("--model", model_dir, "model directory (tsdtrain --out)");
-  auto* policy_opt =
-      app.add_option("--policy", policy_name, "scripted: the scripted pusher")
-          ->check(CLI::Validator(
-              [](const std::string& v) {
-                return v == "scripted" ? std::string()
-                                       : "'" + v + "' is not a policy: --policy takes 'scripted'; "
-                                                   "a model directory goes with --model";
-              },
-              "scripted"));
+  auto* policy_opt = app.add_option("--policy", policy_name, "scripted: the scripted pusher")
+                         ->check(CLI::Validator(
+                             [](const std::string& v) {
+                               return v == "scripted"
+                                          ? std::string()
+                                          : "'" + v +
+                                                "' is not a policy: --policy takes 'scripted'; "
+                                                "a model directory goes with --model";
+                             },
+                             "scripted"));
   model_opt->excludes(policy_opt);
   double act_epsilon = -1;
   tsd::apps::add_act_epsilon_flag(app, act_epsilon);
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
       ->default_val(trials)
       ->check(CLI::Range(std::size_t{1}, transport::kMaxTrials));
   tsd::apps::add_seed_flag(app, seed);
-  app.add_option("--threads", threads, "worker threads (results do not depend on it; default: the cores)")
+  app.add_option("--threads", threads,
+                 "worker threads (results do not depend on it; default: the cores)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--shard", shard_text, "run only the trials t with t mod N == I")
@@ -214,13 +218,11 @@ int main(int argc, char** argv) {
 
     read.start = ends.start;
     read.goal = ends.goal;
-    const geometry::Map map = geometry::read_map_file(map_path, read);
+    const geometry::Map map = tsd::apps::read_map(program, map_path, read, quiet);
     if (!quiet) {
-      tsd::apps::warn_about_map(program, map_path, map);
-      if (const auto w = planning::clearance_warning(plan_config.clearance_m, world.pallet_length_m,
-                                                     world.pallet_width_m)) {
-        std::cerr << program << ": warning: " << *w << '\n';
-      }
+      tsd::apps::print_warning(
+          program, planning::clearance_warning(plan_config.clearance_m, world.pallet_length_m,
+                                               world.pallet_width_m));
     }
     if (end_to_end) {
       // One leg from the start straight to the goal: the planner only checks the endpoints.
@@ -327,10 +329,9 @@ int main(int argc, char** argv) {
     }
     write_files_atomic(outputs);
     if (!quiet) {
-      std::cerr << fmt::format(
-          "{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n", map_path,
-          format_successes(summary.successes, summary.trials), summary.recoveries,
-          summary.control_steps, summary.wall_s);
+      std::cerr << fmt::format("{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n",
+                               map_path, format_successes(summary.successes, summary.trials),
+                               summary.recoveries, summary.control_steps, summary.wall_s);
     }
     return 0;
   });

@@ -41,7 +41,8 @@ std::string write_site() {
   g.origin = {{-6.0, -2.0}, 0.0};
   g.width = 2000;
   g.height = 2000;
-  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), kCellUnknown);
+  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height),
+                 kCellUnknown);
   fill_polygon(g, turned_box(-0.3, -0.3, 92.3, 92.3), kCellOccupied);
   fill_polygon(g, turned_box(0, 0, 92, 92), kCellFree);
   for (double x = 4; x + 2.4 < 90; x += 5.6) {
@@ -50,7 +51,8 @@ std::string write_site() {
       fill_polygon(g, turned_box(x + 0.1, y + 0.1, x + 2.3, y + 11.9), kCellUnknown);
     }
   }
-  for (double x = 3; x < 90; x += 15) fill_polygon(g, turned_box(x, 2.8, x + 0.4, 3.2), kCellOccupied);
+  for (double x = 3; x < 90; x += 15)
+    fill_polygon(g, turned_box(x, 2.8, x + 0.4, 3.2), kCellOccupied);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> c(0, 1999);
   for (int i = 0; i < 3000; ++i) {
@@ -61,7 +63,8 @@ std::string write_site() {
   const auto dir = std::filesystem::temp_directory_path() / "tsdbench_site";
   std::filesystem::create_directories(dir);
   const std::string yaml = (dir / "site_100m.yaml").string();
-  write_files_atomic(occupancy_grid_files(g, yaml, "site_100m.pgm", Vec2{2.0, 1.5}, Vec2{85.0, 93.0}));
+  write_files_atomic(
+      occupancy_grid_files(g, yaml, "site_100m.pgm", Vec2{2.0, 1.5}, Vec2{85.0, 93.0}));
   return yaml;
 }
 
@@ -122,13 +125,17 @@ void plan(benchmark::State& state, const Map& map) {
 const bool registered = [] {
   const std::string warehouse = std::string(TSD_MAPS_DIR) + "/warehouse.yaml";
   const std::string site = write_site();
-  benchmark::RegisterBenchmark("BM_GridImport/warehouse", [warehouse](benchmark::State& s) { import(s, warehouse); })
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_GridImport/site_100m", [site](benchmark::State& s) { import(s, site); })
-      ->Unit(benchmark::kMillisecond);
-  for (const auto& [name, path] : {std::pair{"warehouse", warehouse}, std::pair{"site_100m", site}}) {
+  benchmark::RegisterBenchmark("BM_GridImport/warehouse", [warehouse](benchmark::State& s) {
+    import(s, warehouse);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GridImport/site_100m", [site](benchmark::State& s) {
+    import(s, site);
+  })->Unit(benchmark::kMillisecond);
+  for (const auto& [name, path] :
+       {std::pair{"warehouse", warehouse}, std::pair{"site_100m", site}}) {
     const Map map = read_map_file(path);
-    benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(), [map](benchmark::State& s) { plan(s, map); })
+    benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(),
+                                 [map](benchmark::State& s) { plan(s, map); })
         ->Unit(benchmark::kMillisecond);
   }
   for (int n : {20'000, 200'000}) {

@@ -56,7 +56,8 @@ OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m
   return g;
 }
 
-std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid, const std::string& yaml_path,
+std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid,
+                                             const std::string& yaml_path,
                                              const std::string& image_name,
                                              std::optional<Vec2> start, std::optional<Vec2> goal) {
   cv::Mat img(grid.height, grid.width, CV_8U);

@@ -37,7 +37,8 @@ cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const Grid
   };
   if (!(cx >= 0 && cy >= 0 && cx < grid.width && cy < grid.height)) {
     const Vec2 lo = grid.to_map({0, 0});
-    const Vec2 hi = grid.to_map({static_cast<double>(grid.width), static_cast<double>(grid.height)});
+    const Vec2 hi =
+        grid.to_map({static_cast<double>(grid.width), static_cast<double>(grid.height)});
     throw error(fmt::format("outside the grid, whose corners are {} and {}", where(lo), where(hi)));
   }
   const int x = static_cast<int>(cx);
@@ -51,9 +52,10 @@ cv::Point free_cell(const OccupancyGrid& grid, const cv::Mat& labels, const Grid
   }
   const cv::Point cell(x + kPad, y + kPad);
   if (labels.at<int>(cell) == 0) {
-    throw error(fmt::format("at cell ({}, {}), where a disc as wide as --min-gap does not fit "
-                            "(a gap narrower than the robot, or too near a wall)",
-                            x, y));
+    throw error(
+        fmt::format("at cell ({}, {}), where a disc as wide as --min-gap does not fit "
+                    "(a gap narrower than the robot, or too near a wall)",
+                    x, y));
   }
   return cell;
 }
@@ -112,9 +114,9 @@ GeomPtr trace(GeosContext& ctx, const cv::Mat& mask) {
 }  // namespace
 
 void GridVectoriseConfig::validate() const {
-  for (const auto& [name, v] : {std::pair{"min_obstacle_m", min_obstacle_m},
-                                std::pair{"min_gap_m", min_gap_m},
-                                std::pair{"tolerance_m", tolerance_m}}) {
+  for (const auto& [name, v] :
+       {std::pair{"min_obstacle_m", min_obstacle_m}, std::pair{"min_gap_m", min_gap_m},
+        std::pair{"tolerance_m", tolerance_m}}) {
     if (!std::isfinite(v) || v < 0) {
       throw Error(ErrorKind::kUsage, name, fmt::format("is {}; it must be finite and ≥ 0", v));
     }
@@ -196,7 +198,8 @@ Map vectorise(const OccupancyGrid& grid, const GridVectoriseConfig& config,
   } else {
     int largest = 0;
     for (int i = 1; i < n; ++i) {
-      if (largest == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
+      if (largest == 0 ||
+          stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
         largest = i;
       }
     }
@@ -205,7 +208,8 @@ Map vectorise(const OccupancyGrid& grid, const GridVectoriseConfig& config,
                   fmt::format("invalid map: no free space is wider than the robot ({:g} m)",
                               config.min_gap_m));
     }
-    start_cell = {stats.at<int>(largest, cv::CC_STAT_LEFT), stats.at<int>(largest, cv::CC_STAT_TOP)};
+    start_cell = {stats.at<int>(largest, cv::CC_STAT_LEFT),
+                  stats.at<int>(largest, cv::CC_STAT_TOP)};
     while (labels.at<int>(start_cell) != largest) ++start_cell.x;  // the region's first cell
   }
   const std::optional<cv::Point> goal_cell =
@@ -214,7 +218,8 @@ Map vectorise(const OccupancyGrid& grid, const GridVectoriseConfig& config,
   // region loses a rounded tip there. Free cells within (√2 − 1)·radius + 1 cell of a region,
   // and not that near another one, are given back: corners of 90° and more stay sharp.
   const int back = static_cast<int>(std::ceil(0.5 * k * (std::sqrt(2.0) - 1))) + 1;
-  const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * back + 1, 2 * back + 1));
+  const cv::Mat reach =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * back + 1, 2 * back + 1));
   auto region_of = [&](cv::Point cell) {
     const cv::Mat mine = labels == labels.at<int>(cell);
     const cv::Mat theirs = grow(centres & ~mine, disc);
@@ -222,15 +227,18 @@ Map vectorise(const OccupancyGrid& grid, const GridVectoriseConfig& config,
     return region_at(covered | (free & grow(covered, reach) & ~grow(theirs, reach)), cell);
   };
   cv::Mat keep = region_of(start_cell);
-  if (goal_cell && labels.at<int>(*goal_cell) != labels.at<int>(start_cell)) keep |= region_of(*goal_cell);
+  if (goal_cell && labels.at<int>(*goal_cell) != labels.at<int>(start_cell))
+    keep |= region_of(*goal_cell);
 
   GeosContext ctx;
   const GeomPtr traced = trace(ctx, keep);
-  if (!traced) throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
+  if (!traced)
+    throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
   const GeomPtr simple(
       GEOSTopologyPreserveSimplify_r(ctx.get(), traced.get(), config.tolerance_m / res),
       {ctx.get()});
-  if (!simple) throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
+  if (!simple)
+    throw Error(ErrorKind::kInternal, "", "tracing the grid failed: " + ctx.take_error());
 
   Map map;
   map.parts = detail::read_geos_polygons(ctx.get(), simple.get());

@@ -153,13 +153,14 @@ Map parse_map_wkt(std::string_view wkt, const std::string& source) {
   if (wkt.find('\0') != std::string_view::npos) fail(source, "the file is not text (NUL byte)");
   if (const std::size_t first = wkt.find_first_not_of(" \t\r\n");
       first != std::string_view::npos && wkt[first] == '{') {
-    fail(source, "this looks like JSON (GeoJSON?): tsd reads maps as WKT or as a ROS map_server "
-                 "map.yaml (docs/maps.md); ogr2ogr -f CSV -lco GEOMETRY=AS_WKT writes WKT");
+    fail(source,
+         "this looks like JSON (GeoJSON?): tsd reads maps as WKT or as a ROS map_server "
+         "map.yaml (docs/maps.md); ogr2ogr -f CSV -lco GEOMETRY=AS_WKT writes WKT");
   }
   if (wkt.size() > kMaxWktBytes) {
     throw Error(ErrorKind::kInvalidData, source,
-                fmt::format("map too large: {} bytes of WKT, more than the {} tsd reads", wkt.size(),
-                            kMaxWktBytes));
+                fmt::format("map too large: {} bytes of WKT, more than the {} tsd reads",
+                            wkt.size(), kMaxWktBytes));
   }
   check_structure(wkt, source);
   GeosContext ctx;

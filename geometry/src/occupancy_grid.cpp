@@ -55,7 +55,8 @@ class QuietStderr {
 };
 
 std::string mark_of(const YAML::Mark& m) {
-  return m.is_null() ? std::string() : fmt::format(" (line {}, column {})", m.line + 1, m.column + 1);
+  return m.is_null() ? std::string()
+                     : fmt::format(" (line {}, column {})", m.line + 1, m.column + 1);
 }
 
 /// `key` of `doc` as T, or throws naming the field, its place and what it should be.
@@ -90,7 +91,7 @@ std::optional<Vec2> optional_point(const YAML::Node& doc, const char* key,
 struct Header {
   std::int64_t width = 0;
   std::int64_t height = 0;
-  int maxval = 0;       ///< a binary PNM's white (P5, P6), which OpenCV does not scale; else 0
+  int maxval = 0;  ///< a binary PNM's white (P5, P6), which OpenCV does not scale; else 0
 };
 
 /// The header of a PNG, PNM or BMP image (the formats map_saver writes); none for anything else.
@@ -99,14 +100,19 @@ std::optional<Header> read_header(const std::string& path) {
   std::string head(64, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  auto byte = [&head](std::size_t at) { return static_cast<std::int64_t>(static_cast<unsigned char>(head[at])); };
+  auto byte = [&head](std::size_t at) {
+    return static_cast<std::int64_t>(static_cast<unsigned char>(head[at]));
+  };
   if (head.size() >= 24 && head.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
-    auto be32 = [&](std::size_t at) { return ((byte(at) * 256 + byte(at + 1)) * 256 + byte(at + 2)) * 256 + byte(at + 3); };
+    auto be32 = [&](std::size_t at) {
+      return ((byte(at) * 256 + byte(at + 1)) * 256 + byte(at + 2)) * 256 + byte(at + 3);
+    };
     return Header{be32(16), be32(20), 0};
   }
   if (head.size() >= 26 && head.compare(0, 2, "BM") == 0) {
     auto le32 = [&](std::size_t at) {
-      const std::int64_t u = ((byte(at + 3) * 256 + byte(at + 2)) * 256 + byte(at + 1)) * 256 + byte(at);
+      const std::int64_t u =
+          ((byte(at + 3) * 256 + byte(at + 2)) * 256 + byte(at + 1)) * 256 + byte(at);
       return u >= (std::int64_t{1} << 31) ? u - (std::int64_t{1} << 32) : u;
     };
     return Header{le32(18), std::abs(le32(22)), 0};  // a negative height is a top-down image
@@ -180,8 +186,7 @@ void threshold_rows(const cv::Mat& img, double full, const MapYaml& yaml, Occupa
       // Grey images have R = G = B; OpenCV's channel order (BGR) does not change the mean.
       const double colour = (ch >= 3 ? (double(px[0]) + px[1] + px[2]) / 3 : double(px[0])) / full;
       const double a = alpha ? px[ch - 1] / full : 1.0;
-      const double shade =
-          alpha && yaml.mode == GridMode::kTrinary ? (3 * colour + a) / 4 : colour;
+      const double shade = alpha && yaml.mode == GridMode::kTrinary ? (3 * colour + a) / 4 : colour;
       out[c] = cell_value(yaml, shade, a >= 1.0);
     }
   }
@@ -215,9 +220,10 @@ MapYaml read_map_yaml(const std::string& path) {
   const auto image = field<std::string>(doc, "image", path, "a file name");
   if (image.empty()) fail(path, "'image' is empty");
   const std::filesystem::path image_path(image);
-  y.image = image_path.is_absolute()
-                ? image
-                : (std::filesystem::path(path).parent_path() / image_path).lexically_normal().string();
+  y.image =
+      image_path.is_absolute()
+          ? image
+          : (std::filesystem::path(path).parent_path() / image_path).lexically_normal().string();
   if (y.image.empty()) y.image = image;
 
   y.resolution_m = finite_field(doc, "resolution", path);
@@ -236,8 +242,8 @@ MapYaml read_map_yaml(const std::string& path) {
 
   y.free_thresh = finite_field(doc, "free_thresh", path);
   y.occupied_thresh = finite_field(doc, "occupied_thresh", path);
-  for (const auto& [name, v] : {std::pair{"free_thresh", y.free_thresh},
-                                std::pair{"occupied_thresh", y.occupied_thresh}}) {
+  for (const auto& [name, v] :
+       {std::pair{"free_thresh", y.free_thresh}, std::pair{"occupied_thresh", y.occupied_thresh}}) {
     if (v < 0 || v > 1) fail(path, fmt::format("'{}' is {}, outside [0, 1]", name, v));
   }
   if (y.free_thresh >= y.occupied_thresh) {
@@ -303,8 +309,8 @@ OccupancyGrid load_occupancy_grid(const MapYaml& yaml, const std::string& yaml_p
   if (img.empty()) fail_image(image, "a broken image: OpenCV cannot decode it");
   check_cells(img.cols, img.rows, image);
   if (std::max(img.cols, img.rows) * yaml.resolution_m > 1e6) {
-    fail(yaml_path, fmt::format("'resolution' {:g} m makes the grid span more than 1e6 m",
-                                yaml.resolution_m));
+    fail(yaml_path,
+         fmt::format("'resolution' {:g} m makes the grid span more than 1e6 m", yaml.resolution_m));
   }
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
     fail_image(image, "the image is neither 8- nor 16-bit per channel");

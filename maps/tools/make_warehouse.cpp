@@ -25,7 +25,8 @@ constexpr double kWall = 0.25;                          // m, wall thickness
 /// The layout is drawn in the building's frame (x east along the 30 m front, y north); the map
 /// frame is that turned by kTurn about the origin.
 Vec2 turned(Vec2 p) {
-  return {std::cos(kTurn) * p.x - std::sin(kTurn) * p.y, std::sin(kTurn) * p.x + std::cos(kTurn) * p.y};
+  return {std::cos(kTurn) * p.x - std::sin(kTurn) * p.y,
+          std::sin(kTurn) * p.x + std::cos(kTurn) * p.y};
 }
 
 PolygonData box(double x0, double y0, double x1, double y1) {
@@ -44,9 +45,10 @@ int main(int argc, char** argv) {
   OccupancyGrid g;
   g.resolution_m = kCell;
   g.origin = {{-3.0, -7.0}, 0.0};
-  g.width = 740;   // 37 m
-  g.height = 1160; // 58 m
-  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), kCellUnknown);
+  g.width = 740;    // 37 m
+  g.height = 1160;  // 58 m
+  g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height),
+                 kCellUnknown);
 
   // The hall 30 × 48 m and the loading bay 10 × 4 m on its south side, inside walls.
   fill_polygon(g, box(-kWall, -kWall, 30 + kWall, 48 + kWall), kCellOccupied);
@@ -91,7 +93,10 @@ int main(int argc, char** argv) {
   const std::string yaml = argv[1];
   const std::string image = std::filesystem::path(yaml).stem().string() + ".pgm";
   // Start in the loading bay, goal in the north-west corner, behind the racks.
-  auto mm = [](Vec2 p) { return Vec2{std::round(p.x * 1000) / 1000, std::round(p.y * 1000) / 1000}; };
-  write_files_atomic(occupancy_grid_files(g, yaml, image, mm(turned({15.0, -2.0})), mm(turned({1.75, 44.0}))));
+  auto mm = [](Vec2 p) {
+    return Vec2{std::round(p.x * 1000) / 1000, std::round(p.y * 1000) / 1000};
+  };
+  write_files_atomic(
+      occupancy_grid_files(g, yaml, image, mm(turned({15.0, -2.0})), mm(turned({1.75, 44.0}))));
   return 0;
 }

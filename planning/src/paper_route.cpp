@@ -66,7 +66,8 @@ void merge_close_waypoints(std::vector<Vec2>& waypoints, const geometry::Clearan
   std::vector<Vec2> kept{waypoints.front()};
   for (std::size_t i = 1; i + 1 < waypoints.size(); ++i) {
     const Vec2 d = waypoints[i] - kept.back();
-    if (dot(d, d) < min_gap_m * min_gap_m && clearance.segment_clear(kept.back(), waypoints[i + 1])) {
+    if (dot(d, d) < min_gap_m * min_gap_m &&
+        clearance.segment_clear(kept.back(), waypoints[i + 1])) {
       continue;
     }
     kept.push_back(waypoints[i]);

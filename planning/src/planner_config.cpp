@@ -11,9 +11,10 @@ namespace tsd::planning {
 std::optional<std::string> clearance_warning(double clearance_m, double length_m, double width_m) {
   const double half_diagonal = 0.5 * std::hypot(length_m, width_m);
   if (clearance_m >= half_diagonal) return std::nullopt;
-  return fmt::format("--clearance {:g} m is less than the {:g} × {:g} m object's half-diagonal "
-                     "({:.2f} m): it cannot turn on the spot where the route passes walls",
-                     clearance_m, length_m, width_m, half_diagonal);
+  return fmt::format(
+      "--clearance {:g} m is less than the {:g} × {:g} m object's half-diagonal "
+      "({:.2f} m): it cannot turn on the spot where the route passes walls",
+      clearance_m, length_m, width_m, half_diagonal);
 }
 
 const char* method_name(Method m) {

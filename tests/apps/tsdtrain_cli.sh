@@ -58,18 +58,17 @@ check "--set batch=0: exit 64 naming the rule" one_line "batch: must be ≥ 1, g
 check "--set batch=0: nothing written" test ! -e "$T/x"
 run "$TSDTRAIN" --eval "$T/model" --sle 6 --trials 2 --set her_goals=1
 check "--eval with --set: exit 64" one_line "evaluates a model as it is"
-run "$TSDTRAIN" --sle 6 --out "$T/x" --goal-chain 0
-check "--goal-chain 0: exit 64" is_rc 64
-run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --goal-chain 2
-check "--goal-chain with --end-to-end: exit 64" one_line "is for the SLE"
-run "$TSDTRAIN" --resume "$T/model" --goal-chain 2
-check "--resume with --goal-chain: exit 64" is_rc 64
-run "$TSDTRAIN" --sle 6 --out "$T/x" --start-gap 0.01
-check "--start-gap 0.01: exit 64" is_rc 64
-run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --start-gap 0.2
-check "--start-gap with --end-to-end: one line" one_line "is for the SLE"
-run "$TSDTRAIN" --resume "$T/model" --start-gap 0.2
-check "--resume with --start-gap: exit 64" is_rc 64
+# An SLE-only flag: out of range, with --end-to-end and with --resume are each refused.
+sle_only_flag() { # sle_only_flag FLAG BAD GOOD
+  run "$TSDTRAIN" --sle 6 --out "$T/x" "$1" "$2"
+  check "$1 $2: exit 64" is_rc 64
+  run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" "$1" "$3"
+  check "$1 with --end-to-end: one line" one_line "is for the SLE"
+  run "$TSDTRAIN" --resume "$T/model" "$1" "$3"
+  check "--resume with $1: exit 64" is_rc 64
+}
+sle_only_flag --goal-chain 0 2
+sle_only_flag --start-gap 0.01 0.2
 run "$TSDTRAIN" --sle 6 --out "$T/x" --course-fraction 0.3
 check "--course-fraction without --courses: exit 64" one_line "goes with --courses"
 run "$TSDTRAIN" --map "$T/never_read.wkt" --end-to-end --out "$T/x" --courses 3

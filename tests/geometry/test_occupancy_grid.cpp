@@ -27,7 +27,8 @@ class GridFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("tsd_grid_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("tsd_grid_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -42,8 +43,10 @@ class GridFiles : public ::testing::Test {
     return path("map.yaml");
   }
   static std::string yaml(const std::string& extra = "", const std::string& image = "map.pgm") {
-    return "image: " + image + "\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
-           "occupied_thresh: 0.65\nfree_thresh: 0.196\n" + extra;
+    return "image: " + image +
+           "\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
+           "occupied_thresh: 0.65\nfree_thresh: 0.196\n" +
+           extra;
   }
 
   fs::path dir_;
@@ -79,7 +82,8 @@ TEST_F(GridFiles, TrinaryThresholdsNegateAndRowOrderAsNav2) {
   EXPECT_DOUBLE_EQ(g.resolution_m, 0.5);
   EXPECT_EQ(g.to_map({0, 0}), (Vec2{1.0, 2.0}));
 
-  const std::string neg = write(yaml("").replace(yaml("").find("negate: 0"), 9, "negate: true"), img);
+  const std::string neg =
+      write(yaml("").replace(yaml("").find("negate: 0"), 9, "negate: true"), img);
   EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(neg), neg)),
             (std::vector<int>{100, 100, 100, 100, 100, 0, 100, -1}));
 
@@ -94,10 +98,12 @@ TEST_F(GridFiles, ScaleAndRawModesAsNav2) {
   std::string y = write(yaml("mode: scale\n"), img);
   // 128: occupancy 1 - 128/255 = 0.498, scaled (0.498 - 0.196) / (0.65 - 0.196) * 100 = 67;
   // 100 and 101: occupancy 0.608 and 0.604, below 0.65: 91 and 90.
-  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)), (std::vector<int>{0, 100, 67, 91, 90}));
+  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)),
+            (std::vector<int>{0, 100, 67, 91, 90}));
   y = write(yaml("mode: raw\n"), img);
   // Raw: the grey value itself, unknown above 100.
-  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)), (std::vector<int>{-1, 0, -1, 100, -1}));
+  EXPECT_EQ(cells(load_occupancy_grid(read_map_yaml(y), y)),
+            (std::vector<int>{-1, 0, -1, 100, -1}));
 }
 
 TEST_F(GridFiles, AlphaAndSixteenBitAsNav2) {
@@ -155,12 +161,13 @@ TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
   constexpr double kCell = 0.05;
   const fs::path dir = fs::temp_directory_path() / "tsd_grid_roundtrip";
   fs::create_directories(dir);
-  for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "maze_grid",
-                           "sle6", "sle12"}) {
+  for (const char* name :
+       {"corridor", "simple_polygon", "complex_polygon", "maze", "maze_grid", "sle6", "sle12"}) {
     const Map wkt = read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
     const OccupancyGrid grid = rasterise_map(wkt, kCell, 0.5);
     const std::string yaml = (dir / (std::string(name) + ".yaml")).string();
-    write_files_atomic(occupancy_grid_files(grid, yaml, std::string(name) + ".pgm", wkt.start, wkt.goal));
+    write_files_atomic(
+        occupancy_grid_files(grid, yaml, std::string(name) + ".pgm", wkt.start, wkt.goal));
     const Map back = read_map_file(yaml);
     ASSERT_EQ(back.parts.size(), 1u) << name;
     ASSERT_TRUE(back.start && back.goal) << name;
@@ -180,9 +187,11 @@ TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
     EXPECT_LE(hausdorff, 1.5 * kCell) << name;
     EXPECT_LE(back.parts[0].vertex_count(), wkt.parts[0].vertex_count() + 1) << name;
     EXPECT_LE(diff_area, 0.5 * kCell * perimeter) << name;
-    std::printf("%s: Hausdorff %.3f m, symmetric difference %.3f m² (perimeter %.1f m), %zu -> %zu vertices\n",
-                name, hausdorff, diff_area, perimeter, wkt.parts[0].vertex_count(),
-                back.parts[0].vertex_count());
+    std::printf(
+        "%s: Hausdorff %.3f m, symmetric difference %.3f m² (perimeter %.1f m), %zu -> %zu "
+        "vertices\n",
+        name, hausdorff, diff_area, perimeter, wkt.parts[0].vertex_count(),
+        back.parts[0].vertex_count());
   }
   fs::remove_all(dir);
 }
@@ -239,8 +248,8 @@ TEST_F(GridFiles, BadFilesAreOneErrorNamingTheFieldOrRule) {
     png[18 + 4 * i] = 0xC3;
     png[19 + 4 * i] = 0x50;
   }
-  std::ofstream(path("big.png"), std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
-                                                          static_cast<std::streamsize>(png.size()));
+  std::ofstream(path("big.png"), std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   expect(yaml("", "big.png"), ErrorKind::kInvalidData, "map too large: 50000 × 50000 cells");
 
   expect(yaml(), ErrorKind::kInvalidData, "no free cell", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
@@ -266,8 +275,8 @@ TEST_F(GridFiles, SpecksGoGapsCloseTheStartsRegionStays) {
   img(cv::Rect(80, 10, 60, 60)).setTo(254);
   img(cv::Rect(70, 38, 10, 4)).setTo(254);  // the slot
   img(cv::Rect(150, 10, 40, 40)).setTo(254);
-  img.at<unsigned char>(40, 20) = 0;        // speck
-  img(cv::Rect(40, 20, 8, 8)).setTo(0);     // pillar
+  img.at<unsigned char>(40, 20) = 0;     // speck
+  img(cv::Rect(40, 20, 8, 8)).setTo(0);  // pillar
   std::string text = yaml();
   text.replace(text.find("resolution: 0.5"), 15, "resolution: 0.05");
   text.replace(text.find("origin: [1.0, 2.0, 0.0]"), 23, "origin: [0, 0, 0]");

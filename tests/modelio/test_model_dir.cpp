@@ -117,7 +117,8 @@ TEST(ModelDir, RefusesLayoutNumbersOutOfRangeBeforeAllocating) {
   };
   // 1e30 inputs: once cast to int unchecked (-2147483648).
   with_layout("\"inputs\": 18", "\"inputs\": 1e30");
-  EXPECT_NE(message().find("layout.inputs must be an integer in [1, 65536], got 1e+30"), std::string::npos)
+  EXPECT_NE(message().find("layout.inputs must be an integer in [1, 65536], got 1e+30"),
+            std::string::npos)
       << message();
   with_layout("\"inputs\": 18", "\"inputs\": 18.5");
   EXPECT_NE(message().find("layout.inputs must be an integer"), std::string::npos) << message();
@@ -127,8 +128,9 @@ TEST(ModelDir, RefusesLayoutNumbersOutOfRangeBeforeAllocating) {
   ASSERT_NE(h, std::string::npos);
   wide.replace(h, wide.find(']', h) - h + 1, "\"hidden\": [20000, 20000]");
   write_file_atomic(dir + "/model.json", wide);
-  EXPECT_NE(message().find("truncated: the layout needs 1602240032 bytes of weights, the file holds"),
-            std::string::npos)
+  EXPECT_NE(
+      message().find("truncated: the layout needs 1602240032 bytes of weights, the file holds"),
+      std::string::npos)
       << message();
   std::filesystem::remove_all(dir);
 }

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "route_steps.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/map_io.hpp"
-#include "route_steps.hpp"
 #include "tsd/planning/planner.hpp"
 
 using namespace tsd;
@@ -159,25 +159,30 @@ TEST(Planner, WarehouseGridRouteTurnsOnlyWhereItTurns) {
     const Vec2 a = line[i] - line[i - 1];
     const Vec2 b = line[i + 1] - line[i];
     if (std::abs(std::atan2(cross(a, b), dot(a, b))) > 10.0 * 3.14159265358979 / 180) ++turns;
-    EXPECT_GE(std::sqrt(dot(a, a)), 0.6) << "sub-goal " << i << " is within 2 ε_success of the last";
+    EXPECT_GE(std::sqrt(dot(a, a)), 0.6)
+        << "sub-goal " << i << " is within 2 ε_success of the last";
   }
   const double legs = std::ceil(r.route.length_m / PlannerConfig{}.lmax_m);
   EXPECT_LE(static_cast<double>(r.route.subgoals.size()), 1.5 * legs + turns)
-      << r.route.subgoals.size() << " sub-goals, " << turns << " turns, " << r.route.length_m << " m";
+      << r.route.subgoals.size() << " sub-goals, " << turns << " turns, " << r.route.length_m
+      << " m";
   EXPECT_LE(turns, 6);  // out of the bay, into the aisle, the cross aisle, the west aisle
 }
 
 TEST(Planner, TurnsWithinTwoSuccessRadiiMergeWhereTheClearanceAllows) {
-  const geometry::Map room = geometry::parse_map_wkt("POLYGON((-5 -5, 15 -5, 15 5, -5 5, -5 -5))", "room");
+  const geometry::Map room =
+      geometry::parse_map_wkt("POLYGON((-5 -5, 15 -5, 15 5, -5 5, -5 -5))", "room");
   const geometry::ClearanceMap clear(room.parts[0], 0.82);
   std::vector<Vec2> w{{0, 0}, {5, 0}, {5.3, 0.1}, {5.5, 0.3}, {10, 0}, {10.2, 0}};
   merge_close_waypoints(w, clear, 0.6);
   // (5.3, 0.1) and (5.5, 0.3) are within 0.6 m of (5, 0), (10, 0) of the goal, which stays.
   EXPECT_EQ(w, (std::vector<Vec2>{{0, 0}, {5, 0}, {10.2, 0}}));
-  // A shortcut that would leave the clearance keeps the turn: (0, 3.9) to (0.3, 0) crosses the hole.
+  // A shortcut that would leave the clearance keeps the turn: (0, 3.9) to (0.3, 0) crosses the
+  // hole.
   std::vector<Vec2> blocked{{0, 0}, {0, 3.9}, {0.3, 3.9}, {0.3, 0}};
   const geometry::Map notch = geometry::parse_map_wkt(
-      "POLYGON((-2 -2, 2.5 -2, 2.5 5.5, -2 5.5, -2 -2), (-0.5 1, 0.8 1, 0.8 3, -0.5 3, -0.5 1))", "notch");
+      "POLYGON((-2 -2, 2.5 -2, 2.5 5.5, -2 5.5, -2 -2), (-0.5 1, 0.8 1, 0.8 3, -0.5 3, -0.5 1))",
+      "notch");
   const geometry::ClearanceMap around(notch.parts[0], 0.3);
   merge_close_waypoints(blocked, around, 0.6);
   EXPECT_EQ(blocked.size(), 4u);

@@ -10,8 +10,8 @@
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
-#include "tsd/core/rate.hpp"
 #include "tsd/core/json_int.hpp"
+#include "tsd/core/rate.hpp"
 #include "tsd/transport/report.hpp"
 
 namespace tsd::transport {
@@ -117,7 +117,8 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         // The counts are checked before the run's table of trials is sized from them.
         info.trials_total =
             json_int(run.at("trials_total"), "run.trials_total", std::size_t{1}, kMaxTrials, f);
-        info.subgoals = json_int(run.at("subgoals"), "run.subgoals", std::size_t{0}, kMaxSubgoalCount, f);
+        info.subgoals =
+            json_int(run.at("subgoals"), "run.subgoals", std::size_t{0}, kMaxSubgoalCount, f);
         info.route_length_m = run.at("route_length_m").get<double>();
         out.seed = j.at("seed").get<std::uint64_t>();
         owner.assign(info.trials_total, "");
@@ -134,7 +135,8 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         r.success = t.at("success").get<bool>();
         r.reason = t.at("reason").get<std::string>();
         r.steps = json_int(t.at("steps"), "steps", 0, std::numeric_limits<int>::max(), f);
-        r.legs_done = json_int(t.at("legs_done"), "legs_done", 0, std::numeric_limits<int>::max(), f);
+        r.legs_done =
+            json_int(t.at("legs_done"), "legs_done", 0, std::numeric_limits<int>::max(), f);
         r.recoveries =
             json_int(t.at("recoveries"), "recoveries", 0, std::numeric_limits<int>::max(), f);
         r.object_distance_m = t.at("object_distance_m").get<double>();

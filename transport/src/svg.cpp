@@ -44,7 +44,8 @@ std::string trajectories_svg(const TransportTask& task, const TransportSummary& 
   const double w = std::max(2 * pw + 3 * pad, 720.0);
   const double h = ph + top + pad + 78;  // below the panels: scale bars, two caption lines
   // The title in one line inside the frame: DejaVu Sans Bold is about 0.62 em per character.
-  const double title_px = std::min(15.0, (w - 2 * pad) / (0.62 * std::max<std::size_t>(1, title.size())));
+  const double title_px =
+      std::min(15.0, (w - 2 * pad) / (0.62 * std::max<std::size_t>(1, title.size())));
   std::string out = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
       "version=\"1.1\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
@@ -109,8 +110,9 @@ std::string trajectories_svg(const TransportTask& task, const TransportSummary& 
       });
       if (crowded && !last) continue;
       labels.push_back(at);
-      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"9\" fill=\"#c0392b\">{}</text>\n",
-                         at.x, at.y, last ? "goal" : std::to_string(k));
+      out += fmt::format(
+          "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"9\" fill=\"#c0392b\">{}</text>\n", at.x,
+          at.y, last ? "goal" : std::to_string(k));
     }
     // A scale bar under the panel.
     const double bar = bar_length(b.max.x - b.min.x);

@@ -18,8 +18,9 @@ namespace tsd {
 template <typename Int, typename Json>
 Int json_int(const Json& v, const std::string& what, Int lo, Int hi, const std::string& source) {
   auto refuse = [&](const std::string& got) {
-    return Error(ErrorKind::kInvalidData, source,
-                 fmt::format("corrupt: {} must be an integer in [{}, {}], got {}", what, lo, hi, got));
+    return Error(
+        ErrorKind::kInvalidData, source,
+        fmt::format("corrupt: {} must be an integer in [{}, {}], got {}", what, lo, hi, got));
   };
   if (v.is_number_unsigned()) {
     const auto u = v.template get<std::uint64_t>();
@@ -31,7 +32,8 @@ Int json_int(const Json& v, const std::string& what, Int lo, Int hi, const std::
   if (v.is_number_integer()) {
     const auto i = v.template get<std::int64_t>();
     if (i < static_cast<std::int64_t>(lo) ||
-        (hi <= static_cast<Int>(std::numeric_limits<std::int64_t>::max()) && i > static_cast<std::int64_t>(hi))) {
+        (hi <= static_cast<Int>(std::numeric_limits<std::int64_t>::max()) &&
+         i > static_cast<std::int64_t>(hi))) {
       throw refuse(std::to_string(i));
     }
     return static_cast<Int>(i);

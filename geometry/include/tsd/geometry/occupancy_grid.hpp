@@ -33,15 +33,15 @@ inline constexpr std::int64_t kMaxGridCells = 100'000'000;
 
 /// The fields of a map.yaml (nav2's LoadParameters), validated.
 struct MapYaml {
-  std::string image;                ///< the image's path, resolved against the YAML's folder
-  double resolution_m = 0.05;       ///< m per cell (> 0)
-  Pose origin;                      ///< map-frame pose of the lower-left corner of cell (0, 0)
-  bool negate = false;              ///< white is occupied and black free
-  double occupied_thresh = 0.65;    ///< occupancy above this is occupied ([0, 1])
-  double free_thresh = 0.196;       ///< occupancy below this is free ([0, 1], < occupied_thresh)
+  std::string image;              ///< the image's path, resolved against the YAML's folder
+  double resolution_m = 0.05;     ///< m per cell (> 0)
+  Pose origin;                    ///< map-frame pose of the lower-left corner of cell (0, 0)
+  bool negate = false;            ///< white is occupied and black free
+  double occupied_thresh = 0.65;  ///< occupancy above this is occupied ([0, 1])
+  double free_thresh = 0.196;     ///< occupancy below this is free ([0, 1], < occupied_thresh)
   GridMode mode = GridMode::kTrinary;
-  std::optional<Vec2> start;        ///< m, tsd's own optional `start: [x, y]` (nav2 ignores it)
-  std::optional<Vec2> goal;         ///< m, tsd's own optional `goal: [x, y]`
+  std::optional<Vec2> start;  ///< m, tsd's own optional `start: [x, y]` (nav2 ignores it)
+  std::optional<Vec2> goal;   ///< m, tsd's own optional `goal: [x, y]`
 };
 
 /// A grid: `cells` row by row from the bottom row (y up), as nav_msgs/OccupancyGrid, so cell
@@ -50,14 +50,15 @@ struct OccupancyGrid {
   int width = 0;   ///< cells
   int height = 0;  ///< cells
   double resolution_m = 0.05;
-  Pose origin;     ///< map-frame pose of the lower-left corner of cell (0, 0)
+  Pose origin;  ///< map-frame pose of the lower-left corner of cell (0, 0)
   std::vector<std::int8_t> cells;
 
   std::int8_t at(int x, int y) const { return cells[index(x, y)]; }
   std::int8_t& at(int x, int y) { return cells[index(x, y)]; }
   /// Row-major index of cell (x, y).
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x);
   }
   /// A point of the grid frame (cells, from the origin's corner) in the map frame, m.
   Vec2 to_map(Vec2 grid) const;
@@ -97,7 +98,8 @@ OccupancyGrid rasterise_map(const Map& map, double resolution_m, double margin_m
 /// The map_server files of `grid`: `yaml_path` and, beside it, `image_name` (a trinary PGM as
 /// nav2's map_saver writes it: free 254, occupied 0, unknown 205; thresholds 0.65 / 0.196),
 /// with `start` and `goal` when given.
-std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid, const std::string& yaml_path,
+std::vector<OutputFile> occupancy_grid_files(const OccupancyGrid& grid,
+                                             const std::string& yaml_path,
                                              const std::string& image_name,
                                              std::optional<Vec2> start, std::optional<Vec2> goal);
 
