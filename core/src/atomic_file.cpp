@@ -9,6 +9,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "tsd/core/error.hpp"
 
 namespace tsd {
@@ -126,7 +128,7 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   write_files_atomic({{path, std::string(content)}});
 }
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path, std::uint64_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw Error(ErrorKind::kNoInput, path, "cannot read: is a directory");
@@ -135,9 +137,23 @@ std::string read_file(const std::string& path) {
   if (!in) {
     throw Error(ErrorKind::kNoInput, path, std::string("cannot read: ") + std::strerror(errno));
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string out;
+  std::uint64_t size = 0;
+  if (std::filesystem::is_regular_file(path, ec)) size = std::filesystem::file_size(path, ec);
+  if (!ec && size > 0 && size <= max_bytes) out.reserve(static_cast<std::size_t>(size));
+  std::string chunk(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    out.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (out.size() > max_bytes) {
+      throw Error(ErrorKind::kInvalidData, path,
+                  fmt::format("too large: more than the {} bytes tsd reads from it", max_bytes));
+    }
+  }
+  if (in.bad()) {
+    throw Error(ErrorKind::kNoInput, path, std::string("cannot read: ") + std::strerror(errno));
+  }
+  return out;
 }
 
 }  // namespace tsd

@@ -223,7 +223,7 @@ Map read_map_file(const std::string& path, const MapReadOptions& options) {
                   fmt::format("map too large: {} bytes of WKT, more than the {} tsd reads", size,
                               kMaxWktBytes));
     }
-    return parse_map_wkt(read_file(path), path);
+    return parse_map_wkt(read_file(path, kMaxWktBytes), path);
   }
   const MapYaml yaml = read_map_yaml(path);
   const OccupancyGrid grid = load_occupancy_grid(yaml, path);

@@ -207,7 +207,7 @@ Vec2 OccupancyGrid::to_grid(Vec2 p) const {
 }
 
 MapYaml read_map_yaml(const std::string& path) {
-  const std::string text = read_file(path);
+  const std::string text = read_file(path, std::uint64_t{1} << 20);  // a map.yaml is a few lines
   YAML::Node doc;
   try {
     doc = YAML::Load(text);

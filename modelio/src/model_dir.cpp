@@ -99,7 +99,7 @@ LoadedModel load_model(const std::string& dir) {
   if (!std::filesystem::is_directory(dir)) {
     throw Error(ErrorKind::kNoInput, dir, "no such model directory");
   }
-  const std::string meta_text = read_file(meta_path);
+  const std::string meta_text = read_file(meta_path, std::uint64_t{64} << 20);
   json meta;
   try {
     meta = json::parse(meta_text);

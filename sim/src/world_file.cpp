@@ -124,7 +124,7 @@ SimConfig world_from_json(const std::string& text, const std::string& where) {
 }
 
 SimConfig read_world_file(const std::string& path) {
-  return world_from_json(read_file(path), path);
+  return world_from_json(read_file(path, std::uint64_t{1} << 20), path);
 }
 
 std::string world_json(const SimConfig& world) {

@@ -237,6 +237,9 @@ check "--svg /dev/null: /dev/null is still the device" test -c /dev/null
 timeout $((60 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDPLAN" "$MAPS/corridor.wkt" --geojson /dev/stdout >"$T/piped" 2>"$T/stderr"; RC=$?
 check "--geojson /dev/stdout: the GeoJSON reaches stdout" parses "$T/piped"
 check "--geojson /dev/stdout: /dev/stdout is still a link" test -L /dev/stdout
+run /dev/zero
+check "/dev/zero as the map: exit 65" is_rc 65
+check "/dev/zero as the map: one line naming the limit" one_err_line "/dev/zero: too large: more than the 100000000 bytes"
 echo old >"$T/target.geojson"
 ln -s "$T/target.geojson" "$T/link.geojson"
 run "$MAPS/corridor.wkt" --geojson "$T/link.geojson"

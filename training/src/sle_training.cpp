@@ -275,7 +275,7 @@ SleTrainingOutcome resume_training(
   SleTrainingRequest req;
   std::optional<EndToEndTask> task;
   try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(info_path));
+    const nlohmann::json j = nlohmann::json::parse(read_file(info_path, std::uint64_t{64} << 20));
     req.sle_m = j.at("sle_m").get<double>();
     req.preset = j.at("preset").get<std::string>();
     req.seed = j.at("seed").get<std::uint64_t>();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,7 +19,12 @@ void write_files_atomic(const std::vector<OutputFile>& files);
 /// write_files_atomic for one file.
 void write_file_atomic(const std::string& path, std::string_view content);
 
-/// Reads a whole file. Throws Error(kNoInput) when it is missing or unreadable.
-std::string read_file(const std::string& path);
+/// The most read_file reads unless told otherwise: 1 GiB.
+inline constexpr std::uint64_t kMaxReadBytes = std::uint64_t{1} << 30;
+
+/// Reads a whole file of at most `max_bytes` bytes (a device such as /dev/zero, or a file
+/// growing under it, is stopped there). Throws Error(kNoInput) when it is missing or
+/// unreadable, Error(kInvalidData) naming the limit when it is longer.
+std::string read_file(const std::string& path, std::uint64_t max_bytes = kMaxReadBytes);
 
 }  // namespace tsd
