@@ -135,3 +135,39 @@ TEST(Courses, CourseEpisodesStartInTheirCorridor) {
     EXPECT_GE(env->world().pallet_wall_gap(0.5), c.course_pallet_wall_gap_m - 1e-9) << seed;
   }
 }
+
+// checkpoint.json's numbers are range-checked before any cast (`get<int>()` of 1e30 was
+// undefined behaviour); a good record parses.
+TEST(Checkpoint, RecordNumbersAreRangeChecked) {
+  const std::string good =
+      R"({"sle_m": 6, "preset": "rl", "seed": 18446744073709551615, "command": "tsdtrain",
+          "final_eval_episodes": 100, "max_units": 3, "goal_chain": 2})";
+  const training::CheckpointRecord r = training::parse_checkpoint_record(good, "c.json");
+  EXPECT_EQ(r.request.seed, 18446744073709551615ULL);
+  EXPECT_EQ(r.request.max_units, 3);
+  EXPECT_EQ(r.request.goal_chain, 2);
+  EXPECT_FALSE(r.task.has_value());
+  const std::pair<std::string, std::string> bad[] = {
+      {R"("final_eval_episodes": 1e30)", "final_eval_episodes must be an integer"},
+      {R"("max_units": -1)", "max_units must be an integer"},
+      {R"("max_units": 2.5)", "max_units must be an integer"},
+      {R"("goal_chain": 0)", "goal_chain must be an integer"},
+      // 2^64 is above the largest uint64 though double(UINT64_MAX) rounds to it.
+      {R"("seed": 18446744073709551616.0)", "seed must be an integer"},
+      {R"("seed": -1)", "seed must be an integer"},
+  };
+  for (const auto& [field, message] : bad) {
+    std::string text = good;
+    const std::string key = field.substr(0, field.find(':'));
+    const auto at = text.find(key);
+    text.replace(at, text.find_first_of(",}", at) - at, field);
+    try {
+      training::parse_checkpoint_record(text, "c.json");
+      ADD_FAILURE() << "accepted " << field;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidData) << field;
+      EXPECT_EQ(e.subject(), "c.json") << field;
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}

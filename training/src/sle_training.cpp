@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/json_int.hpp"
 #include "tsd/core/version.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/learning/config_fields.hpp"
@@ -63,11 +65,14 @@ nlohmann::json courses_json(const SleTrainingRequest& r) {
           {"lmax_m", c.lmax_m},     {"turn_room_m", c.turn_room_m}};
 }
 
-void courses_from_json(const nlohmann::json& j, SleTrainingRequest& r) {
-  r.courses.count = j.at("count").get<int>();
+void courses_from_json(const nlohmann::json& j, SleTrainingRequest& r, const std::string& source) {
+  r.courses.count =
+      static_cast<int>(json_int<long>(j.at("count"), "courses.count", 0, 1'000'000, source));
   r.course_fraction = j.at("fraction").get<double>();
-  r.courses.min_legs = j.at("min_legs").get<int>();
-  r.courses.max_legs = j.at("max_legs").get<int>();
+  r.courses.min_legs =
+      static_cast<int>(json_int<long>(j.at("min_legs"), "courses.min_legs", 0, 1'000'000, source));
+  r.courses.max_legs =
+      static_cast<int>(json_int<long>(j.at("max_legs"), "courses.max_legs", 0, 1'000'000, source));
   r.courses.min_width_m = j.at("min_width_m").get<double>();
   r.courses.max_width_m = j.at("max_width_m").get<double>();
   r.courses.lmax_m = j.at("lmax_m").get<double>();
@@ -264,6 +269,48 @@ SleTrainingOutcome train_end_to_end(
                   request_to_json(request, &task), on_episode);
 }
 
+CheckpointRecord parse_checkpoint_record(const std::string& text, const std::string& source) {
+  CheckpointRecord out;
+  SleTrainingRequest& req = out.request;
+  auto integer = [&source](const nlohmann::json& v, const char* what, long lo, long hi) {
+    return static_cast<int>(json_int<long>(v, what, lo, hi, source));
+  };
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    req.sle_m = j.at("sle_m").get<double>();
+    req.preset = j.at("preset").get<std::string>();
+    req.seed = json_int<std::uint64_t>(j.at("seed"), "seed", 0,
+                                       std::numeric_limits<std::uint64_t>::max(), source);
+    req.command = j.at("command").get<std::string>();
+    req.final_eval_episodes =
+        integer(j.at("final_eval_episodes"), "final_eval_episodes", 0, kMaxEvalEpisodes);
+    req.max_units = integer(j.at("max_units"), "max_units", 0, kMaxUnits);
+    if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
+    if (j.contains("goal_chain")) {
+      req.goal_chain = integer(j.at("goal_chain"), "goal_chain", 1, kMaxGoalChain);
+    }
+    if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
+    if (j.contains("courses")) courses_from_json(j.at("courses"), req, source);
+    if (j.contains("init_model")) {
+      req.init_model = j.at("init_model").get<std::string>();
+      if (j.contains("init")) req.init_record = j.at("init").dump();
+    }
+    if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), source);
+    if (j.contains("end_to_end")) {
+      const auto& e = j.at("end_to_end");
+      const std::string map_path = e.at("map").get<std::string>();
+      geometry::Map map = geometry::read_map_file(map_path);
+      const Vec2 start{e.at("start").at(0).get<double>(), e.at("start").at(1).get<double>()};
+      map.start = start;
+      map.goal = Vec2{e.at("goal").at(0).get<double>(), e.at("goal").at(1).get<double>()};
+      out.task = EndToEndTask{map_path, geometry::start_part(map, map_path), start, *map.goal};
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorKind::kInvalidData, source, std::string("corrupt: ") + e.what());
+  }
+  return out;
+}
+
 SleTrainingOutcome resume_training(
     const std::string& dir, const std::string& command, int threads,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
@@ -272,37 +319,11 @@ SleTrainingOutcome resume_training(
     throw Error(ErrorKind::kNoInput, dir,
                 "no checkpoint to resume (checkpoint.json is written after each unit)");
   }
-  SleTrainingRequest req;
-  std::optional<EndToEndTask> task;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(info_path, std::uint64_t{64} << 20));
-    req.sle_m = j.at("sle_m").get<double>();
-    req.preset = j.at("preset").get<std::string>();
-    req.seed = j.at("seed").get<std::uint64_t>();
-    req.command = j.at("command").get<std::string>() + " && " + command;
-    req.final_eval_episodes = j.at("final_eval_episodes").get<int>();
-    req.max_units = j.at("max_units").get<int>();
-    if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
-    if (j.contains("goal_chain")) req.goal_chain = j.at("goal_chain").get<int>();
-    if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
-    if (j.contains("courses")) courses_from_json(j.at("courses"), req);
-    if (j.contains("init_model")) {
-      req.init_model = j.at("init_model").get<std::string>();
-      if (j.contains("init")) req.init_record = j.at("init").dump();
-    }
-    if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), info_path);
-    if (j.contains("end_to_end")) {
-      const auto& e = j.at("end_to_end");
-      const std::string map_path = e.at("map").get<std::string>();
-      geometry::Map map = geometry::read_map_file(map_path);
-      const Vec2 start{e.at("start").at(0).get<double>(), e.at("start").at(1).get<double>()};
-      map.start = start;
-      map.goal = Vec2{e.at("goal").at(0).get<double>(), e.at("goal").at(1).get<double>()};
-      task = EndToEndTask{map_path, geometry::start_part(map, map_path), start, *map.goal};
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorKind::kInvalidData, info_path, std::string("corrupt: ") + e.what());
-  }
+  CheckpointRecord record =
+      parse_checkpoint_record(read_file(info_path, std::uint64_t{64} << 20), info_path);
+  SleTrainingRequest& req = record.request;
+  const std::optional<EndToEndTask>& task = record.task;
+  req.command += " && " + command;
   req.out_dir = dir;
   req.resume = true;
   req.threads = threads;

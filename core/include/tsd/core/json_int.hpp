@@ -40,7 +40,10 @@ Int json_int(const Json& v, const std::string& what, Int lo, Int hi, const std::
   }
   if (v.is_number_float()) {
     const double d = v.template get<double>();
-    if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)) || d != std::floor(d)) {
+    // Below 2^digits as well: double(hi) rounds up to it for 64-bit types, where a cast is UB.
+    const double top = std::ldexp(1.0, std::numeric_limits<Int>::digits);
+    if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi) && d < top) ||
+        d != std::floor(d)) {
       throw refuse(fmt::format("{}", d));
     }
     return static_cast<Int>(d);

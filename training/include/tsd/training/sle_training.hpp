@@ -101,6 +101,20 @@ SleTrainingOutcome train_end_to_end(
     const SleTrainingRequest& request, const EndToEndTask& task,
     const std::function<void(const learning::TrainProgress&)>& on_episode = {});
 
+/// The most a checkpoint.json may record (tsdtrain's own flag limits).
+inline constexpr long kMaxEvalEpisodes = 1'000'000;
+inline constexpr long kMaxUnits = 100'000;
+inline constexpr long kMaxGoalChain = 100;
+
+/// What checkpoint.json records: the interrupted run's request, and its end-to-end task if any.
+struct CheckpointRecord {
+  SleTrainingRequest request;
+  std::optional<EndToEndTask> task;
+};
+/// Parses checkpoint.json's text; `source` names it in errors. Error(kInvalidData) when it is
+/// corrupt (numbers are range-checked before any cast); an end-to-end run's map is read.
+CheckpointRecord parse_checkpoint_record(const std::string& text, const std::string& source);
+
 /// Continues an interrupted `tsdtrain` run from the checkpoint in `dir` (its request is read
 /// from dir/checkpoint.json; `command` is appended to the recorded one). Error(kNoInput) when
 /// there is no checkpoint, Error(kInvalidData) when it is corrupt.
