@@ -8,6 +8,7 @@ add_custom_target(tsd_version_stamp
 add_library(tsd_core
   src/error.cpp
   src/atomic_file.cpp
+  src/sha256.cpp
   src/parallel.cpp
   ${TSD_VERSION_CPP})
 add_dependencies(tsd_core tsd_version_stamp)

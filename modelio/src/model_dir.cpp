@@ -5,11 +5,13 @@
 #include <bit>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/core/json_int.hpp"
+#include "tsd/core/sha256.hpp"
 
 namespace tsd::modelio {
 namespace {
@@ -21,6 +23,8 @@ using nlohmann::json;
 /// Widest layer and most hidden layers a model.json may declare (the shipped ones: 256 and 3).
 constexpr int kMaxWidth = 1 << 16;
 constexpr std::size_t kMaxLayers = 64;
+/// model.json's record of the SHA-256 of weights.safetensors (as sha256sum prints it).
+constexpr const char* kWeightsChecksumKey = "weights_sha256";
 
 [[noreturn]] void corrupt(const std::string& file, const std::string& why) {
   throw Error(ErrorKind::kInvalidData, file, "invalid model: " + why);
@@ -88,9 +92,10 @@ void save_model(const std::string& dir, const learning::Mlp& net, const ModelInf
   j["act_epsilon"] = info.act_epsilon;
   const json extra = json::parse(info.extra_json);
   for (const auto& [k, v] : extra.items()) j[k] = v;
-  write_files_atomic(
-      {{(std::filesystem::path(dir) / "weights.safetensors").string(), to_safetensors(net)},
-       {(std::filesystem::path(dir) / "model.json").string(), j.dump(2) + "\n"}});
+  const std::string weights = to_safetensors(net);
+  j[kWeightsChecksumKey] = sha256_hex(weights);
+  write_files_atomic({{(std::filesystem::path(dir) / "weights.safetensors").string(), weights},
+                      {(std::filesystem::path(dir) / "model.json").string(), j.dump(2) + "\n"}});
 }
 
 LoadedModel load_model(const std::string& dir) {
@@ -107,6 +112,7 @@ LoadedModel load_model(const std::string& dir) {
     corrupt(meta_path, std::string("not JSON: ") + e.what());
   }
   ModelInfo info;
+  std::string checksum;  // model.json's record of the weights' SHA-256 (none in older models)
   try {
     if (meta.at("format") != "tsd-model") corrupt(meta_path, "format is not tsd-model");
     const auto& layout = meta.at("layout");
@@ -122,7 +128,17 @@ LoadedModel load_model(const std::string& dir) {
     info.shape.outputs = json_int(layout.at("outputs"), "layout.outputs", 1, kMaxWidth, meta_path);
     info.sle_m = meta.at("sle_m").get<double>();
     info.command = meta.value("command", "");
-    info.seed = meta.value("seed", std::uint64_t{0});
+    if (meta.contains("seed")) {
+      info.seed = json_int<std::uint64_t>(meta.at("seed"), "seed", 0,
+                                          std::numeric_limits<std::uint64_t>::max(), meta_path);
+    }
+    if (meta.contains(kWeightsChecksumKey)) {
+      checksum = meta.at(kWeightsChecksumKey).get<std::string>();
+      if (checksum.size() != 64 ||
+          checksum.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        corrupt(meta_path, std::string(kWeightsChecksumKey) + " must be 64 lowercase hex digits");
+      }
+    }
     info.commit = meta.value("commit", "");
     info.act_epsilon = meta.value("act_epsilon", 0.0);
     if (!(info.act_epsilon >= 0.0 && info.act_epsilon <= 1.0)) {
@@ -130,7 +146,7 @@ LoadedModel load_model(const std::string& dir) {
     }
     json extra = meta;
     for (const char* k : {"format", "format_version", "layout", "observation", "actions", "sle_m",
-                          "command", "seed", "commit", "act_epsilon"}) {
+                          "command", "seed", "commit", "act_epsilon", kWeightsChecksumKey}) {
       extra.erase(k);
     }
     info.extra_json = extra.dump();
@@ -144,6 +160,12 @@ LoadedModel load_model(const std::string& dir) {
   }
 
   const std::string bytes = read_file(weights_path);
+  if (!checksum.empty() && sha256_hex(bytes) != checksum) {
+    corrupt(weights_path,
+            fmt::format("its SHA-256 is {}, model.json records {} (a damaged file, or the "
+                        "weights of another model)",
+                        sha256_hex(bytes), checksum));
+  }
   if (bytes.size() < 8) corrupt(weights_path, "truncated: shorter than the 8-byte header length");
   std::uint64_t n = 0;
   std::memcpy(&n, bytes.data(), 8);
@@ -178,11 +200,19 @@ LoadedModel load_model(const std::string& dir) {
     std::vector<long> want = cols > 0 ? std::vector<long>{rows, cols} : std::vector<long>{rows};
     try {
       if (t.at("dtype") != "F32") corrupt(weights_path, "tensor " + name + " is not F32");
-      if (t.at("shape").get<std::vector<long>>() != want) {
+      std::vector<long> shape;
+      for (const json& d : t.at("shape")) {
+        shape.push_back(json_int<long>(d, "tensor " + name + " shape", 0, kMaxWidth, weights_path));
+      }
+      if (shape != want) {
         corrupt(weights_path, "tensor " + name + " has shape " + t.at("shape").dump() +
                                   ", the layout says " + json(want).dump());
       }
-      const auto off = t.at("data_offsets").get<std::vector<std::size_t>>();
+      std::vector<std::size_t> off;
+      for (const json& o : t.at("data_offsets")) {
+        off.push_back(json_int<std::size_t>(o, "tensor " + name + " data offset", 0,
+                                            std::numeric_limits<std::size_t>::max(), weights_path));
+      }
       const std::size_t count = static_cast<std::size_t>(rows * std::max(cols, 1L));
       if (off.size() != 2 || off[1] < off[0] || off[1] - off[0] != count * sizeof(float) ||
           off[1] > data_size) {

@@ -5,6 +5,7 @@
 
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/sha256.hpp"
 #include "tsd/modelio/model_dir.hpp"
 
 using namespace tsd;
@@ -29,6 +30,16 @@ ModelInfo info_of(const learning::Mlp& net) {
   i.act_epsilon = 0.03;
   i.extra_json = R"({"evaluation":{"success_rate":1.0}})";
   return i;
+}
+
+/// Removes model.json's checksum, as in models made before it: the checks of the weights' own
+/// structure are reached (with it, any change to the file is refused by the checksum first).
+void drop_checksum(const std::string& dir) {
+  std::string meta = read_file(dir + "/model.json");
+  const std::size_t at = meta.find("  \"weights_sha256\"");
+  ASSERT_NE(at, std::string::npos);
+  meta.erase(at, meta.find('\n', at) + 1 - at);
+  write_file_atomic(dir + "/model.json", meta);
 }
 
 ErrorKind load_error(const std::string& dir) {
@@ -62,6 +73,7 @@ TEST(ModelDir, RefusesTruncatedCorruptAndMismatchedModels) {
   const learning::Mlp net(learning::MlpShape{18, {16}, 8}, 5);
   const std::string dir = temp_dir("bad");
   save_model(dir, net, info_of(net));
+  drop_checksum(dir);
   const std::string w = dir + "/weights.safetensors";
   const std::string good = read_file(w);
 
@@ -132,5 +144,48 @@ TEST(ModelDir, RefusesLayoutNumbersOutOfRangeBeforeAllocating) {
       message().find("truncated: the layout needs 1602240032 bytes of weights, the file holds"),
       std::string::npos)
       << message();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Sha256, KnownDigests) {
+  // FIPS 180-2's examples (one block, two blocks) and the empty message.
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+// model.json records the SHA-256 of weights.safetensors; one flipped bit inside the tensor
+// data (a valid float still) is refused with the two digests, and an edited record too.
+TEST(ModelDir, WeightsChecksumIsRecordedAndChecked) {
+  const learning::Mlp net(learning::MlpShape{18, {16}, 8}, 5);
+  const std::string dir = temp_dir("checksum");
+  save_model(dir, net, info_of(net));
+  const std::string w = dir + "/weights.safetensors";
+  const std::string good = read_file(w);
+  const std::string meta = read_file(dir + "/model.json");
+  EXPECT_NE(meta.find("\"weights_sha256\": \"" + sha256_hex(good) + "\""), std::string::npos);
+  EXPECT_NO_THROW(load_model(dir));
+  std::string flipped = good;
+  flipped[flipped.size() - 7] ^= 0x01;  // a low mantissa bit of the last bias
+  write_file_atomic(w, flipped);
+  try {
+    load_model(dir);
+    ADD_FAILURE() << "a flipped bit was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidData);
+    EXPECT_EQ(e.subject(), w);
+    EXPECT_NE(std::string(e.what()).find("its SHA-256 is " + sha256_hex(flipped) +
+                                         ", model.json records " + sha256_hex(good)),
+              std::string::npos)
+        << e.what();
+  }
+  write_file_atomic(w, good);
+  std::string edited = meta;
+  edited.replace(edited.find(sha256_hex(good)), 3, "XYZ");
+  write_file_atomic(dir + "/model.json", edited);
+  EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
   std::filesystem::remove_all(dir);
 }

@@ -64,6 +64,8 @@ TEST(ShippedModel, TheyLearnedAlone) {
     EXPECT_EQ(j.at("training").at("takeovers").get<long>(), 0) << name;
     EXPECT_EQ(j.at("config").at("demo_episodes").get<int>(), 0) << name;
     EXPECT_EQ(j.at("config").at("pretrain_updates").get<int>(), 0) << name;
+    // Their weights carry the checksum load_model checks (sha256sum's digest).
+    EXPECT_EQ(j.at("weights_sha256").get<std::string>().size(), 64u) << name;
   }
 }
 
