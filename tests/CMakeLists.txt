@@ -1,9 +1,3 @@
-# Time limits scale for slow builds (scripts/test --sanitize sets 10).
-set(TSD_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's time limit")
-foreach(t 120 300 600 900)
-  math(EXPR TSD_TIMEOUT_${t} "${t} * ${TSD_TIMEOUT_SCALE}")
-endforeach()
-
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -67,6 +61,10 @@ add_test(NAME cli.tsdtrain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
           $<TARGET_FILE:make_test_model>)
 set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT ${TSD_TIMEOUT_900})
+# SIGKILL at chosen points of a training run, then --resume: the same weights (cmp).
+add_test(NAME cli.kill_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/kill_resume.sh $<TARGET_FILE:tsdtrain>)
+set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT ${TSD_TIMEOUT_600})
 
 add_executable(transport_tests transport/test_transport.cpp)
 target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning tsd::training

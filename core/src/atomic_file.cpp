@@ -1,8 +1,12 @@
 #include "tsd/core/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -23,10 +27,36 @@ std::filesystem::path temp_beside(const std::string& path) {
          ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
 }
 
+/// Fault injection, for the test that kills tsdtrain mid-write (tests/apps/kill_resume.sh):
+/// with TSD_TEST_KILL=stage:N in the environment the process sends itself SIGKILL half-way
+/// through writing its N-th temporary file, with rename:N just before its N-th rename into
+/// place (counted over all of the process's writes). Unset, as always outside that test: false.
+bool kill_point(const char* where) {
+  static const std::pair<std::string, long> at = [] {
+    const char* v = std::getenv("TSD_TEST_KILL");
+    const std::string s = v != nullptr ? v : "";
+    const auto colon = s.find(':');
+    if (colon == std::string::npos) return std::pair<std::string, long>{"", 0};
+    return std::pair<std::string, long>{s.substr(0, colon), std::atol(s.c_str() + colon + 1)};
+  }();
+  if (at.second <= 0 || at.first != where) return false;
+  static std::atomic<long> count{0};
+  return ++count == at.second;
+}
+
+void die_now() {
+  std::fflush(nullptr);
+  ::kill(::getpid(), SIGKILL);
+}
+
 /// Writes `content` to `tmp`; returns an error message, empty on success.
 std::string stage(const std::filesystem::path& tmp, std::string_view content) {
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) return std::string("cannot write: ") + std::strerror(errno);
+  if (kill_point("stage")) {
+    std::fwrite(content.data(), 1, content.size() / 2, f);
+    die_now();
+  }
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const bool closed = std::fclose(f) == 0;
   return ok && closed ? "" : "cannot write: short write (disk full?)";
@@ -114,6 +144,7 @@ void write_files_atomic(const std::vector<OutputFile>& files) {
       continue;
     }
     std::error_code ec;
+    if (kill_point("rename")) die_now();
     std::filesystem::rename(staged[next], path, ec);
     if (ec) {
       staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(next));
@@ -126,6 +157,27 @@ void write_files_atomic(const std::vector<OutputFile>& files) {
 
 void write_file_atomic(const std::string& path, std::string_view content) {
   write_files_atomic({{path, std::string(content)}});
+}
+
+int remove_stale_temporaries(const std::string& dir) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t at = name.rfind(".tmp");
+    if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 4 >= name.size() ||
+        name.find_first_not_of("0123456789", at + 4) != std::string::npos ||
+        !entry.is_regular_file(ec)) {
+      continue;
+    }
+    const long pid = std::atol(name.c_str() + at + 4);
+    if (pid <= 0 || pid == ::getpid() ||
+        (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) {
+      continue;  // its process is running (or may be: not ours to judge)
+    }
+    if (std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 std::string read_file(const std::string& path, std::uint64_t max_bytes) {

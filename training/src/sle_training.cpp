@@ -169,6 +169,7 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
       init_record.empty() ? std::string() : "\"init\":" + init_record + ",";
   if (request.resume) trainer.restore(read_file(ckpt));
   std::filesystem::create_directories(dir);
+  remove_stale_temporaries(dir.string());  // of a run killed while writing a checkpoint
   // After every unit: the checkpoint, and what run it belongs to.
   auto save_checkpoint = [&](const learning::Trainer& t) {
     write_files_atomic(
