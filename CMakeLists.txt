@@ -21,6 +21,7 @@ endif()
 
 option(TSD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSD_BUILD_BENCH "Build tsdbench (Google Benchmark)" ON)
+option(TSD_FUZZ "Build the fuzz targets as libFuzzer programs (clang; scripts/fuzz)" OFF)
 
 # Third-party libraries, all from Debian packages (scripts/install-deps).
 find_package(CGAL REQUIRED)
@@ -59,7 +60,15 @@ add_subdirectory(maps/tools)
 
 if(TSD_BUILD_TESTS)
   enable_testing()
+  # Time limits scale for slow builds (scripts/test --sanitize sets 10).
+  set(TSD_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's time limit")
+  foreach(t 120 300 600 900)
+    math(EXPR TSD_TIMEOUT_${t} "${t} * ${TSD_TIMEOUT_SCALE}")
+  endforeach()
   add_subdirectory(tests)
+endif()
+if(TSD_BUILD_TESTS OR TSD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(TSD_BUILD_BENCH)
   add_subdirectory(bench)
