@@ -189,14 +189,20 @@ std::string read_file(const std::string& path, std::uint64_t max_bytes) {
   if (!in) {
     throw Error(ErrorKind::kNoInput, path, std::string("cannot read: ") + std::strerror(errno));
   }
+  // A regular file is read at its size in one go; the rest (a device, a pipe, a file that
+  // grows meanwhile) in chunks, up to the limit.
   std::string out;
   std::uint64_t size = 0;
   if (std::filesystem::is_regular_file(path, ec)) size = std::filesystem::file_size(path, ec);
-  if (!ec && size > 0 && size <= max_bytes) out.reserve(static_cast<std::size_t>(size));
-  std::string chunk(std::size_t{1} << 20, '\0');
+  if (!ec && size > 0 && size <= max_bytes) {
+    out.resize(static_cast<std::size_t>(size));
+    in.read(out.data(), static_cast<std::streamsize>(size));
+    out.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  char chunk[1 << 16];
   while (in) {
-    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    out.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    in.read(chunk, sizeof chunk);
+    out.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (out.size() > max_bytes) {
       throw Error(ErrorKind::kInvalidData, path,
                   fmt::format("too large: more than the {} bytes tsd reads from it", max_bytes));
