@@ -77,9 +77,9 @@ int main(int argc, char** argv) {
     }
     const planning::PlanResult result =
         tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, config, ends); });
-    if (!result.ok) {
+    if (!result.ok()) {
       if (!wkt_path.empty()) write_files_atomic({seen_wkt});
-      tsd::apps::print_error(program, map_path, result.message);
+      tsd::apps::print_error(program, map_path, result.error_line());
       return 1;
     }
     const planning::Route& route = result.route;

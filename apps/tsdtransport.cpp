@@ -238,26 +238,25 @@ int main(int argc, char** argv) {
       return tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, c, ends); });
     };
     planning::PlanResult plan = plan_with(plan_config);
-    if (!plan.ok && plan_config.method == planning::Method::kPaper && method_opt->count() == 0) {
+    if (plan.failure == planning::PlanFailure::kMidpointGraphDisconnected &&
+        method_opt->count() == 0) {
       // The default: the paper's sub-goals where its midpoint graph reaches, else ours.
       planning::PlannerConfig fallback = plan_config;
       fallback.method = planning::Method::kAuto;
-      if (planning::PlanResult second = plan_with(fallback); second.ok) {
+      if (planning::PlanResult second = plan_with(fallback); second.ok()) {
         if (!quiet) {
           // A note, not an error: the default falls back by design.
-          const std::string why = plan.message.rfind("no feasible route: ", 0) == 0
-                                      ? plan.message.substr(19)
-                                      : plan.message;
           std::cerr << "tsdtransport: " << map_path << ": note: the paper's method has no route ("
-                    << why.substr(0, why.find(';')) << "); planning with --method auto\n";
+                    << plan.message.substr(0, plan.message.find(';'))
+                    << "); planning with --method auto\n";
         }
         plan = std::move(second);
         plan_config = fallback;
         method = "auto";
       }
     }
-    if (!plan.ok) {
-      tsd::apps::print_error(program, map_path, plan.message);  // it says "no feasible route"
+    if (!plan.ok()) {
+      tsd::apps::print_error(program, map_path, plan.error_line());
       return 1;
     }
     const planning::Route& route = plan.route;
@@ -279,7 +278,7 @@ int main(int argc, char** argv) {
         c.clearance_m = std::min(c.clearance_m, clearance);
         try {
           const planning::PlanResult r = planning::plan_route(map, c, from);
-          if (r.ok) return std::optional<std::vector<Vec2>>(r.route.subgoals);
+          if (r.ok()) return std::optional<std::vector<Vec2>>(r.route.subgoals);
         } catch (const Error&) {
           // The pallet is off the free space it can be planned in: keep the old sub-goals.
         }

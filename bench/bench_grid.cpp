@@ -115,7 +115,7 @@ double peak_rss_mb() {
 void plan(benchmark::State& state, const Map& map) {
   for (auto _ : state) {
     auto r = planning::plan_route(map, planning::PlannerConfig{});
-    if (!r.ok) state.SkipWithError(r.message.c_str());
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());

@@ -19,7 +19,7 @@ void plan_map(benchmark::State& state, const tsd::geometry::Map& map,
   for (const auto& p : map.parts) vertices += p.vertex_count();
   for (auto _ : state) {
     auto r = tsd::planning::plan_route(map, config);
-    if (!r.ok) state.SkipWithError(r.message.c_str());
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());

@@ -9,6 +9,7 @@ add_library(tsd_core
   src/error.cpp
   src/atomic_file.cpp
   src/sha256.cpp
+  src/ending.cpp
   src/parallel.cpp
   ${TSD_VERSION_CPP})
 add_dependencies(tsd_core tsd_version_stamp)

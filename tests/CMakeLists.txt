@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Every test sees tests/ (temp_dir.hpp: a fresh folder per test).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 set(TSD_MAPS_DIR ${CMAKE_SOURCE_DIR}/maps)
 

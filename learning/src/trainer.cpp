@@ -136,7 +136,7 @@ double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
       if (u < config_.eval_epsilon) best = random;
       StepOutcome out = env.step(best);
       if (out.terminated || out.truncated) {
-        success[i] = out.reason == "success" ? 1 : 0;
+        success[i] = out.ending == Ending::kSuccess ? 1 : 0;
         break;
       }
       obs = std::move(out.observation);

@@ -49,14 +49,32 @@ std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Ve
   return shortest_path(mesh, start, goal);
 }
 
-PlanResult no_route(std::string message) {
+PlanResult no_route(PlanFailure failure, std::string message) {
   PlanResult r;
-  r.ok = false;
+  r.failure = failure;
   r.message = std::move(message);
   return r;
 }
 
 }  // namespace
+
+std::string_view plan_failure_name(PlanFailure f) {
+  switch (f) {
+    case PlanFailure::kNone:
+      return "";
+    case PlanFailure::kDifferentParts:
+      return "different_parts";
+    case PlanFailure::kStartNearWall:
+      return "start_near_wall";
+    case PlanFailure::kGoalNearWall:
+      return "goal_near_wall";
+    case PlanFailure::kNarrowPassage:
+      return "narrow_passage";
+    case PlanFailure::kMidpointGraphDisconnected:
+      return "midpoint_graph_disconnected";
+  }
+  return "";
+}
 
 PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
                       const Endpoints& overrides) {
@@ -74,10 +92,10 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
   const std::size_t part = part_holding(parts, *start, "start", overrides.start.has_value());
   const std::size_t goal_part = part_holding(parts, *goal, "goal", overrides.goal.has_value());
   if (part != goal_part) {
-    return no_route(
-        fmt::format("no feasible route: start {} and goal {} lie in different parts of the map "
-                    "(polygons {} and {}), which no passage connects",
-                    where(*start), where(*goal), part, goal_part));
+    return no_route(PlanFailure::kDifferentParts,
+                    fmt::format("start {} and goal {} lie in different parts of the map "
+                                "(polygons {} and {}), which no passage connects",
+                                where(*start), where(*goal), part, goal_part));
   }
   const geometry::Workspace& ws = parts[part];
   const double c = config.clearance_m;
@@ -85,18 +103,19 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
   for (const auto& [p, name] : {std::pair{*start, "start"}, std::pair{*goal, "goal"}}) {
     const double d = clearance.wall_distance(p);
     if (d < c - clearance.tolerance() || clearance.component_of(p) < 0) {
-      return no_route(
-          fmt::format("no feasible route: {} {} is {:.2f} m from the nearest wall, nearer than "
-                      "the {:.2f} m clearance the pallet needs",
-                      name, where(p), d, c));
+      return no_route(std::string_view(name) == "start" ? PlanFailure::kStartNearWall
+                                                        : PlanFailure::kGoalNearWall,
+                      fmt::format("{} {} is {:.2f} m from the nearest wall, nearer than "
+                                  "the {:.2f} m clearance the pallet needs",
+                                  name, where(p), d, c));
     }
   }
   if (clearance.component_of(*start) != clearance.component_of(*goal)) {
     const Bottleneck b = find_bottleneck(ws.polygon(), *start, *goal, c, config.arc_segments);
-    return no_route(
-        fmt::format("no feasible route: passage of {:.2f} m near {} is narrower than the {:.2f} m "
-                    "the pallet needs",
-                    b.width_m, where(b.where), 2 * c));
+    return no_route(PlanFailure::kNarrowPassage,
+                    fmt::format("passage of {:.2f} m near {} is narrower than the {:.2f} m "
+                                "the pallet needs",
+                                b.width_m, where(b.where), 2 * c));
   }
 
   Route route;
@@ -124,9 +143,9 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
   if (config.method == Method::kPaper) {
     auto ordered = order_midpoints(clearance, *start, *goal, route.midpoints);
     if (!ordered) {
-      return no_route(
-          "no feasible route: the paper's midpoint graph does not connect start and goal "
-          "with the clearance; --method auto plans without it");
+      return no_route(PlanFailure::kMidpointGraphDisconnected,
+                      "the paper's midpoint graph does not connect start and goal "
+                      "with the clearance; --method auto plans without it");
     }
     waypoints = std::move(*ordered);
   } else {
@@ -176,7 +195,6 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
   }
 
   PlanResult result;
-  result.ok = true;
   result.route = std::move(route);
   result.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -352,16 +352,16 @@ StepOutcome PushEnv::step(std::size_t action) {
       next_leg = true;  // the chain goes on: the next goal, and no end
     } else {
       out.terminated = true;
-      out.reason = "success";
+      out.ending = Ending::kSuccess;
     }
   }
   if (!out.terminated && m.terminate_on_collision && (object_near || robot_near)) {
     out.terminated = true;
-    out.reason = "collision";
+    out.ending = Ending::kCollision;
   }
   if (!out.terminated && steps_ >= m.max_steps) {
     out.truncated = true;
-    out.reason = "step_limit";
+    out.ending = Ending::kStepLimit;
   }
   if (next_leg) {
     const Vec2 from = leg_from_;

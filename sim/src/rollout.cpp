@@ -39,8 +39,8 @@ EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& make_policy, std::s
     }
     obs = std::move(out.observation);
     if (out.terminated || out.truncated) {
-      rec.success = out.reason == "success";
-      rec.reason = out.reason;
+      rec.success = out.ending == Ending::kSuccess;
+      rec.ending = out.ending;
       break;
     }
   }
@@ -84,7 +84,7 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
       s.mean_robot_distance_m += rec.robot_distance_m;
       s.mean_time_s += rec.time_s;
     } else {
-      ++s.failures[rec.reason];
+      ++s.failures[rec.ending];
     }
   }
   if (s.successes > 0) {

@@ -25,7 +25,7 @@ std::string summary_json(const RolloutSummary& s) {
   j["mean_robot_distance_m"] = mean(s.mean_robot_distance_m);
   j["mean_time_s"] = mean(s.mean_time_s);
   j["failures"] = nlohmann::ordered_json::object();
-  for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
+  for (const auto& [ending, n] : s.failures) j["failures"][std::string(ending_name(ending))] = n;
   j["seed"] = s.seed;
   j["wall_s"] = round6(s.wall_s);
   j["control_steps"] = s.control_steps;

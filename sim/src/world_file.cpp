@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <variant>
 
@@ -73,7 +74,12 @@ bool assign(const Field& f, const json& v, SimConfig& c) {
     return true;
   }
   if (!v.is_number_integer()) return false;
-  c.*std::get<int SimConfig::*>(f.member) = v.get<int>();
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > std::numeric_limits<int>::max()
+                             : v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                   v.get<std::int64_t>() > std::numeric_limits<int>::max()) {
+    return false;  // not an int: said as a wrong type
+  }
+  c.*std::get<int SimConfig::*>(f.member) = static_cast<int>(v.get<std::int64_t>());
   return true;
 }
 

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "temp_dir.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
@@ -26,15 +30,12 @@ namespace fs = std::filesystem;
 class GridFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tsd_grid_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = std::make_unique<tsd::test::TempDir>(
+        std::string("grid_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { dir_.reset(); }
 
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_->file(name); }
   /// Writes `yaml` as map.yaml beside `img` saved as `image` (skipped when img is empty).
   std::string write(const std::string& yaml, const cv::Mat& img = {},
                     const std::string& image = "map.pgm") const {
@@ -49,7 +50,7 @@ class GridFiles : public ::testing::Test {
            extra;
   }
 
-  fs::path dir_;
+  std::unique_ptr<tsd::test::TempDir> dir_;
 };
 
 std::vector<int> cells(const OccupancyGrid& g) {
@@ -159,8 +160,8 @@ TEST_F(GridFiles, OriginYawRotatesTheGrid) {
 
 TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
   constexpr double kCell = 0.05;
-  const fs::path dir = fs::temp_directory_path() / "tsd_grid_roundtrip";
-  fs::create_directories(dir);
+  const tsd::test::TempDir temp("grid_roundtrip");
+  const fs::path& dir = temp.path();
   for (const char* name :
        {"corridor", "simple_polygon", "complex_polygon", "maze", "maze_grid", "sle6", "sle12"}) {
     const Map wkt = read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
@@ -193,7 +194,6 @@ TEST(GridVectorise, EveryShippedMapComesBackWithinOneAndAHalfCells) {
         name, hausdorff, diff_area, perimeter, wkt.parts[0].vertex_count(),
         back.parts[0].vertex_count());
   }
-  fs::remove_all(dir);
 }
 
 TEST_F(GridFiles, BadFilesAreOneErrorNamingTheFieldOrRule) {

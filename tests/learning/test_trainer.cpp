@@ -25,10 +25,10 @@ StepOutcome walk(int& cell, int& steps, std::size_t a, int last, int limit) {
   if (cell == last) {
     out.reward = 1.0;
     out.terminated = true;
-    out.reason = "success";
+    out.ending = Ending::kSuccess;
   } else if (steps >= limit) {
     out.truncated = true;
-    out.reason = "step_limit";
+    out.ending = Ending::kStepLimit;
   }
   return out;
 }

@@ -2,7 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <vector>
 
+#include "temp_dir.hpp"
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/core/sha256.hpp"
@@ -13,11 +16,11 @@ using namespace tsd::modelio;
 
 namespace {
 
+/// A model directory to write, inside a fresh folder of the test's own (removed at the end).
 std::string temp_dir(const std::string& name) {
-  const auto d =
-      std::filesystem::temp_directory_path() / ("tsd_modelio_" + name + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d.string();
+  static std::vector<std::unique_ptr<test::TempDir>> dirs;
+  dirs.push_back(std::make_unique<test::TempDir>("modelio_" + name));
+  return dirs.back()->file("model");
 }
 
 ModelInfo info_of(const learning::Mlp& net) {

@@ -45,7 +45,7 @@ TEST(Planner, AutoPlansEveryShippedMap) {
     for (double lmax : {2.0, 4.0, 6.0}) {
       const auto map = shipped(name);
       const PlanResult r = plan_route(map, with(Method::kAuto, lmax));
-      ASSERT_TRUE(r.ok) << name << ": " << r.message;
+      ASSERT_TRUE(r.ok()) << name << ": " << r.message;
       expect_valid(map, r.route);
     }
   }
@@ -55,7 +55,7 @@ TEST(Planner, PaperPlansTheMapsItsMidpointGraphConnects) {
   for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "sle12"}) {
     const auto map = shipped(name);
     const PlanResult paper = plan_route(map, with(Method::kPaper));
-    ASSERT_TRUE(paper.ok) << name << ": " << paper.message;
+    ASSERT_TRUE(paper.ok()) << name << ": " << paper.message;
     expect_valid(map, paper.route);
     // auto must not be worse than the paper where the paper's method works.
     const PlanResult best = plan_route(map, with(Method::kAuto));
@@ -68,7 +68,7 @@ TEST(Planner, PaperSplitsLegsWithAlgorithm3) {
   const geometry::Map map = geometry::parse_map_wkt(
       "GEOMETRYCOLLECTION(POLYGON((0 0, 22 0, 22 3, 0 3, 0 0)), POINT(1 1.5), POINT(21 1.5))", "t");
   const PlanResult r = plan_route(map, with(Method::kPaper, 6.0));
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.route.subgoals.size(), 4u);
   EXPECT_NEAR(r.route.subgoals[0].x, 7.0, 1e-9);
   EXPECT_NEAR(r.route.subgoals[2].x, 19.0, 1e-9);
@@ -79,8 +79,11 @@ TEST(Planner, PaperSplitsLegsWithAlgorithm3) {
 // successive midpoints do not see each other, and --method paper has no route (maps/README.md).
 TEST(Planner, PaperMethodReportsTheGapOnTheGridMaze) {
   const PlanResult r = plan_route(shipped("maze_grid"), with(Method::kPaper));
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.failure, PlanFailure::kMidpointGraphDisconnected);
+  EXPECT_EQ(plan_failure_name(r.failure), "midpoint_graph_disconnected");
   EXPECT_NE(r.message.find("midpoint graph does not connect"), std::string::npos) << r.message;
+  EXPECT_EQ(r.error_line().rfind("no feasible route: the paper's midpoint graph", 0), 0u);
 }
 
 TEST(Planner, IsDeterministic) {
@@ -98,8 +101,9 @@ TEST(Planner, NarrowPassageIsNamedWithItsPlace) {
       " POINT(3 3), POINT(10 3))",
       "t");
   const PlanResult r = plan_route(map, with(Method::kAuto));
-  ASSERT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("passage of 1.20 m near (6."), std::string::npos) << r.message;
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.failure, PlanFailure::kNarrowPassage);
+  EXPECT_EQ(r.message.rfind("passage of 1.20 m near (6.", 0), 0u) << r.message;
   EXPECT_NE(r.message.find("narrower than the 1.64 m"), std::string::npos) << r.message;
 }
 
@@ -107,15 +111,19 @@ TEST(Planner, StartTooNearAWallOrInAnotherPartIsNoRoute) {
   const geometry::Map near = geometry::parse_map_wkt(
       "GEOMETRYCOLLECTION(POLYGON((0 0, 10 0, 10 4, 0 4, 0 0)), POINT(0.3 2), POINT(8 2))", "t");
   const PlanResult r = plan_route(near, with(Method::kAuto));
-  ASSERT_FALSE(r.ok);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.failure, PlanFailure::kStartNearWall);
   EXPECT_NE(r.message.find("start (0.30 2.00) is 0.30 m from the nearest wall"), std::string::npos)
       << r.message;
+  const PlanResult g = plan_route(near, with(Method::kAuto), Endpoints{Vec2{2, 2}, Vec2{9.8, 2}});
+  EXPECT_EQ(g.failure, PlanFailure::kGoalNearWall);
 
   const geometry::Map parts = geometry::parse_map_wkt(
       "MULTIPOLYGON(((0 0, 5 0, 5 5, 0 5, 0 0)), ((10 0, 15 0, 15 5, 10 5, 10 0)))", "t");
   const PlanResult p =
       plan_route(parts, with(Method::kAuto), Endpoints{Vec2{2.5, 2.5}, Vec2{12.5, 2.5}});
-  ASSERT_FALSE(p.ok);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.failure, PlanFailure::kDifferentParts);
   EXPECT_NE(p.message.find("different parts"), std::string::npos) << p.message;
 }
 
@@ -151,7 +159,7 @@ TEST(Planner, WarehouseGridRouteTurnsOnlyWhereItTurns) {
   // maps/warehouse.yaml: a 2°-turned SLAM-like grid, so every wall is a pixel staircase.
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
   const PlanResult r = plan_route(map, PlannerConfig{});
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   expect_valid(map, r.route);
   const auto line = r.route.polyline();
   int turns = 0;

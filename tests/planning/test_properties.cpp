@@ -44,7 +44,7 @@ double reference_length(const geometry::PolygonData& poly, Vec2 start, Vec2 goal
 void check_route(const geometry::Map& map, const std::string& what, bool compare_to_reference) {
   PlannerConfig config;
   const PlanResult r = plan_route(map, config);
-  ASSERT_TRUE(r.ok) << what << ": " << r.message;
+  ASSERT_TRUE(r.ok()) << what << ": " << r.message;
   const Route& route = r.route;
   const geometry::ClearanceMap cm(route.workspace, route.clearance_m);
   const auto line = route.polyline();

@@ -80,7 +80,7 @@ TEST(Env, WallAndSuccessTermsOfEquationFive) {
   const auto out = env->step(kLT);
   EXPECT_DOUBLE_EQ(out.reward, 1.0);
   EXPECT_TRUE(out.terminated);
-  EXPECT_EQ(out.reason, "success");
+  EXPECT_EQ(out.ending, Ending::kSuccess);
 }
 
 TEST(Env, EpisodesTruncateAtTheStepLimit) {
@@ -91,7 +91,7 @@ TEST(Env, EpisodesTruncateAtTheStepLimit) {
   StepOutcome out;
   for (int i = 0; i < 5; ++i) out = env->step(kLT);
   EXPECT_TRUE(out.truncated);
-  EXPECT_EQ(out.reason, "step_limit");
+  EXPECT_EQ(out.ending, Ending::kStepLimit);
 }
 
 TEST(Env, SameSeedSameEpisodeDifferentSeedsDiffer) {
@@ -216,7 +216,7 @@ TEST(Env, AGoalChainGoesOnUntilItsLastGoal) {
         goals.push_back(env->goal());
       }
       if (out.terminated || out.truncated) {
-        if (out.reason == "success") {
+        if (out.ending == Ending::kSuccess) {
           EXPECT_EQ(goals.size(), 3u) << seed;
           ++chains_done;
         }
@@ -297,7 +297,7 @@ TEST(Env, ACourseEpisodeFollowsItsRoute) {
         ++goals;
       }
       if (out.terminated || out.truncated) {
-        if (out.reason == "success") {
+        if (out.ending == Ending::kSuccess) {
           ++successes;
           // Three goals, or fewer when the leg drawn was near the route's end.
           EXPECT_LE(goals, 3);

@@ -11,6 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "temp_dir.hpp"
+#include "tsd/core/atomic_file.hpp"
+#include "tsd/core/ending.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
@@ -23,7 +26,7 @@ namespace {
 TransportTask corridor_task(planning::PlannerConfig config = {}) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/corridor.wkt");
   const planning::PlanResult plan = planning::plan_route(map, config);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_TRUE(plan.ok());
   TransportTask t;
   t.workspace = plan.route.workspace;
   t.start = plan.route.start;
@@ -194,7 +197,7 @@ TEST(Pursuit, ARecoveryRePlansAndPursuesTheNewRoute) {
     };
   };
   const TransportSummary s = run_trials(task, watching, c, 1, 1, 1, {}, {});
-  EXPECT_EQ(s.records[0].reason, "no_progress");
+  EXPECT_EQ(s.records[0].ending, Ending::kNoProgress);
   EXPECT_EQ(replans, c.max_recoveries);
   ASSERT_EQ(s.records[0].subgoals.size(), 1u);  // the re-planned route, from the first leg
   EXPECT_EQ(distance(s.records[0].subgoals[0], goal), 0.0);
@@ -237,13 +240,12 @@ TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {
   EXPECT_EQ(without_wall(summary_json(one, info_for(4))),
             without_wall(summary_json(two, info_for(4))));
 
-  const auto dir = std::filesystem::temp_directory_path() / "tsd_transport_shards";
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir("transport_shards");
   std::vector<std::string> files;
   for (std::size_t i = 0; i < 2; ++i) {
     const auto part = run_trials(task, sim::scripted_policy(), c, 4, 3, 1, Shard{i, 2}, {});
     EXPECT_EQ(part.trials, 2u);
-    files.push_back((dir / ("shard" + std::to_string(i) + ".json")).string());
+    files.push_back(dir.file("shard" + std::to_string(i) + ".json"));
     std::ofstream(files.back()) << summary_json(part, info_for(4, Shard{i, 2}));
   }
   const auto [merged, merged_info] = merge_summaries(files);
@@ -253,7 +255,35 @@ TEST(Transport, ThreadsAndShardsDoNotChangeTheResult) {
   // The same shard twice, or one missing, is refused.
   EXPECT_THROW(merge_summaries({files[0], files[0]}), Error);
   EXPECT_THROW(merge_summaries({files[0]}), Error);
-  std::filesystem::remove_all(dir);
+  // A trial's reason is one of the endings, and agrees with its success.
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\"reason\":\"success\"", "\"reason\":\"succes\""},
+        {"\"reason\":\"success\"", "\"reason\":\"step_limit\""}}) {
+    std::string text = read_file(files[0]);
+    ASSERT_NE(text.find(from), std::string::npos) << text.substr(0, 400);
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(files[0]) << text;
+    try {
+      merge_summaries(files);
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidData);
+      EXPECT_NE(std::string(e.what()).find("reason"), std::string::npos) << e.what();
+    }
+    std::ofstream(files[0]) << summary_json(
+        run_trials(task, sim::scripted_policy(), c, 4, 3, 1, Shard{0, 2}, {}),
+        info_for(4, Shard{0, 2}));
+  }
+}
+
+TEST(Ending, NamesRoundTrip) {
+  for (const Ending e :
+       {Ending::kCollision, Ending::kNoProgress, Ending::kStepLimit, Ending::kSuccess}) {
+    EXPECT_EQ(ending_named(ending_name(e)), e);
+  }
+  EXPECT_EQ(ending_name(Ending::kNone), "");
+  EXPECT_FALSE(ending_named("").has_value());
+  EXPECT_FALSE(ending_named("Success").has_value());
 }
 
 sim::PolicyFactory constant(std::size_t action) {
@@ -270,7 +300,7 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   const auto turning = run_trials(task, constant(sim::kLT), c, 3, 1, 1, {}, {});
   EXPECT_EQ(turning.successes, 0u);
   ASSERT_EQ(turning.failures.size(), 1u);
-  EXPECT_EQ(turning.failures.at("no_progress"), 3u);
+  EXPECT_EQ(turning.failures.at(Ending::kNoProgress), 3u);
   EXPECT_EQ(turning.recoveries, 3u * static_cast<std::size_t>(c.max_recoveries));
   // The paper's behaviour: no recovery, and no stall rule either (the paper has none): a
   // stalled leg runs to its step limit, past the stall window.
@@ -278,7 +308,7 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   c.leg_step_limit = 100;
   const auto limited = run_trials(task, constant(sim::kLT), c, 2, 1, 1, {}, {});
   ASSERT_EQ(limited.failures.size(), 1u);
-  EXPECT_EQ(limited.failures.at("step_limit"), 2u);
+  EXPECT_EQ(limited.failures.at(Ending::kStepLimit), 2u);
   EXPECT_EQ(limited.recoveries, 0u);
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
 }
@@ -304,8 +334,7 @@ TEST(Transport, RobotTravelIsSplitIntoApproachStillAndPushing) {
     for (const TrialRecord& r : pushed.records) {
       EXPECT_GT(r.robot_approach_m, 0.0);  // these trials' robots start clear of the pallet
       EXPECT_GT(r.robot_still_m, 0.0);
-      EXPECT_LT(r.robot_approach_m + r.robot_still_m,
-                r.robot_distance_m - r.object_distance_m / 2);
+      EXPECT_LT(r.robot_approach_m + r.robot_still_m, r.robot_distance_m - r.object_distance_m / 2);
     }
     EXPECT_GT(pushed.mean_robot_approach_m, 0.0);
     EXPECT_GT(pushed.mean_robot_still_m, 0.0);

@@ -51,12 +51,12 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
         static_cast<int>(rng() % static_cast<std::uint64_t>(spec.max_legs - spec.min_legs + 1));
     const geometry::Map map = geometry::make_random_corridor(rng(), legs, width);
     planning::PlanResult r = planning::plan_route(map, plan);
-    if (!r.ok) {
+    if (!r.ok()) {
       planning::PlannerConfig fallback = plan;
       fallback.method = planning::Method::kAuto;
       r = planning::plan_route(map, fallback);
     }
-    if (!r.ok || r.route.subgoals.empty()) continue;
+    if (!r.ok() || r.route.subgoals.empty()) continue;
     sim::Course c;
     c.walls.push_back(r.route.workspace.outer);
     c.walls.insert(c.walls.end(), r.route.workspace.holes.begin(), r.route.workspace.holes.end());

@@ -60,7 +60,7 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
   j["mean_robot_still_m"] = mean(s.mean_robot_still_m);
   j["mean_time_s"] = mean(s.mean_time_s);
   j["failures"] = Json::object();
-  for (const auto& [reason, n] : s.failures) j["failures"][reason] = n;
+  for (const auto& [ending, n] : s.failures) j["failures"][std::string(ending_name(ending))] = n;
   j["seed"] = s.seed;
   j["wall_s"] = round6(s.wall_s);
   j["recoveries"] = s.recoveries;
@@ -71,7 +71,7 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
     Json t;
     t["trial"] = r.index;
     t["success"] = r.success;
-    t["reason"] = r.reason;
+    t["reason"] = ending_name(r.ending);
     t["steps"] = r.steps;
     t["legs_done"] = r.legs_done;
     t["recoveries"] = r.recoveries;
@@ -120,9 +120,12 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.subgoals =
             json_int(run.at("subgoals"), "run.subgoals", std::size_t{0}, kMaxSubgoalCount, f);
         info.route_length_m = run.at("route_length_m").get<double>();
-        out.seed = j.at("seed").get<std::uint64_t>();
+        out.seed = json_int(j.at("seed"), "seed", std::uint64_t{0},
+                            std::numeric_limits<std::uint64_t>::max(), f);
         owner.assign(info.trials_total, "");
-      } else if (same != first_run || j.at("seed").get<std::uint64_t>() != out.seed) {
+      } else if (same != first_run ||
+                 json_int(j.at("seed"), "seed", std::uint64_t{0},
+                          std::numeric_limits<std::uint64_t>::max(), f) != out.seed) {
         throw Error(ErrorKind::kInvalidData, f,
                     fmt::format("not a shard of the same run as {} (map, policy, lmax, method, "
                                 "recovery, pass radius, lookahead, trials and seed must agree)",
@@ -133,7 +136,20 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         TrialRecord r;
         r.index = json_int(t.at("trial"), "trial", std::size_t{0}, kMaxTrials, f);
         r.success = t.at("success").get<bool>();
-        r.reason = t.at("reason").get<std::string>();
+        const std::string reason = t.at("reason").get<std::string>();
+        const std::optional<Ending> ending = ending_named(reason);
+        if (!ending) {
+          throw Error(ErrorKind::kInvalidData, f,
+                      fmt::format("corrupt: trial reason '{}' is none of collision, no_progress, "
+                                  "step_limit, success",
+                                  reason));
+        }
+        r.ending = *ending;
+        if (r.success != (r.ending == Ending::kSuccess)) {
+          throw Error(ErrorKind::kInvalidData, f,
+                      fmt::format("corrupt: trial {} has success {} but reason '{}'", r.index,
+                                  r.success, reason));
+        }
         r.steps = json_int(t.at("steps"), "steps", 0, std::numeric_limits<int>::max(), f);
         r.legs_done =
             json_int(t.at("legs_done"), "legs_done", 0, std::numeric_limits<int>::max(), f);

@@ -75,8 +75,8 @@ struct LegWatch {
     since_progress = 0;
     best = d;
   }
-  /// One step; returns the failure reason, or "" while the leg may go on.
-  std::string step(double d, const TransportConfig& c) {
+  /// One step; returns how the leg failed, or kNone while it may go on.
+  Ending step(double d, const TransportConfig& c) {
     ++steps;
     if (d < best - c.progress_m) {
       best = d;
@@ -84,11 +84,11 @@ struct LegWatch {
     } else {
       ++since_progress;
     }
-    if (steps >= c.leg_step_limit) return "step_limit";
+    if (steps >= c.leg_step_limit) return Ending::kStepLimit;
     // Ours: a stall only decides when to recover. The paper gives no such rule, so without
     // recovery a leg runs to its step limit.
-    if (c.recovery && since_progress >= c.stall_steps) return "no_progress";
-    return "";
+    if (c.recovery && since_progress >= c.stall_steps) return Ending::kNoProgress;
+    return Ending::kNone;
   }
 };
 
@@ -163,7 +163,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       ++rec.legs_done;
       if (++k == rec.subgoals.size()) {
         rec.success = true;
-        rec.reason = "success";
+        rec.ending = Ending::kSuccess;
         break;
       }
       from = rec.subgoals[k - 1];
@@ -173,10 +173,10 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       continue;
     }
     obs = config.pursuit.on() ? env.set_goal(shown(pallet)) : std::move(out.observation);
-    const std::string failure = leg.step(d, config);
-    if (failure.empty()) continue;
+    const Ending failure = leg.step(d, config);
+    if (failure == Ending::kNone) continue;
     if (!config.recovery || leg_recoveries >= config.max_recoveries) {
-      rec.reason = failure;
+      rec.ending = failure;
       break;
     }
     // Recovery: reverse out of whatever holds the robot, turn a random amount, re-plan from
@@ -240,7 +240,7 @@ void summarise(TransportSummary& s) {
       s.mean_robot_still_m += r.robot_still_m;
       s.mean_time_s += r.time_s;
     } else {
-      ++s.failures[r.reason];
+      ++s.failures[r.ending];
     }
   }
   if (s.successes > 0) {

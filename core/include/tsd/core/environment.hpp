@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tsd/core/ending.hpp"
+
 namespace tsd {
 
 /// What one step returned.
@@ -15,7 +17,7 @@ struct StepOutcome {
   double reward = 0.0;
   bool terminated = false;  ///< the episode ended by the MDP (success or failure)
   bool truncated = false;   ///< the episode was cut by the step limit
-  std::string reason;       ///< why it ended ("success", "step_limit", …), empty while running
+  Ending ending = Ending::kNone;  ///< why it ended; kNone while running
 };
 
 /// An episodic environment with a discrete action set.

@@ -1,7 +1,9 @@
 #pragma once
 // What the planner returns: the sub-goals, and what it saw on the way (for the writers).
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tsd/geometry/map.hpp"
@@ -31,13 +33,32 @@ struct Route {
   std::vector<Vec2> polyline() const;
 };
 
-/// Outcome of planning. `ok` false is an expected answer ("no feasible route"), with the reason
-/// in `message`; bad input throws Error instead.
+/// Why a map has no route: the answer "no" (exit 1), never bad input (which throws Error).
+enum class PlanFailure : std::uint8_t {
+  kNone,                       ///< a route
+  kDifferentParts,             ///< start and goal in parts of the map no passage joins
+  kStartNearWall,              ///< the start nearer a wall than the clearance
+  kGoalNearWall,               ///< the goal nearer a wall than the clearance
+  kNarrowPassage,              ///< every way from start to goal narrower than 2 × clearance
+  kMidpointGraphDisconnected,  ///< the paper's method: its midpoints do not join start and goal
+};
+/// Its name: "different_parts", "start_near_wall", "goal_near_wall", "narrow_passage",
+/// "midpoint_graph_disconnected" ("" for kNone).
+std::string_view plan_failure_name(PlanFailure f);
+/// What the programs print before a failure's message: "no feasible route".
+inline constexpr std::string_view kNoRoute = "no feasible route";
+
+/// Outcome of planning: a route, or why there is none.
 struct PlanResult {
-  bool ok = false;
+  PlanFailure failure = PlanFailure::kNone;
   Route route;
-  std::string message;   ///< when !ok: why, naming the place (e.g. the narrowest passage)
+  /// When failed: why, naming the place (e.g. the narrowest passage), without kNoRoute.
+  std::string message;
   double plan_ms = 0.0;  ///< wall time of plan_route
+
+  bool ok() const { return failure == PlanFailure::kNone; }
+  /// "no feasible route: " and the message: the line the programs print.
+  std::string error_line() const { return std::string(kNoRoute) + ": " + message; }
 };
 
 }  // namespace tsd::planning

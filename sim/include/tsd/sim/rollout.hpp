@@ -22,7 +22,7 @@ using PolicyFactory = std::function<Policy(std::size_t index, std::uint64_t seed
 struct EpisodeRecord {
   std::uint64_t seed = 0;
   bool success = false;
-  std::string reason;  ///< "success", "step_limit", "collision", …
+  Ending ending = Ending::kNone;
   int steps = 0;
   double object_distance_m = 0.0;  ///< the pallet's travel
   double robot_distance_m = 0.0;   ///< the robot's travel
@@ -39,7 +39,7 @@ struct RolloutSummary {
   double mean_object_distance_m = 0.0;
   double mean_robot_distance_m = 0.0;
   double mean_time_s = 0.0;
-  std::map<std::string, std::size_t> failures;  ///< reason → count
+  std::map<Ending, std::size_t> failures;  ///< how the failures ended → count
   std::uint64_t seed = 0;
   double wall_s = 0.0;
   std::uint64_t control_steps = 0;  ///< over all episodes

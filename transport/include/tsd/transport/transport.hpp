@@ -71,7 +71,7 @@ struct TrialRecord {
   std::size_t index = 0;
   std::uint64_t seed = 0;
   bool success = false;
-  std::string reason;  ///< "success", "step_limit", "no_progress"
+  Ending ending = Ending::kNone;  ///< kSuccess, kStepLimit or kNoProgress
   int steps = 0;
   int legs_done = 0;   ///< sub-goals reached
   int recoveries = 0;  ///< over the whole trial
@@ -107,7 +107,7 @@ struct TransportSummary {
   double mean_robot_approach_m = 0.0;
   double mean_robot_still_m = 0.0;
   double mean_time_s = 0.0;
-  std::map<std::string, std::size_t> failures;  ///< reason → count
+  std::map<Ending, std::size_t> failures;  ///< how the failures ended → count
   std::size_t recoveries = 0;                   ///< over every trial
   std::uint64_t seed = 0;
   double wall_s = 0.0;
