@@ -17,6 +17,7 @@
 #include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
+#include "tsd/transport/run_route.hpp"
 
 namespace {
 
@@ -195,22 +196,8 @@ int main(int argc, char** argv) {
                         " was trained end to end in a map, not in an SLE: run it with "
                         "--end-to-end");
       }
-      // The farthest goal the model is shown: pursuing the route, the moving goal a lookahead
-      // away; else a sub-goal a leg away.
-      const bool pursuing = config.pursuit.on();
-      const double reach = pursuing ? config.pursuit.lookahead_m : plan_config.lmax_m;
-      if (!end_to_end && info.sle_m < 2 * reach - 1e-9) {
-        throw Error(ErrorKind::kUsage, pursuing ? "--lookahead" : "--lmax",
-                    fmt::format("{} need{} a model trained in an SLE of at least {:g} m (2 × {}); "
-                                "{} was trained in {:g} m and never saw such distances",
-                                pursuing ? fmt::format("a goal {:g} m ahead", reach)
-                                         : fmt::format("{:g} m legs", reach),
-                                pursuing ? "s" : "", 2 * reach,
-                                pursuing ? "the lookahead"
-                                         : "L_max^w; with --lookahead 0 the model is shown "
-                                           "each sub-goal",
-                                model_dir, info.sle_m));
-      }
+      if (!end_to_end)
+        transport::check_model_reach(model_dir, info.sle_m, config, plan_config.lmax_m);
     } else {
       policy = sim::scripted_policy();
       info.policy = "scripted";
@@ -234,32 +221,22 @@ int main(int argc, char** argv) {
         config.leg_step_limit = training::kEndToEndSteps;
       }
     }
-    auto plan_with = [&](const planning::PlannerConfig& c) {
-      return tsd::apps::naming_file(map_path, [&] { return planning::plan_route(map, c, ends); });
-    };
-    planning::PlanResult plan = plan_with(plan_config);
-    if (plan.failure == planning::PlanFailure::kMidpointGraphDisconnected &&
-        method_opt->count() == 0) {
-      // The default: the paper's sub-goals where its midpoint graph reaches, else ours.
-      planning::PlannerConfig fallback = plan_config;
-      fallback.method = planning::Method::kAuto;
-      if (planning::PlanResult second = plan_with(fallback); second.ok()) {
-        if (!quiet) {
-          // A note, not an error: the default falls back by design.
-          std::cerr << "tsdtransport: " << map_path << ": note: the paper's method has no route ("
-                    << plan.message.substr(0, plan.message.find(';'))
-                    << "); planning with --method auto\n";
-        }
-        plan = std::move(second);
-        plan_config = fallback;
-        method = "auto";
-      }
+    transport::RunRoute run = tsd::apps::naming_file(map_path, [&] {
+      return transport::plan_run_route(
+          map, plan_config, ends,
+          plan_config.method == planning::Method::kPaper && method_opt->count() == 0);
+    });
+    if (run.fell_back && !quiet) {  // a note, not an error: the default falls back by design
+      std::cerr << program << ": " << map_path << ": note: the paper's method has no route ("
+                << *run.fell_back << "); planning with --method auto\n";
     }
-    if (!plan.ok()) {
-      tsd::apps::print_error(program, map_path, plan.error_line());
+    if (!run.plan.ok()) {
+      tsd::apps::print_error(program, map_path, run.plan.error_line());
       return 1;
     }
-    const planning::Route& route = plan.route;
+    if (run.fell_back) method = "auto";
+    const planning::PlannerConfig& used = run.config;
+    const planning::Route& route = run.plan.route;
     if (!plan_only.empty()) {
       write_files_atomic({{plan_only, planning::route_to_geojson(route)}});
       return 0;
@@ -269,28 +246,10 @@ int main(int argc, char** argv) {
     task.workspace = route.workspace;
     task.start = route.start;
     task.subgoals = end_to_end ? std::vector<Vec2>{route.goal} : route.subgoals;
-    // Recovery re-plans from where the pallet is; when that is too near a wall for the
-    // clearance, with the pallet's bare half-diagonal.
-    auto replan = [&map, plan_config, goal = route.goal](Vec2 pallet) {
-      planning::Endpoints from{pallet, goal};
-      for (double clearance : {plan_config.clearance_m, planning::kPalletHalfDiagonal}) {
-        planning::PlannerConfig c = plan_config;
-        c.clearance_m = std::min(c.clearance_m, clearance);
-        try {
-          const planning::PlanResult r = planning::plan_route(map, c, from);
-          if (r.ok()) return std::optional<std::vector<Vec2>>(r.route.subgoals);
-        } catch (const Error&) {
-          // The pallet is off the free space it can be planned in: keep the old sub-goals.
-        }
-      }
-      return std::optional<std::vector<Vec2>>();
-    };
-    if (!end_to_end) {
-      task.replan = replan;
-    }
+    if (!end_to_end) task.replan = transport::replanner(map, used, route.goal);
 
     info.map = map_path;
-    info.lmax_m = end_to_end ? 0.0 : plan_config.lmax_m;
+    info.lmax_m = end_to_end ? 0.0 : used.lmax_m;
     info.method = end_to_end ? "end-to-end" : method;
     info.recovery = config.recovery;
     info.pass_radius_m = config.pass_radius_m;

@@ -19,6 +19,7 @@
 #include "tsd/planning/planner.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
+#include "tsd/transport/run_route.hpp"
 
 namespace tsd::transport {
 namespace {
@@ -393,3 +394,62 @@ TEST(Report, SuccessCountsKeepTheirThirdDecimal) {
   EXPECT_EQ(tsd::format_successes(163, 200), "163/200 (0.815)");
   EXPECT_EQ(tsd::format_successes(9, 10), "9/10 (0.90)");
 }
+
+namespace tsd::transport {
+
+// What tsdtransport calls to set a run up (transport/run_route.hpp).
+TEST(RunRoute, TheDefaultFallsBackToAutoOnlyWhenThePaperGraphDoesNotConnect) {
+  const geometry::Map grid_maze =
+      geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/maze_grid.wkt");
+  planning::PlannerConfig paper;
+  paper.method = planning::Method::kPaper;
+  const RunRoute strict = plan_run_route(grid_maze, paper, {}, false);
+  EXPECT_EQ(strict.plan.failure, planning::PlanFailure::kMidpointGraphDisconnected);
+  EXPECT_FALSE(strict.fell_back);
+  const RunRoute by_default = plan_run_route(grid_maze, paper, {}, true);
+  ASSERT_TRUE(by_default.plan.ok());
+  EXPECT_EQ(by_default.config.method, planning::Method::kAuto);
+  ASSERT_TRUE(by_default.fell_back);
+  EXPECT_EQ(by_default.fell_back->find(';'), std::string::npos);
+  EXPECT_NE(by_default.fell_back->find("midpoint graph"), std::string::npos);
+  // The corridor's paper route exists: no fall-back. A start at a wall: no route either way.
+  const geometry::Map corridor =
+      geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/corridor.wkt");
+  EXPECT_FALSE(plan_run_route(corridor, paper, {}, true).fell_back);
+  const RunRoute near = plan_run_route(corridor, paper, {Vec2{0.2, 1.5}, std::nullopt}, true);
+  EXPECT_EQ(near.plan.failure, planning::PlanFailure::kStartNearWall);
+  EXPECT_FALSE(near.fell_back);
+}
+
+TEST(RunRoute, AModelMustHaveSeenTheGoalsItIsShown) {
+  TransportConfig c;
+  c.pursuit.lookahead_m = 1.5;
+  EXPECT_NO_THROW(check_model_reach("m", 3.0, c, 4.0));  // pursuing: the lookahead counts
+  try {
+    check_model_reach("m", 2.0, c, 4.0);
+    ADD_FAILURE() << "a 2 m model shown goals 1.5 m ahead";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+    EXPECT_EQ(e.subject(), "--lookahead");
+  }
+  c.pursuit.lookahead_m = 0.0;  // the paper: each sub-goal, a leg away
+  EXPECT_NO_THROW(check_model_reach("m", 8.0, c, 4.0));
+  try {
+    check_model_reach("m", 6.0, c, 4.0);
+    ADD_FAILURE() << "a 6 m model shown 4 m legs";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "--lmax");
+  }
+}
+
+TEST(RunRoute, TheReplannerPlansFromThePalletOrKeepsTheSubgoals) {
+  const geometry::Map corridor =
+      geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/corridor.wkt");
+  const Replanner replan = replanner(corridor, planning::PlannerConfig{}, *corridor.goal);
+  const auto from_start = replan(*corridor.start);
+  ASSERT_TRUE(from_start.has_value());
+  EXPECT_EQ(from_start->back(), *corridor.goal);
+  EXPECT_FALSE(replan(Vec2{-100, -100}).has_value());  // off the map: the old sub-goals stay
+}
+
+}  // namespace tsd::transport

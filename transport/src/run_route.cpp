@@ -1,0 +1,62 @@
+#include "tsd/transport/run_route.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "tsd/core/error.hpp"
+
+namespace tsd::transport {
+
+void check_model_reach(const std::string& model, double sle_m, const TransportConfig& config,
+                       double lmax_m) {
+  const bool pursuing = config.pursuit.on();
+  const double reach = pursuing ? config.pursuit.lookahead_m : lmax_m;
+  if (sle_m >= 2 * reach - 1e-9) return;
+  throw Error(ErrorKind::kUsage, pursuing ? "--lookahead" : "--lmax",
+              fmt::format("{} need{} a model trained in an SLE of at least {:g} m (2 × {}); {} "
+                          "was trained in {:g} m and never saw such distances",
+                          pursuing ? fmt::format("a goal {:g} m ahead", reach)
+                                   : fmt::format("{:g} m legs", reach),
+                          pursuing ? "s" : "", 2 * reach,
+                          pursuing ? "the lookahead"
+                                   : "L_max^w; with --lookahead 0 the model is shown each sub-goal",
+                          model, sle_m));
+}
+
+RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
+                        const planning::Endpoints& ends, bool paper_else_auto) {
+  RunRoute out{planning::plan_route(map, config, ends), config, std::nullopt};
+  if (!paper_else_auto || out.plan.failure != planning::PlanFailure::kMidpointGraphDisconnected) {
+    return out;
+  }
+  planning::PlannerConfig fallback = config;
+  fallback.method = planning::Method::kAuto;
+  planning::PlanResult second = planning::plan_route(map, fallback, ends);
+  if (!second.ok()) return out;
+  out.fell_back = out.plan.message.substr(0, out.plan.message.find(';'));
+  out.plan = std::move(second);
+  out.config = fallback;
+  return out;
+}
+
+Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal) {
+  auto shared = std::make_shared<const geometry::Map>(map);
+  return [shared, config, goal](Vec2 pallet) -> std::optional<std::vector<Vec2>> {
+    const planning::Endpoints from{pallet, goal};
+    for (const double clearance : {config.clearance_m, planning::kPalletHalfDiagonal}) {
+      planning::PlannerConfig c = config;
+      c.clearance_m = std::min(c.clearance_m, clearance);
+      try {
+        const planning::PlanResult r = planning::plan_route(*shared, c, from);
+        if (r.ok()) return r.route.subgoals;
+      } catch (const Error&) {
+        // The pallet is off the free space it can be planned in: keep the old sub-goals.
+      }
+    }
+    return std::nullopt;
+  };
+}
+
+}  // namespace tsd::transport
