@@ -2,30 +2,19 @@
 // or evaluates one (CONTRACTS.md).
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <iostream>
 
 #include "app_common.hpp"
+#include "train_progress.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/core/rate.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
-
-namespace {
-
-/// One line per measured unit, logged as it ends (so a run in the background shows its course).
-std::string unit_line(const tsd::learning::UnitRecord& u) {
-  return fmt::format(
-      "unit {}: {} episodes, success {:.2f}{}, ε {:.2f}, loss {:.4f}\n", u.unit, u.episodes,
-      u.success_rate,
-      u.confirm_rate < 0 ? std::string() : fmt::format(" (confirmation {:.3f})", u.confirm_rate),
-      u.epsilon, u.mean_loss);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace tsd;
@@ -202,26 +191,12 @@ int main(int argc, char** argv) {
     req.command = command;
     req.threads = threads;
     req.world = world;
-    const bool bar = !quiet && ::isatty(2);
-    const auto progress = [bar, quiet](const learning::TrainProgress& p) {
-      if (p.unit_done != nullptr) {
-        if (!quiet) std::cerr << (bar ? "\n" : "") << unit_line(*p.unit_done);
-        return;
-      }
-      if (!bar || p.episode % 5 != 0) return;
-      const double left = p.elapsed_s / static_cast<double>(p.episode) *
-                          static_cast<double>(p.max_episodes - p.episode);
-      std::cerr << fmt::format(
-          "\repisode {}/{} | success {} | ε {:.2f} | loss {:.4f} | {:.0f} steps/s | {:.0f} s, ≤ "
-          "{:.0f} s left   ",
-          p.episode, p.max_episodes,
-          p.last_success < 0 ? std::string("-") : fmt::format("{:.2f}", p.last_success), p.epsilon,
-          p.recent_loss, static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9),
-          p.elapsed_s, left);
-    };
+    const auto progress = tsd::apps::train_progress(quiet);
     if (!quiet && resume.empty()) {
-      std::cerr << "tsdtrain: config " << training::config_json(training::resolved_config(req))
-                << '\n';
+      const std::vector<std::string> changes = training::config_changes(req);
+      std::cerr << fmt::format("tsdtrain: preset {}{}{}; every field in model.json's \"config\"\n",
+                               preset,
+                               changes.empty() ? "" : ", changed: ", fmt::join(changes, ", "));
     }
     training::SleTrainingOutcome out;
     if (!resume.empty()) {
@@ -237,7 +212,7 @@ int main(int argc, char** argv) {
     } else {
       out = training::train_in_sle(req, progress);
     }
-    if (bar) std::cerr << '\n';
+    if (!quiet && ::isatty(2)) std::cerr << "\r\x1b[K";  // the progress line goes
     if (!quiet) {
       // A course run measures, and evaluates, on the SLE and its courses together.
       std::cerr << fmt::format("{}: best unit {} ({:.2f}); fresh evaluation {}/{}{}; {:.0f} s\n",

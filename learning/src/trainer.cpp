@@ -267,10 +267,47 @@ void Trainer::start_from(const MlpParams& params) {
   average_.params() = params;
 }
 
+const char* train_phase_name(TrainPhase phase) {
+  switch (phase) {
+    case TrainPhase::kDemonstrations:
+      return "demonstrations";
+    case TrainPhase::kPretraining:
+      return "pre-training";
+    case TrainPhase::kEpisodes:
+      return "episodes";
+    case TrainPhase::kMeasuring:
+      return "measuring";
+    case TrainPhase::kEvaluation:
+      return "evaluation";
+  }
+  return "";
+}
+
+void Trainer::report_phase(TrainPhase phase, long done, long total, int unit) const {
+  if (!on_progress_) return;
+  TrainProgress p;
+  p.phase = phase;
+  p.phase_done = done;
+  p.phase_total = total;
+  p.unit = unit;
+  p.max_units = config_.max_units;
+  p.unit_episodes = config_.unit_episodes;
+  p.episode = episode_;
+  p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
+  p.env_steps = env_steps_;
+  p.elapsed_s = elapsed_s_;
+  on_progress_(p);
+}
+
 void Trainer::prepare() {
+  if (config_.demo_episodes > 0 && demonstrator_.act) {
+    report_phase(TrainPhase::kDemonstrations, 0, config_.demo_episodes, 0);
+  }
   result_.demo_transitions = collect_demonstrations();
   // DQfD's pre-training: learn from the demonstrations alone first.
-  for (int i = 0; i < config_.pretrain_updates && demos_.size() > 0; ++i) {
+  const long pretrain = demos_.size() > 0 ? config_.pretrain_updates : 0;
+  for (long i = 0; i < pretrain; ++i) {
+    if (i % 100 == 0) report_phase(TrainPhase::kPretraining, i, pretrain, 0);
     update(batch_);
     if ((i + 1) % 400 == 0) dqn_.sync_target();
   }
@@ -387,6 +424,8 @@ const UnitRecord& Trainer::measure_unit(int unit, double mean_loss) {
       evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
   rec.pooled_rate = rec.success_rate;
   if (rec.success_rate >= config_.success_threshold && config_.confirm_episodes > 0) {
+    report_phase(TrainPhase::kMeasuring, config_.test_episodes,
+                 config_.test_episodes + config_.confirm_episodes, unit);
     rec.confirm_rate =
         evaluate(config_.confirm_episodes,
                  eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
@@ -415,8 +454,12 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     return elapsed_before_s_ +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  on_progress_ = on_episode;
   const auto progress = [&](long episodes, float eps, double loss) {
     TrainProgress p;
+    p.unit = static_cast<int>(episodes > 0 ? (episodes - 1) / config_.unit_episodes + 1 : 1);
+    p.max_units = config_.max_units;
+    p.unit_episodes = config_.unit_episodes;
     p.episode = episodes;
     p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
     p.epsilon = eps;
@@ -441,6 +484,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
       if ((episode_ + 1) % config_.target_period_episodes == 0) dqn_.sync_target();  // line 26
       if (on_episode) on_episode(progress(episode_ + 1, eps, loss.mean()));
     }
+    report_phase(TrainPhase::kMeasuring, 0, config_.test_episodes, unit);
     const UnitRecord& rec = measure_unit(unit, loss.mean());  // lines 27–29
     if (on_episode) {
       TrainProgress p = progress(episode_, rec.epsilon, rec.mean_loss);
@@ -454,6 +498,7 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     if (stop && unit >= config_.min_units) break;
   }
   elapsed_s_ = elapsed();
+  on_progress_ = nullptr;
   return result_;
 }
 

@@ -99,7 +99,7 @@ check "--resume without a checkpoint: one line" one_line "no checkpoint"
 echo '{"object": {"mass_kg": 20}}' >"$T/world.json"
 timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/straight" --seed 3 --max-units 2 --threads 2 --world "$T/world.json" --set target_period_episodes=5 2>"$T/straight.err"
 check "model.json records the world" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["world"]["object"]["mass_kg"] == 20 else 1)' "$T/straight/model.json"
-check "the resolved config is logged at the start" grep -q '^tsdtrain: config {.*"unit_episodes":100,.*"max_units":2' "$T/straight.err"
+check "the preset and what was changed in it are logged at the start, on one short line" grep -qx 'tsdtrain: preset fast, changed: target_period_episodes=5, max_units=2; every field in model.json.s "config"' "$T/straight.err"
 check "model.json records a --set field in its config" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["config"]["target_period_episodes"] == 5 else 1)' "$T/straight/model.json"
 check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
 "$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --world "$T/world.json" --set target_period_episodes=5 --quiet & P=$!

@@ -126,6 +126,18 @@ std::string config_json(const learning::TrainConfig& c) {
   return j.dump();
 }
 
+std::vector<std::string> config_changes(const SleTrainingRequest& request) {
+  const nlohmann::ordered_json preset =
+      nlohmann::ordered_json::parse(config_json(learning::preset_named(request.preset)));
+  const nlohmann::ordered_json resolved =
+      nlohmann::ordered_json::parse(config_json(resolved_config(request)));
+  std::vector<std::string> out;
+  for (const auto& [name, value] : resolved.items()) {
+    if (preset.at(name) != value) out.push_back(name + "=" + value.dump());
+  }
+  return out;
+}
+
 namespace {
 
 /// Trains in `make_env`'s environments, keeps the best unit, evaluates it on fresh seeds and
@@ -189,7 +201,15 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
       sim::with_random_actions(greedy_policy(std::make_shared<const learning::Mlp>(best)),
                                act_epsilon),
       static_cast<std::size_t>(request.final_eval_episodes), evaluation_seed(request.seed), false,
-      request.threads);
+      request.threads, [&](std::size_t done, std::size_t total) {
+        if (!on_episode) return;
+        learning::TrainProgress p;
+        p.phase = learning::TrainPhase::kEvaluation;
+        p.phase_done = static_cast<long>(done);
+        p.phase_total = static_cast<long>(total);
+        p.elapsed_s = out.train_s;
+        on_episode(p);
+      });
 
   std::string csv =
       "unit,episodes,env_steps,updates,success_rate,confirm_rate,pooled_rate,epsilon,mean_loss\n";

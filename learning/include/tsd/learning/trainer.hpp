@@ -95,8 +95,28 @@ struct TrainResult {
   long takeovers = 0;  ///< times the demonstrator took over a stuck agent
 };
 
-/// Where training is, after each episode (for a progress bar).
+/// What a training run is doing, in Algorithm 1's order (and the final evaluation after it).
+enum class TrainPhase : std::uint8_t {
+  kDemonstrations,  ///< the expert's episodes collected (DQfD; presets with demo_episodes)
+  kPretraining,     ///< updates on the demonstrations alone
+  kEpisodes,        ///< lines 13–26: training episodes
+  kMeasuring,       ///< lines 27–29: the unit's test (and confirmation) episodes
+  kEvaluation,      ///< after training: the kept network on fresh episodes (training module)
+};
+/// "demonstrations", "pre-training", "episodes", "measuring", "evaluation".
+const char* train_phase_name(TrainPhase phase);
+
+/// Where training is: after each episode, at the start of every other phase and through it
+/// (for a progress line).
 struct TrainProgress {
+  TrainPhase phase = TrainPhase::kEpisodes;
+  /// Outside kEpisodes: how far into the phase (demonstrated episodes, updates or test
+  /// episodes) of how many; 0 of N at its start.
+  long phase_done = 0;
+  long phase_total = 0;
+  int unit = 0;           ///< the unit being trained or measured (1-based; 0 before the first)
+  int max_units = 0;      ///< the most it will run
+  int unit_episodes = 0;  ///< episodes per unit
   long episode = 0;       ///< episodes trained so far
   long max_episodes = 0;  ///< unit_episodes × max_units: the most it will run
   float epsilon = 0.0f;
@@ -171,6 +191,8 @@ class Trainer {
   // Algorithm 1's phases, in its order.
   /// Lines 9–11, and DQfD's demonstrations and pre-training when the preset asks.
   void prepare();
+  /// Tells on_progress_ (when set) of a phase other than kEpisodes.
+  void report_phase(TrainPhase phase, long done, long total, int unit) const;
   /// Lines 14–21: one episode, ε-greedy (the expert driving while it has taken over), every
   /// transition into D through `agent` (the expert's into the demonstrations through `expert`).
   void run_episode(float eps, detail::NStepWriter& agent, detail::NStepWriter& expert);
@@ -194,6 +216,8 @@ class Trainer {
   /// One gradient step (and the weight average's); returns the loss.
   double update(Batch& batch);
   /// The network that is measured and kept.
+  /// run()'s progress callback, for the phases it does not report itself.
+  std::function<void(const TrainProgress&)> on_progress_;
   const Mlp& measured() const;
   /// Whether the agent is stalled or looping: obs is within stuck_tolerance of one of the last
   /// stuck_window observations but the newest; `stalled` says whether it is also the newest's.

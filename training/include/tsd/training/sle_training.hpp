@@ -78,8 +78,11 @@ inline constexpr int kEndToEndSteps = 3000;
 
 /// The training configuration a request runs with: its preset, with its unit limit applied.
 learning::TrainConfig resolved_config(const SleTrainingRequest& request);
-/// Every field of `config`, as one JSON object (what tsdtrain logs at the start of a run).
+/// Every field of `config`, as one JSON object (model.json's "config").
 std::string config_json(const learning::TrainConfig& config);
+/// The fields of the request's resolved config that differ from its preset's (its --max-units
+/// and --set), as "name=value" in field order: what tsdtrain logs at the start of a run.
+std::vector<std::string> config_changes(const SleTrainingRequest& request);
 
 /// What happened, for the caller's summary.
 struct SleTrainingOutcome {
