@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       "goal");
   sle_opt->excludes(map_opt);
   app.add_option("--policy", policy_name, "random, scripted, or a model directory")->required();
-  app.add_option("--episodes", episodes, "number of episodes")
+  app.add_option("--trials,--episodes", episodes, "number of episodes (--episodes: the same)")
       ->required()
       ->check(CLI::Range(1, 1000000));
   tsd::apps::add_seed_flag(app, seed);

@@ -30,7 +30,9 @@ int merge_main(int argc, char** argv) {
   std::vector<std::string> files;
   std::string json_path = "-";
   app.add_option("FILES", files, "shard outputs (tsdtransport --shard I/N --json F)")->required();
-  app.add_option("--json", json_path, "write the merged summary here ('-' for stdout)")
+  app.add_option("--json", json_path,
+                 "write the merged summary to F instead of stdout (alone or '-': stdout)")
+      ->expected(0, 1)
       ->default_val(json_path);
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
     const auto [summary, info] = transport::merge_summaries(files);
@@ -119,7 +121,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--shard", shard_text, "run only the trials t with t mod N == I")
       ->default_val(shard_text);
-  app.add_option("--json", json_path, "write the summary JSON here ('-' for stdout)");
+  // As the other programs' --json (the JSON on stdout) when given alone; or into F.
+  app.add_option("--json", json_path,
+                 "print the summary JSON on stdout instead of the table, or write it to F")
+      ->expected(0, 1)
+      ->default_str("-");
   app.add_option("--svg", svg_path, "draw ten trials' trajectories here");
   app.add_option("--trajectories", trajectories_path, "write every pose of every trial (CSV)");
   std::string plan_only;

@@ -26,8 +26,8 @@ cp "$T/out" "$T/first"
 run --sle 6 --policy scripted --episodes 20 --seed 3 --json
 check "same seed, same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
   <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
-run --sle 6 --policy scripted --episodes 20 --seed 3 --threads 2 --json
-check "--threads 2: the same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
+run --sle 6 --policy scripted --trials 20 --seed 3 --threads 2 --json
+check "--trials (as --episodes) and --threads 2: the same summary apart from wall time" cmp -s <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/first") \
   <(sed 's/"wall_s":[^,]*,//; s/"steps_per_s":[^}]*//' "$T/out")
 run --sle 6 --policy scripted --episodes 2 --threads 0
 check "--threads 0: exit 64" is_rc 64

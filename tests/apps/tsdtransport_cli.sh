@@ -27,6 +27,11 @@ check "merged shards equal the single run" "$PY" -c '
 import json,sys; a,m=(json.load(open(f)) for f in sys.argv[1:])
 for d in (a,m): d.pop("wall_s"); d["run"].pop("shard")
 sys.exit(0 if a==m else 1)' "$T/a.json" "$T/m.json"
+# --json alone means what it means in every program: the JSON on stdout (here: no table).
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 1 --json
+check "--json alone: the summary JSON on stdout, the same trials" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"]==b["trial_results"] else 1)' "$T/a.json" "$T/out"
+run "$TSDT" merge "$T/s0.json" "$T/s1.json" --json
+check "merge --json alone: the merged summary on stdout" json_is 'd["trials"]==4' "$T/out"
 run "$TSDT" merge "$T/s0.json"
 check "merge with a shard missing: exit 65" is_rc 65
 check "merge with a shard missing: one line" one_line "in none of the files"
