@@ -24,7 +24,7 @@ add_executable(planning_tests
   planning/test_properties.cpp
   planning/test_writers.cpp)
 target_include_directories(planning_tests PRIVATE ${CMAKE_SOURCE_DIR}/planning/src)
-target_link_libraries(planning_tests PRIVATE tsd::planning nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(planning_tests PRIVATE tsd::planning nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
 target_compile_definitions(planning_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
 
 gtest_discover_tests(geometry_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_120})
@@ -36,7 +36,7 @@ add_test(NAME cli.tsdplan
 set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 
 add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_world_file.cpp)
-target_link_libraries(sim_tests PRIVATE tsd::sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE tsd::sim fmt::fmt GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds")
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 add_test(NAME cli.tsdsim

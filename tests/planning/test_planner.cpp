@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include "tsd/core/sha256.hpp"
+
 #include <cmath>
 
 #include "route_steps.hpp"
@@ -84,6 +88,25 @@ TEST(Planner, PaperMethodReportsTheGapOnTheGridMaze) {
   EXPECT_EQ(plan_failure_name(r.failure), "midpoint_graph_disconnected");
   EXPECT_NE(r.message.find("midpoint graph does not connect"), std::string::npos) << r.message;
   EXPECT_EQ(r.error_line().rfind("no feasible route: the paper's midpoint graph", 0), 0u);
+}
+
+// Golden digests of maps/maze.wkt's routes (every sub-goal, in hex floats) pin the planner
+// across versions (CGAL, GEOS, Boost.Graph, or a change of ours that moves any sub-goal by one
+// bit fails here). Printed by this test on Debian 12; when a change is meant, pin the new
+// digests and say why in its commit.
+TEST(Planner, GoldenRouteDigestsOnTheMaze) {
+  const auto map = shipped("maze");
+  for (const auto& [method, digest] :
+       {std::pair{Method::kAuto,
+                  "b1e97fbc87b1c1147cdf461bc264caf66ef59e9787e0a815cacf186e8dc32cb7"},
+        std::pair{Method::kPaper,
+                  "b82986b548e1cf0be6dc43f7cfa35457a4c9e702a1a1b5630ceb660e3fe9f713"}}) {
+    const PlanResult r = plan_route(map, with(method));
+    ASSERT_TRUE(r.ok()) << r.message;
+    std::string trace;
+    for (const Vec2 p : r.route.subgoals) trace += fmt::format("{:a} {:a}\n", p.x, p.y);
+    EXPECT_EQ(sha256_hex(trace), digest) << method_name(method) << ":\n" << trace;
+  }
 }
 
 TEST(Planner, IsDeterministic) {

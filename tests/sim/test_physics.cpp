@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include "tsd/core/sha256.hpp"
 #include "tsd/sim/push_world.hpp"
 
 using namespace tsd;
@@ -78,4 +81,21 @@ TEST(Physics, SameInputsSameTrajectory) {
     return h;
   };
   EXPECT_EQ(run(), run());
+}
+
+// A golden digest of one trajectory (every pose, in hex floats) pins the physics across
+// versions: a Box2D update, a change of compiler flags or of the world's constants that moves
+// any pose by one bit fails here (as Box2D's own determinism test pins one). The digest was
+// printed by this test on Debian 12 (Box2D 2.4.1, GCC 12, x86-64, -ffp-contract=off); when a
+// change is meant, pin the new one and say why in its commit.
+TEST(Physics, GoldenTrajectoryDigest) {
+  PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0.2}, 0.1}, Pose{{0, 0}, 0.3});
+  std::string trace;
+  for (int i = 0; i < 400; ++i) {
+    w.step(i % 3 ? 0.3 : -0.3, i % 5 ? 0.5 : -1.0);
+    trace += fmt::format("{:a} {:a} {:a} {:a} {:a} {:a}\n", w.robot().p.x, w.robot().p.y,
+                         w.robot().theta, w.pallet().p.x, w.pallet().p.y, w.pallet().theta);
+  }
+  EXPECT_EQ(sha256_hex(trace), "408799cff92dbef4b98587fea284c572e93542cbf8a0bed9b3377f74be6b1e49")
+      << trace.substr(trace.size() - 200);
 }
