@@ -33,7 +33,7 @@ gtest_discover_tests(planning_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 # The command-line contract: exit codes, error lines, output files (tests/apps/cli_tests.sh).
 add_test(NAME cli.tsdplan
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdplan_cli.sh $<TARGET_FILE:tsdplan> ${TSD_MAPS_DIR})
-set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
 add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_world_file.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim fmt::fmt GTest::gtest_main)
@@ -41,12 +41,15 @@ target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 add_test(NAME cli.tsdsim
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdsim_cli.sh $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR})
-set_tests_properties(cli.tsdsim PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+set_tests_properties(cli.tsdsim PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
 add_executable(learning_tests learning/test_cartpole.cpp learning/test_config_fields.cpp learning/test_kernels.cpp learning/test_mlp.cpp learning/test_dqn.cpp learning/test_trainer.cpp)
 target_include_directories(learning_tests PRIVATE ${CMAKE_SOURCE_DIR}/learning/src)
 target_link_libraries(learning_tests PRIVATE tsd::learning GTest::gtest_main)
-gtest_discover_tests(learning_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+# CartPole's 500,000-step budget is the learner's slow test (label slow; ctest -LE slow skips it).
+gtest_discover_tests(learning_tests TEST_FILTER -CartPole.* PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+gtest_discover_tests(learning_tests TEST_FILTER CartPole.*
+                     PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
 add_executable(modelio_tests modelio/test_model_dir.cpp)
 target_link_libraries(modelio_tests PRIVATE tsd::modelio GTest::gtest_main)
@@ -55,18 +58,21 @@ gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_120})
 add_executable(training_tests training/test_sle_training.cpp training/test_shipped_models.cpp)
 target_link_libraries(training_tests PRIVATE tsd::training nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(training_tests PRIVATE TSD_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-gtest_discover_tests(training_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_600})
+gtest_discover_tests(training_tests TEST_FILTER -SleTraining.*
+                     PROPERTIES TIMEOUT ${TSD_TIMEOUT_600})
+gtest_discover_tests(training_tests TEST_FILTER SleTraining.*
+                     PROPERTIES TIMEOUT ${TSD_TIMEOUT_600} LABELS slow)
 
 add_executable(make_test_model apps/make_test_model.cpp)
 target_link_libraries(make_test_model PRIVATE tsd::modelio)
 add_test(NAME cli.tsdtrain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
           $<TARGET_FILE:make_test_model>)
-set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT ${TSD_TIMEOUT_900})
+set_tests_properties(cli.tsdtrain PROPERTIES TIMEOUT ${TSD_TIMEOUT_900} LABELS slow)
 # SIGKILL at chosen points of a training run, then --resume: the same weights (cmp).
 add_test(NAME cli.kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/kill_resume.sh $<TARGET_FILE:tsdtrain>)
-set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT ${TSD_TIMEOUT_600})
+set_tests_properties(cli.kill_resume PROPERTIES TIMEOUT ${TSD_TIMEOUT_600} LABELS slow)
 
 add_executable(transport_tests transport/test_transport.cpp)
 target_link_libraries(transport_tests PRIVATE tsd::transport tsd::planning tsd::training
@@ -77,7 +83,7 @@ gtest_discover_tests(transport_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 add_test(NAME cli.tsdtransport
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtransport_cli.sh $<TARGET_FILE:tsdtransport>
           $<TARGET_FILE:make_test_model> ${TSD_MAPS_DIR})
-set_tests_properties(cli.tsdtransport PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+set_tests_properties(cli.tsdtransport PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
 add_executable(make_maps apps/make_maps.cpp)
 target_link_libraries(make_maps PRIVATE tsd::geometry)
@@ -87,7 +93,7 @@ add_test(NAME cli.warehouse
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/warehouse_cli.sh $<TARGET_FILE:make_warehouse>
           $<TARGET_FILE:tsdplan> $<TARGET_FILE:tsdtransport> $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR}
           ${CMAKE_SOURCE_DIR}/models)
-set_tests_properties(cli.warehouse PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
+set_tests_properties(cli.warehouse PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
 # docs/cli.md names every flag the programs' --help lists.
 add_test(NAME cli.docs
