@@ -8,6 +8,7 @@ add_library(tsd_sim
   src/scripted_pusher.cpp
   src/rollout.cpp
   src/rollout_report.cpp
+  src/tally.cpp
   src/bare_scene.cpp
   src/world_file.cpp)
 add_library(tsd::sim ALIAS tsd_sim)

@@ -59,7 +59,6 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
   const auto t0 = std::chrono::steady_clock::now();
   RolloutSummary s;
   s.seed = seed;
-  s.trials = episodes;
   s.episodes.resize(episodes);
   // Every other thread's environment is made before any episode runs: `env` changes (its goal
   // moves along a chain) once episodes run in it.
@@ -77,24 +76,10 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
   });
   // Totals in episode order, so they do not depend on which thread ran what.
   for (const EpisodeRecord& rec : s.episodes) {
-    s.control_steps += static_cast<std::uint64_t>(rec.steps);
-    if (rec.success) {
-      ++s.successes;
-      s.mean_object_distance_m += rec.object_distance_m;
-      s.mean_robot_distance_m += rec.robot_distance_m;
-      s.mean_time_s += rec.time_s;
-    } else {
-      ++s.failures[rec.ending];
-    }
+    s.add(rec.success, rec.ending, rec.steps, rec.object_distance_m, rec.robot_distance_m,
+          rec.time_s);
   }
-  if (s.successes > 0) {
-    const auto k = static_cast<double>(s.successes);
-    s.mean_object_distance_m /= k;
-    s.mean_robot_distance_m /= k;
-    s.mean_time_s /= k;
-  }
-  s.success_rate =
-      episodes > 0 ? static_cast<double>(s.successes) / static_cast<double>(episodes) : 0.0;
+  s.finish();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }

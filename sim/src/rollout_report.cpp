@@ -13,22 +13,7 @@ namespace tsd::sim {
 
 std::string summary_json(const RolloutSummary& s) {
   nlohmann::ordered_json j;
-  auto round6 = [](double v) { return std::round(v * 1e6) / 1e6; };
-  j["trials"] = s.trials;
-  j["successes"] = s.successes;
-  j["success_rate"] = round6(s.success_rate);
-  // Means over the successful episodes: none without one.
-  auto mean = [&](double v) {
-    return s.successes > 0 ? nlohmann::ordered_json(round6(v)) : nlohmann::ordered_json(nullptr);
-  };
-  j["mean_object_distance_m"] = mean(s.mean_object_distance_m);
-  j["mean_robot_distance_m"] = mean(s.mean_robot_distance_m);
-  j["mean_time_s"] = mean(s.mean_time_s);
-  j["failures"] = nlohmann::ordered_json::object();
-  for (const auto& [ending, n] : s.failures) j["failures"][std::string(ending_name(ending))] = n;
-  j["seed"] = s.seed;
-  j["wall_s"] = round6(s.wall_s);
-  j["control_steps"] = s.control_steps;
+  put_tally(s, j);
   j["steps_per_s"] =
       s.wall_s > 0 ? std::round(static_cast<double>(s.control_steps) / s.wall_s) : 0.0;
   return j.dump();

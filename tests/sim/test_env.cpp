@@ -371,3 +371,28 @@ TEST(Env, ABadCourseIsRefused) {
   c.course_fraction = 1.5;
   EXPECT_THROW(PushEnv::sle(12, c), Error);
 }
+
+// The one tally every summary is made of (tsdsim, tsdtrain --eval, tsdtransport).
+TEST(RunTally, MeansAreOverTheSuccessesAndFailuresByEnding) {
+  RunTally t;
+  t.add(true, Ending::kSuccess, 10, 2.0, 4.0, 20.0);
+  t.add(false, Ending::kStepLimit, 100, 9.0, 9.0, 99.0);
+  t.add(true, Ending::kSuccess, 30, 4.0, 8.0, 40.0);
+  t.add(false, Ending::kCollision, 5, 0.0, 0.0, 1.0);
+  t.finish();
+  EXPECT_EQ(t.trials, 4u);
+  EXPECT_EQ(t.successes, 2u);
+  EXPECT_EQ(t.success_rate, 0.5);
+  EXPECT_EQ(t.mean_object_distance_m, 3.0);
+  EXPECT_EQ(t.mean_robot_distance_m, 6.0);
+  EXPECT_EQ(t.mean_time_s, 30.0);
+  EXPECT_EQ(t.control_steps, 145u);
+  EXPECT_EQ(t.failures.at(Ending::kStepLimit), 1u);
+  EXPECT_EQ(t.failures.at(Ending::kCollision), 1u);
+  RolloutSummary none;
+  none.add(false, Ending::kStepLimit, 7, 1.0, 1.0, 1.0);
+  none.finish();
+  const std::string j = summary_json(none);
+  EXPECT_NE(j.find("\"mean_object_distance_m\":null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"failures\":{\"step_limit\":1}"), std::string::npos) << j;
+}

@@ -22,10 +22,6 @@ constexpr std::size_t kMaxSubgoalCount = 1'000'000;
 
 using Json = nlohmann::ordered_json;
 
-double round6(double v) {
-  return std::round(v * 1e6) / 1e6;
-}
-
 Json run_json(const RunInfo& r) {
   Json j;
   j["map"] = r.map;
@@ -41,7 +37,7 @@ Json run_json(const RunInfo& r) {
   j["trials_total"] = r.trials_total;
   j["shard"] = fmt::format("{}/{}", r.shard.index, r.shard.count);
   j["subgoals"] = r.subgoals;
-  j["route_length_m"] = round6(r.route_length_m);
+  j["route_length_m"] = sim::round6(r.route_length_m);
   return j;
 }
 
@@ -49,22 +45,12 @@ Json run_json(const RunInfo& r) {
 
 std::string summary_json(const TransportSummary& s, const RunInfo& info) {
   Json j;
-  j["trials"] = s.trials;
-  j["successes"] = s.successes;
-  j["success_rate"] = round6(s.success_rate);
-  // Means over the successful trials: none without one.
-  auto mean = [&](double v) { return s.successes > 0 ? Json(round6(v)) : Json(nullptr); };
-  j["mean_object_distance_m"] = mean(s.mean_object_distance_m);
-  j["mean_robot_distance_m"] = mean(s.mean_robot_distance_m);
+  sim::put_tally(s, j);
+  // Means over the successful trials, as the tally's: none without one.
+  auto mean = [&](double v) { return s.successes > 0 ? Json(sim::round6(v)) : Json(nullptr); };
   j["mean_robot_approach_m"] = mean(s.mean_robot_approach_m);
   j["mean_robot_still_m"] = mean(s.mean_robot_still_m);
-  j["mean_time_s"] = mean(s.mean_time_s);
-  j["failures"] = Json::object();
-  for (const auto& [ending, n] : s.failures) j["failures"][std::string(ending_name(ending))] = n;
-  j["seed"] = s.seed;
-  j["wall_s"] = round6(s.wall_s);
   j["recoveries"] = s.recoveries;
-  j["control_steps"] = s.control_steps;
   j["run"] = run_json(info);
   Json trials = Json::array();
   for (const TrialRecord& r : s.records) {

@@ -222,37 +222,26 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
 }
 
 void summarise(TransportSummary& s) {
-  s.trials = s.records.size();
-  s.successes = 0;
-  s.mean_object_distance_m = s.mean_robot_distance_m = s.mean_time_s = 0.0;
-  s.mean_robot_approach_m = s.mean_robot_still_m = 0.0;
-  s.failures.clear();
-  s.recoveries = 0;
-  s.control_steps = 0;
-  for (const TrialRecord& r : s.records) {
-    s.control_steps += static_cast<std::uint64_t>(r.steps);
+  std::vector<TrialRecord> records = std::move(s.records);
+  TransportSummary fresh;
+  fresh.seed = s.seed;
+  fresh.wall_s = s.wall_s;
+  s = std::move(fresh);
+  for (const TrialRecord& r : records) {
+    s.add(r.success, r.ending, r.steps, r.object_distance_m, r.robot_distance_m, r.time_s);
     s.recoveries += static_cast<std::size_t>(r.recoveries);
     if (r.success) {
-      ++s.successes;
-      s.mean_object_distance_m += r.object_distance_m;
-      s.mean_robot_distance_m += r.robot_distance_m;
       s.mean_robot_approach_m += r.robot_approach_m;
       s.mean_robot_still_m += r.robot_still_m;
-      s.mean_time_s += r.time_s;
-    } else {
-      ++s.failures[r.ending];
     }
   }
+  s.finish();
   if (s.successes > 0) {
     const auto n = static_cast<double>(s.successes);
-    s.mean_object_distance_m /= n;
-    s.mean_robot_distance_m /= n;
     s.mean_robot_approach_m /= n;
     s.mean_robot_still_m /= n;
-    s.mean_time_s /= n;
   }
-  s.success_rate =
-      s.trials > 0 ? static_cast<double>(s.successes) / static_cast<double>(s.trials) : 0.0;
+  s.records = std::move(records);
 }
 
 TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tsd/sim/push_env.hpp"
+#include "tsd/sim/tally.hpp"
 
 namespace tsd::sim {
 
@@ -31,18 +32,8 @@ struct EpisodeRecord {
   std::vector<Pose> pallet_path;
 };
 
-/// Many episodes. Distances and times are means over the successes, as in the paper's tables.
-struct RolloutSummary {
-  std::size_t trials = 0;
-  std::size_t successes = 0;
-  double success_rate = 0.0;
-  double mean_object_distance_m = 0.0;
-  double mean_robot_distance_m = 0.0;
-  double mean_time_s = 0.0;
-  std::map<Ending, std::size_t> failures;  ///< how the failures ended → count
-  std::uint64_t seed = 0;
-  double wall_s = 0.0;
-  std::uint64_t control_steps = 0;  ///< over all episodes
+/// Many episodes: the tally (means over the successes, as in the paper's tables), and each.
+struct RolloutSummary : RunTally {
   std::vector<EpisodeRecord> episodes;
 };
 
@@ -55,10 +46,9 @@ std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index);
 /// summary for any count; `policy` must then be safe to call from several threads (every policy
 /// here is).
 /// `on_episode(done, total)`, when set, hears of each episode done, one call at a time.
-RolloutSummary run_episodes(
-    PushEnv& env, const PolicyFactory& policy, std::size_t episodes, std::uint64_t seed,
-    bool keep_paths, int threads = 1,
-    const std::function<void(std::size_t, std::size_t)>& on_episode = {});
+RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& policy, std::size_t episodes,
+                            std::uint64_t seed, bool keep_paths, int threads = 1,
+                            const std::function<void(std::size_t, std::size_t)>& on_episode = {});
 
 /// `base` with, at each step, chance `epsilon` of a uniformly random action instead; the draws
 /// are seeded by the episode's seed, so a run stays reproducible whatever else runs.

@@ -97,21 +97,12 @@ struct Shard {
 /// Parses "I/N" (0 ≤ I < N); throws Error(kUsage) otherwise.
 Shard parse_shard(const std::string& text);
 
-/// Many trials. Distances and times are means over the successes, as in the paper's tables.
-struct TransportSummary {
-  std::size_t trials = 0;  ///< trials run (in this shard)
-  std::size_t successes = 0;
-  double success_rate = 0.0;
-  double mean_object_distance_m = 0.0;
-  double mean_robot_distance_m = 0.0;
+/// Many trials: the tally every run summarises (its trials: those of this shard), the robot's
+/// travel split as TrialRecord splits it (means over the successes), and each trial.
+struct TransportSummary : sim::RunTally {
   double mean_robot_approach_m = 0.0;
   double mean_robot_still_m = 0.0;
-  double mean_time_s = 0.0;
-  std::map<Ending, std::size_t> failures;  ///< how the failures ended → count
-  std::size_t recoveries = 0;                   ///< over every trial
-  std::uint64_t seed = 0;
-  double wall_s = 0.0;
-  std::uint64_t control_steps = 0;
+  std::size_t recoveries = 0;        ///< over every trial
   std::vector<TrialRecord> records;  ///< by trial index
 };
 
