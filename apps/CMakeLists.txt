@@ -11,6 +11,6 @@ target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim tsd::training fmt::
 add_executable(tsdtrain tsdtrain.cpp train_progress.cpp)
 target_link_libraries(tsdtrain PRIVATE tsd_app_common tsd::training fmt::fmt)
 
-add_executable(tsdtransport tsdtransport.cpp)
+add_executable(tsdtransport tsdtransport.cpp tsdtransport_cli.cpp)
 target_link_libraries(tsdtransport PRIVATE tsd_app_common tsd::planning tsd::training tsd::transport
                                            fmt::fmt)

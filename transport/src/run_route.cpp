@@ -10,7 +10,14 @@
 namespace tsd::transport {
 
 void check_model_reach(const std::string& model, double sle_m, const TransportConfig& config,
-                       double lmax_m) {
+                       double lmax_m, bool end_to_end) {
+  if (end_to_end) return;
+  if (sle_m == 0) {
+    throw Error(ErrorKind::kUsage, "--model",
+                model +
+                    " was trained end to end in a map, not in an SLE: run it with "
+                    "--end-to-end");
+  }
   const bool pursuing = config.pursuit.on();
   const double reach = pursuing ? config.pursuit.lookahead_m : lmax_m;
   if (sle_m >= 2 * reach - 1e-9) return;
@@ -39,6 +46,43 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
   out.plan = std::move(second);
   out.config = fallback;
   return out;
+}
+
+void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, bool keep_leg_steps,
+                     int end_to_end_steps) {
+  plan.lmax_m = 1e6;
+  plan.method = planning::Method::kAuto;
+  plan.turn_room_m = 0.0;
+  config.pursuit.lookahead_m = 0.0;
+  if (!keep_leg_steps) config.leg_step_limit = end_to_end_steps;
+}
+
+TransportTask task_along(const geometry::Map& map, const RunRoute& route,
+                         const sim::SimConfig& world, bool end_to_end) {
+  const planning::Route& r = route.plan.route;
+  TransportTask task;
+  task.env.sim = world;
+  task.workspace = r.workspace;
+  task.start = r.start;
+  task.subgoals = end_to_end ? std::vector<Vec2>{r.goal} : r.subgoals;
+  if (!end_to_end) task.replan = replanner(map, route.config, r.goal);
+  return task;
+}
+
+void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
+                  const std::string& method, const TransportConfig& config,
+                  std::size_t trials_total, Shard shard, bool end_to_end) {
+  info.map = map;
+  info.lmax_m = end_to_end ? 0.0 : route.config.lmax_m;
+  info.method = end_to_end ? "end-to-end" : method;
+  info.recovery = config.recovery;
+  info.pass_radius_m = config.pass_radius_m;
+  info.lookahead_m = config.pursuit.lookahead_m;
+  info.lookahead_gain = config.pursuit.on() ? config.pursuit.gain : 0.0;
+  info.trials_total = trials_total;
+  info.shard = shard;
+  info.subgoals = route.plan.route.subgoals.size();
+  info.route_length_m = route.plan.route.length_m;
 }
 
 Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal) {

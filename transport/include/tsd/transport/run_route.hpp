@@ -8,15 +8,18 @@
 
 #include "tsd/geometry/map.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/transport/report.hpp"
 #include "tsd/transport/transport.hpp"
 
 namespace tsd::transport {
 
-/// Throws Error(kUsage), naming --lookahead or --lmax, when a model trained in an SLE of side
-/// `sle_m` would be shown goals farther than half that side: the moving goal `lookahead` ahead
-/// when pursuing, else a sub-goal a leg (`lmax_m`) away. `model` names it in the message.
+/// Throws Error(kUsage) when a model does not suit the goals a run shows it: naming --model for
+/// one trained end to end in a map (`sle_m` 0) unless the run is `end_to_end`; naming
+/// --lookahead or --lmax when one trained in an SLE of side `sle_m` would be shown goals farther
+/// than half that side (the moving goal `lookahead` ahead when pursuing, else a sub-goal a leg,
+/// `lmax_m`, away). `model` names it in the message. Nothing to check end to end.
 void check_model_reach(const std::string& model, double sle_m, const TransportConfig& config,
-                       double lmax_m);
+                       double lmax_m, bool end_to_end = false);
 
 /// The route a run pushes and how it was planned.
 struct RunRoute {
@@ -30,6 +33,25 @@ struct RunRoute {
 /// again with auto, which is taken when it has a route. Errors as plan_route's, naming no file.
 RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
                         const planning::Endpoints& ends, bool paper_else_auto);
+
+/// The paper's Table 4 baseline (--end-to-end): one leg from the start straight to the goal
+/// (legs unlimited, method auto, no turn room: the planner only checks the endpoints), no route
+/// to pursue, and the end-to-end step limit unless `keep_leg_steps`.
+void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, bool keep_leg_steps,
+                     int end_to_end_steps);
+
+/// The task a run pushes along `route`: its walls, start and sub-goals (only the goal when
+/// `end_to_end`), the world, and recovery's re-planner (none end to end).
+TransportTask task_along(const geometry::Map& map, const RunRoute& route,
+                         const sim::SimConfig& world, bool end_to_end);
+
+/// Records in `info` (whose policy members the caller set) what the run does: the map as given,
+/// L_max (0 end to end), the method ("end-to-end" end to end), recovery, the pass radius, the
+/// lookahead (its gain only when pursuing), the trials of the whole run, the shard, and the
+/// route's sub-goal count and length.
+void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
+                  const std::string& method, const TransportConfig& config,
+                  std::size_t trials_total, Shard shard, bool end_to_end);
 
 /// Recovery's re-planner: from where the pallet is to `goal` with `config`, or, when the pallet
 /// is too near a wall for that clearance, with the pallet's bare half-diagonal; none when
