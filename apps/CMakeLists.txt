@@ -8,7 +8,7 @@ target_link_libraries(tsdplan PRIVATE tsd_app_common tsd::planning)
 add_executable(tsdsim tsdsim.cpp)
 target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim tsd::training fmt::fmt)
 
-add_executable(tsdtrain tsdtrain.cpp train_progress.cpp)
+add_executable(tsdtrain tsdtrain.cpp tsdtrain_cli.cpp train_progress.cpp)
 target_link_libraries(tsdtrain PRIVATE tsd_app_common tsd::training fmt::fmt)
 
 add_executable(tsdtransport tsdtransport.cpp tsdtransport_cli.cpp)

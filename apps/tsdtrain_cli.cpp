@@ -1,0 +1,101 @@
+#include "tsdtrain_cli.hpp"
+
+#include "app_common.hpp"
+#include "tsd/core/error.hpp"
+#include "tsd/sim/sim_config.hpp"
+
+namespace tsd::apps {
+
+void add_train_flags(CLI::App& app, TrainArgs& a) {
+  app.add_option("--sle", a.sle, "side of the square SLE, m (with --eval: the model's own)")
+      ->check(CLI::Range(3.0, 100.0));
+  app.add_option("--out", a.out_dir, "the model directory to write");
+  a.preset_opt = app.add_option("--preset", a.preset,
+                                "paper (Table 2), fast (ours, learns from the scripted pusher's "
+                                "demonstrations) or rl (ours, reinforcement learning alone)")
+                     ->check(CLI::IsMember({"paper", "fast", "rl"}))
+                     ->capture_default_str();
+  app.add_option("--goal-chain", a.goal_chain,
+                 "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
+                 "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
+      ->check(CLI::Range(1, 100));
+  a.start_gap_opt =
+      app.add_option("--start-gap", a.start_gap,
+                     "least gap between the pallet and the walls at an episode's start, m "
+                     "(0.05: every start, as tsdsim --start-gap)")
+          ->default_val(a.start_gap)
+          ->check(CLI::Range(0.05, 10.0));
+  a.fraction_opt = tsd::apps::add_course_flags(app, a.courses, a.course_fraction);
+  app.add_option("--init", a.init_model,
+                 "ours: start from this model directory's network instead of at random (its "
+                 "layers must be the preset's)");
+  app.add_option("--set", a.overrides,
+                 "NAME=VALUE: change one training field of the preset (names as model.json's "
+                 "\"config\"); repeatable");
+  tsd::apps::add_seed_flag(app, a.seed);
+  app.add_option("--threads", a.threads,
+                 "threads for the learner, demonstrations and measurements, or for --eval's "
+                 "episodes (results never depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--resume", a.resume, "continue from a checkpoint directory");
+  app.add_option("--eval", a.eval_dir, "evaluate this model directory instead of training");
+  app.add_option("--trials", a.trials, "episodes for --eval")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_flag("--json", a.json, "print the summary JSON on stdout");
+  app.add_flag("--quiet", a.quiet, "no progress output");
+  app.add_option("--map", a.map_path, "a map, for --end-to-end");
+  app.add_option("--max-units", a.max_units,
+                 "train at most this many units (default: the preset's)")
+      ->check(CLI::Range(1, 100000));
+  app.add_flag("--end-to-end", a.end_to_end,
+               "train directly in a map towards its goal (the paper's Table 4)");
+  tsd::apps::add_act_epsilon_flag(app, a.act_epsilon);
+  app.add_option("--world", a.world_path,
+                 "the robot and the object, a JSON world file (docs/world.md; default: the "
+                 "TurtleBot3 waffle and the 1.2 x 0.8 m pallet), recorded in model.json");
+}
+
+void check_train_flags(const TrainArgs& a) {
+  if (!a.resume.empty() &&
+      (a.sle > 0 || !a.out_dir.empty() || !a.map_path.empty() || a.end_to_end ||
+       !a.eval_dir.empty() || !a.world_path.empty() || !a.overrides.empty() || a.goal_chain != 1 ||
+       a.courses != 0 || a.fraction_opt->count() > 0 || a.start_gap_opt->count() > 0 ||
+       !a.init_model.empty() || a.preset_opt->count() > 0 || a.max_units > 0)) {
+    throw Error(ErrorKind::kUsage, "--resume",
+                "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
+                "--map, --world, --preset, --max-units, --set, --goal-chain, --start-gap, "
+                "--courses, --init or --eval with it");
+  }
+  if (a.resume.empty() && a.end_to_end != !a.map_path.empty()) {
+    throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
+  }
+  if (a.end_to_end && a.goal_chain != 1) {
+    throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
+  }
+  if (a.end_to_end && a.start_gap_opt->count() > 0) {
+    throw Error(ErrorKind::kUsage, "--start-gap", "is for the SLE, not --end-to-end");
+  }
+  if (a.end_to_end && a.courses != 0) {
+    throw Error(ErrorKind::kUsage, "--courses", "trains beside the SLE, not --end-to-end");
+  }
+  if (a.fraction_opt->count() > 0 && a.courses == 0) {
+    throw Error(ErrorKind::kUsage, "--course-fraction", "goes with --courses N");
+  }
+  if (a.end_to_end && (a.sle > 0 || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage, "--end-to-end",
+                "trains in a map: no --sle; evaluate with tsdtransport --end-to-end");
+  }
+  if (!a.eval_dir.empty() &&
+      (!a.overrides.empty() || a.preset_opt->count() > 0 || !a.init_model.empty())) {
+    throw Error(ErrorKind::kUsage, "--eval",
+                "evaluates a model as it is: --set, --preset and --init are for training");
+  }
+  if (a.act_epsilon >= 0 && a.eval_dir.empty()) {
+    throw Error(ErrorKind::kUsage, "--act-epsilon",
+                "goes with --eval (training acts as its preset says)");
+  }
+}
+
+}  // namespace tsd::apps
