@@ -16,7 +16,8 @@ void run(const std::vector<std::string>& parts) {
   } catch (const tsd::Error& e) {
     if (e.kind() == tsd::ErrorKind::kInternal) throw;
   }
-  tsd::fuzz::checkpoint_trainer().restore(parts[1]);
+  tsd::learning::Trainer trainer = tsd::fuzz::checkpoint_trainer();
+  trainer.restore(parts[1]);
 }
 
 }  // namespace

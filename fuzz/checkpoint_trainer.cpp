@@ -37,9 +37,8 @@ learning::Trainer make_trainer() {
 
 }  // namespace
 
-learning::Trainer& checkpoint_trainer() {
-  static learning::Trainer trainer = make_trainer();
-  return trainer;
+learning::Trainer checkpoint_trainer() {
+  return make_trainer();
 }
 
 std::string checkpoint_seed() {

@@ -9,8 +9,9 @@
 
 namespace tsd::fuzz {
 
-/// The trainer (built once).
-learning::Trainer& checkpoint_trainer();
+/// A fresh trainer of that run, as `tsdtrain --resume` builds one before restoring (so no
+/// input's outcome depends on the inputs before it).
+learning::Trainer checkpoint_trainer();
 /// A real checkpoint.json and checkpoint.tsd of checkpoint_trainer()'s run after one unit,
 /// joined by kSeparator: the checkpoint target's seed input.
 std::string checkpoint_seed();

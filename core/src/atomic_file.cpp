@@ -159,23 +159,25 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   write_files_atomic({{path, std::string(content)}});
 }
 
-int remove_stale_temporaries(const std::string& dir) {
+int remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names) {
   int removed = 0;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const std::size_t at = name.rfind(".tmp");
-    if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 4 >= name.size() ||
-        name.find_first_not_of("0123456789", at + 4) != std::string::npos ||
-        !entry.is_regular_file(ec)) {
-      continue;
+    const std::string file = entry.path().filename().string();
+    for (const std::string& name : names) {
+      const std::string lead = "." + name + ".tmp";
+      if (file.size() <= lead.size() || file.compare(0, lead.size(), lead) != 0 ||
+          file.find_first_not_of("0123456789", lead.size()) != std::string::npos ||
+          !entry.is_regular_file(ec)) {
+        continue;
+      }
+      const long pid = std::atol(file.c_str() + lead.size());
+      if (pid <= 0 || pid == ::getpid() ||
+          (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) {
+        continue;  // its process is running (or may be: not ours to judge)
+      }
+      if (std::filesystem::remove(entry.path(), ec)) ++removed;
     }
-    const long pid = std::atol(name.c_str() + at + 4);
-    if (pid <= 0 || pid == ::getpid() ||
-        (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) {
-      continue;  // its process is running (or may be: not ours to judge)
-    }
-    if (std::filesystem::remove(entry.path(), ec)) ++removed;
   }
   return removed;
 }

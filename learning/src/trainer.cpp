@@ -455,6 +455,10 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   on_progress_ = on_episode;
+  struct Forget {  // the caller's callback is not kept past run(), however it ends
+    std::function<void(const TrainProgress&)>& f;
+    ~Forget() { f = nullptr; }
+  } forget{on_progress_};
   const auto progress = [&](long episodes, float eps, double loss) {
     TrainProgress p;
     p.unit = static_cast<int>(episodes > 0 ? (episodes - 1) / config_.unit_episodes + 1 : 1);
@@ -498,7 +502,6 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     if (stop && unit >= config_.min_units) break;
   }
   elapsed_s_ = elapsed();
-  on_progress_ = nullptr;
   return result_;
 }
 

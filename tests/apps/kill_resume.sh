@@ -52,12 +52,20 @@ for point in stage:1 rename:1 rename:2 stage:3 rename:3 rename:4 rename:5 rename
   dir=$T/k_${point/:/_}
   (TSD_TEST_KILL=$point train "$dir") 2>/dev/null; rc=$?  # (bash's "Killed" line not shown)
   check "killed at $point: by SIGKILL (exit 137, got $rc)" test "$rc" -eq 137 || continue
-  case $point in
-    rename:2 | rename:4)  # between a checkpoint's two files: the new checkpoint.tsd, the run's json
-      check "killed at $point: checkpoint.tsd is the new one, renamed" test -f "$dir/checkpoint.tsd" ;;
-  esac
+  # What the kill left, to compare below.
+  cp "$dir/checkpoint.tsd" "$T/ckpt_${point/:/_}" 2>/dev/null
   finish_and_compare "killed at $point" "$dir"
 done
+# Between a checkpoint's two files (rename:2, rename:4) the new checkpoint.tsd is in place:
+# the same state as when both files are (rename:3, rename:5: the next write not begun). Every
+# byte the same but the wall time trained so far (a double at bytes 37-44, after the magic,
+# seed, started flag, next unit, episode and step counts: learning/src/trainer.cpp).
+same_state() { cmp -s -n 37 "$1" "$2" && cmp -s -i 45 "$1" "$2"; }
+check "killed between unit 1's two files: its checkpoint.tsd is unit 1's" same_state "$T/ckpt_rename_2" "$T/ckpt_rename_3"
+check "killed between unit 2's two files: its checkpoint.tsd is unit 2's" same_state "$T/ckpt_rename_4" "$T/ckpt_rename_5"
+check "unit 2's checkpoint is not unit 1's" test -s "$T/ckpt_rename_4" -a -s "$T/ckpt_rename_3"
+check "unit 2's checkpoint is not unit 1's (its state)" sh -c "! cmp -s -n 37 '$T/ckpt_rename_3' '$T/ckpt_rename_4'"
+check "killed before any rename: no checkpoint" test ! -e "$T/ckpt_rename_1"
 
 # Killed again while resuming (at the resumed run's first checkpoint rename), then resumed.
 dir=$T/twice
@@ -67,11 +75,13 @@ rc=$?
 check "killed while resuming: by SIGKILL (exit 137, got $rc)" test "$rc" -eq 137
 finish_and_compare "killed, resumed, killed again" "$dir"
 
-# An unplanned moment: SIGKILL from outside once the first checkpoint is there.
+# An unplanned moment: SIGKILL from outside once the first checkpoint is there (tsdtrain itself
+# in the background, not under timeout, so that $! is its PID).
 dir=$T/outside
-timeout "$LIMIT" "$TSDTRAIN" "${ARGS[@]}" --out "$dir" 2>>"$T/log" & P=$!
+"$TSDTRAIN" "${ARGS[@]}" --out "$dir" 2>>"$T/log" & P=$!
 for _ in $(seq 3000); do [ -f "$dir/checkpoint.json" ] && break; sleep 0.01; done
-kill -KILL "$P" 2>/dev/null; wait "$P" 2>/dev/null
+kill -KILL "$P" 2>/dev/null; wait "$P" 2>/dev/null; rc=$?
+check "killed from outside: by SIGKILL (exit 137, got $rc)" test "$rc" -eq 137
 finish_and_compare "killed from outside" "$dir"
 
 echo "kill_resume: $pass passed, $fail failed"

@@ -2,12 +2,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <vector>
 
 #include "temp_dir.hpp"
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/json_int.hpp"
 #include "tsd/core/sha256.hpp"
 #include "tsd/modelio/model_dir.hpp"
 
@@ -191,4 +194,20 @@ TEST(ModelDir, WeightsChecksumIsRecordedAndChecked) {
   write_file_atomic(dir + "/model.json", edited);
   EXPECT_EQ(load_error(dir), ErrorKind::kInvalidData);
   std::filesystem::remove_all(dir);
+}
+
+// json_int's range holds for any integer type and any JSON value, including one made in code
+// (stored as a signed integer, which once skipped the upper bound for types narrower than 64).
+TEST(JsonInt, TheRangeHoldsForEveryType) {
+  const nlohmann::json big = std::int64_t{1'000'000};
+  EXPECT_THROW(json_int<int>(big, "n", 1, 10, "f"), Error);
+  EXPECT_THROW(json_int<int>(nlohmann::json(-5), "n", 0, 10, "f"), Error);
+  EXPECT_THROW(json_int<std::size_t>(nlohmann::json(-1), "n", 0, 10, "f"), Error);
+  EXPECT_THROW(json_int<int>(nlohmann::json(std::uint64_t{1} << 40), "n", 0, 1 << 30, "f"), Error);
+  EXPECT_THROW(json_int<std::uint64_t>(nlohmann::json(18446744073709551616.0), "n", 0,
+                                       std::numeric_limits<std::uint64_t>::max(), "f"),
+               Error);
+  EXPECT_EQ(json_int<int>(nlohmann::json(7), "n", 1, 10, "f"), 7);
+  EXPECT_EQ(json_int<int>(nlohmann::json(std::int64_t{-3}), "n", -5, 10, "f"), -3);
+  EXPECT_EQ(json_int<long>(nlohmann::json(4.0), "n", 0, 10, "f"), 4);
 }

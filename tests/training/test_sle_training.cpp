@@ -155,6 +155,11 @@ TEST(Checkpoint, RecordNumbersAreRangeChecked) {
       // 2^64 is above the largest uint64 though double(UINT64_MAX) rounds to it.
       {R"("seed": 18446744073709551616.0)", "seed must be an integer"},
       {R"("seed": -1)", "seed must be an integer"},
+      // What a run would refuse as a flag is corrupt data in a checkpoint (exit 65, not 64).
+      {R"("preset": "turbo")", "corrupt: "},
+      {R"("goal_chain": 2, "courses": {"count": 3, "fraction": 0.5, "min_legs": 0, "max_legs": 0,
+          "min_width_m": 2, "max_width_m": 3, "lmax_m": 2, "turn_room_m": 0})",
+       "corrupt: course legs"},
   };
   for (const auto& [field, message] : bad) {
     std::string text = good;

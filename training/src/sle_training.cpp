@@ -181,7 +181,9 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
       init_record.empty() ? std::string() : "\"init\":" + init_record + ",";
   if (request.resume) trainer.restore(read_file(ckpt));
   std::filesystem::create_directories(dir);
-  remove_stale_temporaries(dir.string());  // of a run killed while writing a checkpoint
+  // Of a run killed while writing its checkpoint or the model.
+  remove_stale_temporaries(dir.string(), {kCheckpointFile, kCheckpointInfo, "weights.safetensors",
+                                          "model.json", "training.csv"});
   // After every unit: the checkpoint, and what run it belongs to.
   auto save_checkpoint = [&](const learning::Trainer& t) {
     write_files_atomic(
@@ -328,6 +330,16 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
     }
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, source, std::string("corrupt: ") + e.what());
+  }
+  // What a run checks of its flags, checked here as the record's: a bad value is corrupt data.
+  try {
+    if (req.courses.count > 0) req.courses.validate();
+    (void)resolved_config(req);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kUsage) throw;
+    throw Error(
+        ErrorKind::kInvalidData, source,
+        fmt::format("corrupt: {}{}{}", e.subject(), e.subject().empty() ? "" : ": ", e.what()));
   }
   return out;
 }

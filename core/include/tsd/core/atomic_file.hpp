@@ -19,10 +19,10 @@ void write_files_atomic(const std::vector<OutputFile>& files);
 /// write_files_atomic for one file.
 void write_file_atomic(const std::string& path, std::string_view content);
 
-/// Removes from `dir` the temporary files write_files_atomic left there in processes that are no
-/// longer running (".NAME.tmpPID", a process killed mid-write); returns how many. Never touches
-/// another file, or a live process's temporaries.
-int remove_stale_temporaries(const std::string& dir);
+/// Removes from `dir` the temporary files write_files_atomic left beside the outputs `names`
+/// (".NAME.tmpPID") in processes of this host that are no longer running (killed mid-write);
+/// returns how many. Never touches another file, or a live process's temporaries.
+int remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names);
 
 /// The most read_file reads unless told otherwise: 1 GiB.
 inline constexpr std::uint64_t kMaxReadBytes = std::uint64_t{1} << 30;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "tsd/core/error.hpp"
 
@@ -24,18 +25,12 @@ Int json_int(const Json& v, const std::string& what, Int lo, Int hi, const std::
   };
   if (v.is_number_unsigned()) {
     const auto u = v.template get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi) || (lo > 0 && u < static_cast<std::uint64_t>(lo))) {
-      throw refuse(std::to_string(u));
-    }
+    if (std::cmp_less(u, lo) || std::cmp_greater(u, hi)) throw refuse(std::to_string(u));
     return static_cast<Int>(u);
   }
   if (v.is_number_integer()) {
     const auto i = v.template get<std::int64_t>();
-    if (i < static_cast<std::int64_t>(lo) ||
-        (hi <= static_cast<Int>(std::numeric_limits<std::int64_t>::max()) &&
-         i > static_cast<std::int64_t>(hi))) {
-      throw refuse(std::to_string(i));
-    }
+    if (std::cmp_less(i, lo) || std::cmp_greater(i, hi)) throw refuse(std::to_string(i));
     return static_cast<Int>(i);
   }
   if (v.is_number_float()) {

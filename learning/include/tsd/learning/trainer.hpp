@@ -216,8 +216,6 @@ class Trainer {
   /// One gradient step (and the weight average's); returns the loss.
   double update(Batch& batch);
   /// The network that is measured and kept.
-  /// run()'s progress callback, for the phases it does not report itself.
-  std::function<void(const TrainProgress&)> on_progress_;
   const Mlp& measured() const;
   /// Whether the agent is stalled or looping: obs is within stuck_tolerance of one of the last
   /// stuck_window observations but the newest; `stalled` says whether it is also the newest's.
@@ -227,6 +225,8 @@ class Trainer {
   /// The environment of thread `worker` (0: the one training runs in).
   TrainingEnv& env_of(int worker);
 
+  /// run()'s progress callback, for the phases it does not report itself.
+  std::function<void(const TrainProgress&)> on_progress_;
   TrainingEnvMaker make_env_;
   std::vector<TrainingEnv> envs_;  ///< one per thread, made when first needed
   Environment& env_;               ///< envs_[0]'s (it lives on the heap): where training runs
