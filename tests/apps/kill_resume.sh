@@ -79,7 +79,7 @@ finish_and_compare "killed, resumed, killed again" "$dir"
 # in the background, not under timeout, so that $! is its PID).
 dir=$T/outside
 "$TSDTRAIN" "${ARGS[@]}" --out "$dir" 2>>"$T/log" & P=$!
-for _ in $(seq 3000); do [ -f "$dir/checkpoint.json" ] && break; sleep 0.01; done
+for _ in $(seq $((3000 * ${TSD_TIMEOUT_SCALE:-1}))); do [ -f "$dir/checkpoint.json" ] && break; sleep 0.01; done
 kill -KILL "$P" 2>/dev/null; wait "$P" 2>/dev/null; rc=$?
 check "killed from outside: by SIGKILL (exit 137, got $rc)" test "$rc" -eq 137
 finish_and_compare "killed from outside" "$dir"

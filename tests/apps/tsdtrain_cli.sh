@@ -103,7 +103,7 @@ check "the preset and what was changed in it are logged at the start, on one sho
 check "model.json records a --set field in its config" "$PY" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["config"]["target_period_episodes"] == 5 else 1)' "$T/straight/model.json"
 check "each unit is logged" grep -q '^unit 1: 100 episodes, success ' "$T/straight.err"
 "$TSDTRAIN" --sle 4 --out "$T/cut" --seed 3 --max-units 2 --world "$T/world.json" --set target_period_episodes=5 --quiet & P=$!
-for _ in $(seq 1500); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
+for _ in $(seq $((1500 * ${TSD_TIMEOUT_SCALE:-1}))); do [ -f "$T/cut/checkpoint.tsd" ] && break; sleep 0.2; done
 kill "$P"; wait "$P" 2>/dev/null
 check "a checkpoint is written after a unit" test -f "$T/cut/checkpoint.tsd"
 cp -r "$T/cut" "$T/cut_corrupt"; head -c 1000 "$T/cut/checkpoint.tsd" >"$T/cut_corrupt/checkpoint.tsd"
