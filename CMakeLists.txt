@@ -7,16 +7,21 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Release keeps assert(), Eigen's and CGAL's checks (no NDEBUG): a broken invariant stops the
+# program instead of going on wrong. Measured (docs/performance.md, "Assertions"): no difference
+# beyond the machine's run-to-run noise.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No silent fusing of a * b + c: a product's rounding must not depend on whether the target has
 # FMA, so the same source gives the same bits on every CPU (the learner's kernels fuse where
 # they say so; docs/performance.md, "Vector units").
 add_compile_options(-ffp-contract=off)
-# GCC 12 warns falsely on std::string concatenation at -O3 (GCC bug 105329).
+# GCC 12 warns falsely on std::string concatenation at -O3 (GCC bug 105329), and, once fmt 9's
+# FMT_ASSERT is compiled in (no NDEBUG), on fmt's fill_t copy (-Wstringop-overflow, "writing 1
+# byte into a region of size 0", inlined from fmt/core.h).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow)
 endif()
 
 option(TSD_BUILD_TESTS "Build the GoogleTest suite" ON)
