@@ -21,10 +21,16 @@ namespace tsd {
 
 namespace {
 
+/// The start of the temporary file's name for an output named `filename`: ".NAME.tmp" (then the
+/// writing process's id).
+std::string temp_lead(const std::string& filename) {
+  return "." + filename + ".tmp";
+}
+
 std::filesystem::path temp_beside(const std::string& path) {
   const std::filesystem::path target(path);
   return target.parent_path() /
-         ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+         (temp_lead(target.filename().string()) + std::to_string(::getpid()));
 }
 
 /// Fault injection, for the test that kills tsdtrain mid-write (tests/apps/kill_resume.sh):
@@ -165,7 +171,7 @@ int remove_stale_temporaries(const std::string& dir, const std::vector<std::stri
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string file = entry.path().filename().string();
     for (const std::string& name : names) {
-      const std::string lead = "." + name + ".tmp";
+      const std::string lead = temp_lead(name);
       if (file.size() <= lead.size() || file.compare(0, lead.size(), lead) != 0 ||
           file.find_first_not_of("0123456789", lead.size()) != std::string::npos ||
           !entry.is_regular_file(ec)) {

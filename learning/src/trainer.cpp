@@ -283,19 +283,25 @@ const char* train_phase_name(TrainPhase phase) {
   return "";
 }
 
-void Trainer::report_phase(TrainPhase phase, long done, long total, int unit) const {
-  if (!on_progress_) return;
+TrainProgress Trainer::progress_now() const {
   TrainProgress p;
-  p.phase = phase;
-  p.phase_done = done;
-  p.phase_total = total;
-  p.unit = unit;
   p.max_units = config_.max_units;
   p.unit_episodes = config_.unit_episodes;
   p.episode = episode_;
   p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
+  p.last_success = result_.units.empty() ? -1.0 : result_.units.back().success_rate;
   p.env_steps = env_steps_;
   p.elapsed_s = elapsed_s_;
+  return p;
+}
+
+void Trainer::report_phase(TrainPhase phase, long done, long total, int unit) const {
+  if (!on_progress_) return;
+  TrainProgress p = progress_now();
+  p.phase = phase;
+  p.phase_done = done;
+  p.phase_total = total;
+  p.unit = unit;
   on_progress_(p);
 }
 
@@ -460,16 +466,11 @@ TrainResult Trainer::run(const std::function<void(const TrainProgress&)>& on_epi
     ~Forget() { f = nullptr; }
   } forget{on_progress_};
   const auto progress = [&](long episodes, float eps, double loss) {
-    TrainProgress p;
+    TrainProgress p = progress_now();
     p.unit = static_cast<int>(episodes > 0 ? (episodes - 1) / config_.unit_episodes + 1 : 1);
-    p.max_units = config_.max_units;
-    p.unit_episodes = config_.unit_episodes;
     p.episode = episodes;
-    p.max_episodes = static_cast<long>(config_.unit_episodes) * config_.max_units;
     p.epsilon = eps;
-    p.last_success = result_.units.empty() ? -1.0 : result_.units.back().success_rate;
     p.recent_loss = loss;
-    p.env_steps = env_steps_;
     p.elapsed_s = elapsed();
     return p;
   };

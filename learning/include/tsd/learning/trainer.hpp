@@ -191,6 +191,8 @@ class Trainer {
   // Algorithm 1's phases, in its order.
   /// Lines 9–11, and DQfD's demonstrations and pre-training when the preset asks.
   void prepare();
+  /// The progress fields the counters give (episode, limits, last success, steps, wall time).
+  TrainProgress progress_now() const;
   /// Tells on_progress_ (when set) of a phase other than kEpisodes.
   void report_phase(TrainPhase phase, long done, long total, int unit) const;
   /// Lines 14–21: one episode, ε-greedy (the expert driving while it has taken over), every
