@@ -15,6 +15,7 @@
 #include "tsd/core/version.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/geometry/occupancy_grid.hpp"
+#include "tsd/geometry/passage.hpp"
 
 namespace tsd::apps {
 
@@ -120,14 +121,8 @@ void warn_about_map(const std::string& program, const std::string& path, const g
       std::cerr << format_error_line(program, path, "warning: " + *w) << '\n';
     }
   }
-  const geometry::Box b = geometry::bounding_box(map);
-  if (const double span = std::max(b.max.x - b.min.x, b.max.y - b.min.y); span > 2000) {
-    std::cerr << format_error_line(
-                     program, path,
-                     fmt::format("warning: the map spans {:.1f} km; its coordinates are read as "
-                                 "metres (a plan in millimetres needs scaling by 0.001)",
-                                 span / 1000))
-              << '\n';
+  if (const auto w = geometry::units_warning(map)) {
+    std::cerr << format_error_line(program, path, "warning: " + *w) << '\n';
   }
 }
 

@@ -62,8 +62,8 @@ CLI::Option* add_course_flags(CLI::App& app, int& courses, double& fraction);
 void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid);
 
 /// Prints "program: path: warning: …" to stderr when `path` is a map.yaml that reads
-/// map_saver's unknown grey as free (geometry::unknown_grey_warning), and when `map` spans more
-/// than 2 km (a floor plan in millimetres read as metres).
+/// map_saver's unknown grey as free (geometry::unknown_grey_warning), and when `map`'s scale
+/// suggests its coordinates are not metres (geometry::units_warning).
 void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map);
 
 /// Reads `path` with `read` (its start and goal those of the flags) and, unless `quiet`,

@@ -8,6 +8,7 @@ add_library(tsd_geometry
   src/nearest.cpp
   src/split.cpp
   src/clearance.cpp
+  src/passage.cpp
   src/simplify.cpp
   src/geos_convert.cpp
   src/navmesh.cpp

@@ -152,6 +152,18 @@ echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 23000 0, 23000 4000, 0 4000, 0 0)), POINT
 run millimetres.wkt --json
 check "a map in millimetres: planned (exit 0)" is_rc 0
 check "a map in millimetres: one warning line" one_err_line "warning: the map spans 23.0 km"
+# the two 6 m rooms and their 3.6 m opening of the geometry tests, in decimetres
+echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 130 0, 130 60, 70 60, 70 36, 60 36, 60 60, 0 60, 0 0)), POINT(30 30), POINT(100 30))' >decimetres.wkt
+run decimetres.wkt --json
+check "a map in decimetres: planned (exit 0)" is_rc 0
+check "a map in decimetres: one warning line naming its passage of about 36 m" \
+  one_err_line "warning: the map's narrowest passage is 3"
+check "a map in decimetres: the warning says how to scale it" one_err_line "decimetres needs scaling by 0.1"
+for m in corridor simple_polygon complex_polygon maze maze_grid sle12 warehouse.yaml; do
+  case $m in *.yaml) f=$MAPS/$m ;; *) f=$MAPS/$m.wkt ;; esac
+  run "$f" --json
+  check "shipped map $m: planned without a warning (exit $RC)" test "$RC" -eq 0 -a ! -s "$T/stderr"
+done
 fail_case "--clearance 0 (the pallet would touch the walls)" 64 "--clearance: must be a positive number" room.wkt --start 3,3 --goal 17,17 --clearance 0
 run room.wkt --start 3,3 --goal 17,17 --clearance 0.1 --json
 check "--clearance 0.1: planned (exit 0)" is_rc 0
