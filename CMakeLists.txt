@@ -60,6 +60,7 @@ add_subdirectory(learning)
 add_subdirectory(modelio)
 add_subdirectory(training)
 add_subdirectory(transport)
+add_subdirectory(viewer)
 add_subdirectory(apps)
 add_subdirectory(maps/tools)
 

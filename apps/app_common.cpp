@@ -5,11 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <string_view>
 
 #include "tsd/core/error.hpp"
 #include "tsd/core/version.hpp"
@@ -113,6 +115,38 @@ void add_grid_flags(CLI::App& app, geometry::GridVectoriseConfig& grid) {
       ->default_val(grid.tolerance_m)
       ->check(CLI::NonNegativeNumber)
       ->group(group);
+}
+
+std::string command_line(const std::string& program, int argc, char** argv) {
+  std::string out = program;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+             std::string_view("-_./,:=+@%").find(c) != std::string_view::npos;
+    });
+    out += ' ';
+    if (plain) {
+      out += a;
+    } else {
+      out += '\'';
+      for (const char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      out += '\'';
+    }
+  }
+  return out;
+}
+
+void add_html_flags(CLI::App& app, std::string& path, std::string* trials) {
+  app.add_option("--html", path,
+                 "write a self-contained HTML page here (opens from disk: docs/viewer.md)");
+  if (trials != nullptr) {
+    app.add_option("--html-trials", *trials,
+                   "trials the page replays: auto (the first 3 successes and every failure or "
+                   "recovered trial among the first 200), all (of the first 200), or a list "
+                   "0,5,137; at most 40")
+        ->default_val(*trials);
+  }
 }
 
 void warn_about_map(const std::string& program, const std::string& path, const geometry::Map& map) {

@@ -22,6 +22,14 @@ namespace tsd::apps {
 int run_main(const std::string& program, CLI::App& app, int argc, char** argv,
              const std::function<int()>& body);
 
+/// The command as typed: `program` then argv[1..], each argument quoted for a POSIX shell when
+/// it needs it (what pages and logs record as "the run's command").
+std::string command_line(const std::string& program, int argc, char** argv);
+
+/// Adds --html FILE (storing into `path`) and, when `trials` is given, --html-trials
+/// auto|all|LIST (viewer::parse_trial_pick) storing into it.
+void add_html_flags(CLI::App& app, std::string& path, std::string* trials);
+
 /// Adds --version to `app` (prints "program version (commit)").
 void add_version_flag(CLI::App& app, const std::string& program);
 

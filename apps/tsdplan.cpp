@@ -1,5 +1,7 @@
 // tsdplan: a floor plan in, the task-space-decomposition sub-goal route out (CONTRACTS.md).
 
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "app_common.hpp"
@@ -8,6 +10,7 @@
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/planning/writers.hpp"
+#include "tsd/viewer/scenes.hpp"
 
 int main(int argc, char** argv) {
   using namespace tsd;
@@ -44,6 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--goal", goal_text, "goal X,Y, m (overrides the map's)");
   app.add_option("--geojson", geojson_path, "write the GeoJSON here ('-' for stdout)");
   app.add_option("--svg", svg_path, "write the SVG drawing here");
+  std::string html_path;
+  tsd::apps::add_html_flags(app, html_path, nullptr);
   app.add_option("--nav2-graph", nav2_path, "write a nav2 route-server graph here");
   app.add_option("--export-wkt", wkt_path, "write the map as tsd sees it (WKT) here");
   tsd::apps::add_grid_flags(app, read.grid);
@@ -90,9 +95,20 @@ int main(int argc, char** argv) {
     }
     if (!svg_path.empty()) outputs.emplace_back(svg_path, planning::route_to_svg(route));
     if (!nav2_path.empty()) outputs.emplace_back(nav2_path, planning::route_to_nav2_graph(route));
+    if (!html_path.empty()) {
+      const std::string line = fmt::format(
+          "{} sub-goals, {:.2f} m, {} method, L_max {:g} m, clearance {:.2f} m",
+          route.subgoals.size(), route.length_m, method, route.lmax_m, route.clearance_m);
+      outputs.emplace_back(
+          html_path,
+          viewer::page_html(viewer::plan_scene(
+              map, route,
+              {map_path + ": the route", tsd::apps::command_line(program, argc, argv), {line}})));
+    }
     if (json) {
       outputs.emplace_back("-", planning::route_summary_json(route, result.plan_ms) + "\n");
-    } else if (geojson_path.empty() && svg_path.empty() && nav2_path.empty() && wkt_path.empty()) {
+    } else if (geojson_path.empty() && svg_path.empty() && nav2_path.empty() && wkt_path.empty() &&
+               html_path.empty()) {
       outputs.emplace_back("-", planning::route_to_geojson(route));
     }
     write_files_atomic(outputs);

@@ -13,6 +13,7 @@
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
+#include "tsd/viewer/scenes.hpp"
 
 int main(int argc, char** argv) {
   using namespace tsd;
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool json = false;
   bool quiet = false;
-  std::string svg_path;
+  std::string svg_path, html_path, html_trials = "auto";
   auto* sle_opt = app.add_option("--sle", sle, "side of the square SLE, m (goal at its centre)")
                       ->check(CLI::Range(3.0, 100.0));
   auto* map_opt = app.add_option(
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   tsd::apps::add_seed_flag(app, seed);
   app.add_flag("--json", json, "print the summary JSON on stdout");
   app.add_option("--svg", svg_path, "draw the trajectories here");
+  tsd::apps::add_html_flags(app, html_path, &html_trials);
   app.add_flag("--quiet", quiet, "no progress output");
   int threads = 1;
   app.add_option("--threads", threads, "episodes on this many threads (results never depend on it)")
@@ -109,15 +111,28 @@ int main(int argc, char** argv) {
           sim::PushEnv::on_map(geometry::start_part(map, map_path), *map.start, *map.goal, config);
       where = map_path;
     }
+    const viewer::TrialPick pick = viewer::parse_trial_pick(html_trials);
+    viewer::check_listed(pick, episodes);
+    const bool html = !html_path.empty();
+    // The SVG draws every episode; the page only those it may show.
     const sim::RolloutSummary summary =
-        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty(), threads,
-                          tsd::apps::progress_line("episodes", quiet));
+        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty() || html, threads,
+                          tsd::apps::progress_line("episodes", quiet),
+                          svg_path.empty() ? viewer::kScanTrials : SIZE_MAX);
     std::vector<OutputFile> outputs;
     if (!svg_path.empty()) {
       const std::string title =
           fmt::format("{}: {} policy, {} episodes, {}/{} successes", where, policy_name, episodes,
                       summary.successes, summary.trials);
       outputs.emplace_back(svg_path, sim::trajectories_svg(*env, summary, title));
+    }
+    if (html) {
+      std::vector<std::string> lines = viewer::tally_lines(summary);
+      lines.insert(lines.begin(), fmt::format("{}, {} policy", where, policy_name));
+      outputs.emplace_back(html_path, viewer::page_html(viewer::sim_scene(
+                                          *env, summary, pick,
+                                          {fmt::format("{}: {} policy", where, policy_name),
+                                           tsd::apps::command_line(program, argc, argv), lines})));
     }
     if (json) outputs.emplace_back("-", sim::summary_json(summary) + "\n");
     write_files_atomic(outputs);

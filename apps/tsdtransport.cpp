@@ -18,6 +18,7 @@
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/run_route.hpp"
+#include "tsd/viewer/scenes.hpp"
 #include "tsdtransport_cli.hpp"
 
 using namespace tsd;
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
       throw Error(ErrorKind::kUsage, "--act-epsilon", "goes with --model");
     }
     const transport::Shard shard = transport::parse_shard(a.shard_text);
+    const viewer::TrialPick pick = viewer::parse_trial_pick(a.html_trials);
+    viewer::check_listed(pick, a.trials, shard.index, shard.count);
     const bool leg_steps_given = a.leg_steps_opt->count() > 0;
     a.config.recovery = !a.no_recovery;
     a.config.validate();  // before the model is read and the route planned
@@ -115,26 +118,14 @@ int main(int argc, char** argv) {
     const std::size_t draw_limit = shard.index + 10 * shard.count;
     const transport::TransportSummary summary = transport::run_trials(
         task, policy, a.config, a.trials, a.seed, a.threads, shard,
-        [&](std::size_t t) { return every_pose || (draw && t < draw_limit); },
+        [&](std::size_t t) {
+          return every_pose || (draw && t < draw_limit) ||
+                 (!a.html_path.empty() && viewer::may_show(pick, t, viewer::kScanTrials));
+        },
         tsd::apps::progress_line("trials", a.quiet));
 
-    std::vector<OutputFile> outputs;
-    if (draw) {
-      const std::string title =
-          fmt::format("{}: {}, L_max {:g} m, {} method: {}/{} successes", a.map_path, info.policy,
-                      info.lmax_m, a.method, summary.successes, summary.trials);
-      outputs.emplace_back(a.svg_path, transport::trajectories_svg(task, summary, title));
-    }
-    if (every_pose) {
-      outputs.emplace_back(a.trajectories_path,
-                           transport::trajectories_csv(summary, task.env.sim.control_period_s));
-    }
-    if (!a.json_path.empty()) {
-      outputs.emplace_back(a.json_path, transport::summary_json(summary, info) + "\n");
-    }
-    if (a.json_path != "-") {
-      outputs.emplace_back("-", transport::table_header() + transport::table_row(summary, info));
-    }
+    const std::vector<OutputFile> outputs = tsd::apps::transport_outputs(
+        a, task, summary, info, pick, tsd::apps::command_line(program, argc, argv));
     write_files_atomic(outputs);
     if (!a.quiet) {
       std::cerr << fmt::format("{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n",

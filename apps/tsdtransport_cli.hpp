@@ -8,9 +8,12 @@
 #include <string>
 #include <thread>
 
+#include "tsd/core/atomic_file.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner_config.hpp"
+#include "tsd/transport/report.hpp"
 #include "tsd/transport/transport.hpp"
+#include "tsd/viewer/page.hpp"
 
 namespace tsd::apps {
 
@@ -29,6 +32,8 @@ struct TransportArgs {
   std::string json_path;
   std::string svg_path;
   std::string trajectories_path;
+  std::string html_path;
+  std::string html_trials = "auto";
   std::string start_text;
   std::string goal_text;
   bool no_recovery = false;
@@ -47,6 +52,16 @@ struct TransportArgs {
 /// Adds tsdtransport's flags to `app`, storing into `a` (and sets the defaults measurement
 /// chose: docs/results.md).
 void add_transport_flags(CLI::App& app, TransportArgs& a);
+
+/// What a run writes, by its flags: the drawing (--svg), the page (--html), every pose
+/// (--trajectories), the summary JSON (--json) and, unless the JSON goes to stdout, the table
+/// row on stdout. `command` is the run's command line, for the page.
+std::vector<OutputFile> transport_outputs(const TransportArgs& a,
+                                          const transport::TransportTask& task,
+                                          const transport::TransportSummary& summary,
+                                          const transport::RunInfo& info,
+                                          const viewer::TrialPick& pick,
+                                          const std::string& command);
 
 /// `tsdtransport merge F... [--json [F]]`: joins the --json outputs of a run's shards.
 int transport_merge_main(int argc, char** argv);

@@ -36,6 +36,13 @@ add_test(NAME cli.tsdplan
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdplan_cli.sh $<TARGET_FILE:tsdplan> ${TSD_MAPS_DIR})
 set_tests_properties(cli.tsdplan PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
+# The --html pages in headless Chromium (skipped, exit 77, on a machine without it).
+add_test(NAME browser.html_pages
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/html_pages.sh $<TARGET_FILE:tsdplan>
+          $<TARGET_FILE:tsdtransport> $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR} ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(browser.html_pages PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} SKIP_RETURN_CODE 77
+                     LABELS browser)
+
 add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_world_file.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim fmt::fmt GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds")

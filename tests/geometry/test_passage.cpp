@@ -46,7 +46,8 @@ TEST(Passage, DoorAndOpeningWidths) {
 
 TEST(Passage, AnObstacleNearAWallMakesAPassage) {
   // A 10 m room with a 2 m pillar 1.5 m from its south wall and 6.5 m from the others.
-  const PolygonData room{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{1.5, 1.5}, {1.5, 3.5}, {3.5, 3.5}, {3.5, 1.5}}}};
+  const PolygonData room{{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+                         {{{1.5, 1.5}, {1.5, 3.5}, {3.5, 3.5}, {3.5, 1.5}}}};
   const auto w = narrowest_passage_m(room, 0.1, 10);
   ASSERT_TRUE(w.has_value());
   EXPECT_NEAR(*w, 1.5, 0.03);

@@ -182,6 +182,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     // Recovery: reverse out of whatever holds the robot, turn a random amount, re-plan from
     // the pallet.
     ++rec.recoveries;
+    rec.recovery_steps.push_back(env.steps());
     ++leg_recoveries;
     std::mt19937_64 rng(
         sim::episode_seed(seed ^ 0x5EC0'7E5ULL, static_cast<std::uint64_t>(rec.recoveries)));

@@ -75,6 +75,7 @@ struct TrialRecord {
   int steps = 0;
   int legs_done = 0;   ///< sub-goals reached
   int recoveries = 0;  ///< over the whole trial
+  std::vector<int> recovery_steps;  ///< the control step at which each began
   double object_distance_m = 0.0;
   double robot_distance_m = 0.0;
   /// Of robot_distance_m: before the pallet first moved (getting to it from its start)...

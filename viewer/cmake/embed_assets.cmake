@@ -1,0 +1,18 @@
+# cmake -DOUT=assets.cpp -DWEB=viewer/web -P embed_assets.cmake: writes the page's files as
+# C++ raw string literals (run by the build whenever one of them changes).
+set(delim "tsd_asset")
+set(text "// Generated from viewer/web/ by viewer/cmake/embed_assets.cmake: do not edit.\n")
+string(APPEND text "#include \"assets.hpp\"\n\nnamespace tsd::viewer::detail {\n\n")
+foreach(pair "kPageHtml;page.html" "kReplayJs;replay.js" "kReplayCss;replay.css")
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  file(READ "${WEB}/${file}" content)
+  string(FIND "${content}" ")${delim}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${WEB}/${file} contains )${delim}\", which would end its literal")
+  endif()
+  string(APPEND text "const char* const ${name} = R\"${delim}(${content})${delim}\";\n\n")
+endforeach()
+string(APPEND text "}  // namespace tsd::viewer::detail\n")
+file(WRITE "${OUT}.tmp" "${text}")
+file(RENAME "${OUT}.tmp" "${OUT}")
