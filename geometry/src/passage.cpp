@@ -39,8 +39,7 @@ class Eroder {
   /// ring of many vertices, at full cost, once) and for each radius r from that by
   /// kSimplifyOfRadius · r (few vertices left), so the region is within 10 % of r of the exact
   /// erosion.
-  Eroder(const PolygonData& polygon, double r0)
-      : base_(simplify_polygon(polygon, tolerance(r0))) {}
+  Eroder(const PolygonData& polygon, double r0) : base_(simplify_polygon(polygon, tolerance(r0))) {}
 
   /// The free space eroded by `r` ≥ r0.
   Erosion at(double r) {
@@ -56,7 +55,8 @@ class Eroder {
     Erosion e;
     for (const PolygonData& p : detail::read_geos_polygons(ctx, eroded.get())) {
       e.parts.push_back(detail::make_geos_polygon(ctx, p));
-      e.prepared.emplace_back(GEOSPrepare_r(ctx, e.parts.back().get()), detail::PreparedDeleter{ctx});
+      e.prepared.emplace_back(GEOSPrepare_r(ctx, e.parts.back().get()),
+                              detail::PreparedDeleter{ctx});
       e.holes.push_back(static_cast<int>(p.holes.size()));
     }
     return e;
@@ -133,20 +133,23 @@ std::optional<std::string> units_warning(const Map& map) {
   const Box b = bounding_box(map);
   const double span = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   if (span > kMaxPlausibleSpan) {
-    return fmt::format("the map spans {:.1f} km; its coordinates are read as metres (a plan in "
-                       "millimetres needs scaling by 0.001)",
-                       span / 1000);
+    return fmt::format(
+        "the map spans {:.1f} km; its coordinates are read as metres (a plan in "
+        "millimetres needs scaling by 0.001)",
+        span / 1000);
   }
   if (!(span > kMinSearched)) return std::nullopt;
   std::optional<double> narrowest;
   for (const PolygonData& part : map.parts) {
-    if (const auto w = narrowest_passage_m(part, kMinSearched, narrowest.value_or(span))) narrowest = w;
+    if (const auto w = narrowest_passage_m(part, kMinSearched, narrowest.value_or(span)))
+      narrowest = w;
   }
   if (narrowest && *narrowest > kMaxPlausibleNarrowest) {
-    return fmt::format("the map's narrowest passage is {:.1f} m wide, more than ten times a "
-                       "1.2 m pallet's length; its coordinates are read as metres (a plan in "
-                       "decimetres needs scaling by 0.1)",
-                       *narrowest);
+    return fmt::format(
+        "the map's narrowest passage is {:.1f} m wide, more than ten times a "
+        "1.2 m pallet's length; its coordinates are read as metres (a plan in "
+        "decimetres needs scaling by 0.1)",
+        *narrowest);
   }
   return std::nullopt;
 }
