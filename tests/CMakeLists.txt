@@ -29,6 +29,10 @@ target_link_libraries(planning_tests PRIVATE tsd::planning nlohmann_json::nlohma
 target_compile_definitions(planning_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
 
 gtest_discover_tests(geometry_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_120})
+
+add_executable(viewer_tests viewer/test_page.cpp)
+target_link_libraries(viewer_tests PRIVATE tsd::viewer GTest::gtest_main)
+gtest_discover_tests(viewer_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_120})
 gtest_discover_tests(planning_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})
 
 # The command-line contract: exit codes, error lines, output files (tests/apps/cli_tests.sh).

@@ -97,4 +97,9 @@ check "--help: exit 0" is_rc 0
 run --version
 check "--version: exit 0" is_rc 0
 
+run --sle 6 --policy scripted --trials 3 --html "$T/p.html" --html-trials 0,2
+check "--html: exit 0, the page written" test "$RC" -eq 0 -a -s "$T/p.html"
+run --sle 6 --policy scripted --trials 3 --html "$T/q.html" --html-trials 3
+check "--html-trials 3 of 3 episodes: exit 64, nothing written" test "$RC" -eq 64 -a ! -e "$T/q.html"
+
 finish

@@ -151,4 +151,18 @@ check "--help: exit 0" is_rc 0
 run "$TSDT" --version
 check "--version: exit 0" is_rc 0
 
+# --html: the page, and its trial list checked before anything runs
+run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 1 --html "$T/p.html" --html-trials 1,3
+check "--html: exit 0, a page holding trials 1 and 3" "$PY" -c 'import json,re,sys; h=open(sys.argv[1]).read(); d=json.loads(re.search(r"id=\"tsd-data\">(.*?)</script>", h, re.S).group(1)); sys.exit(0 if [t["index"] for t in d["trials"]]==[1,3] else 1)' "$T/p.html"
+run "$TSDT" "$C" --policy scripted --trials 4 --html "$T/q.html" --html-trials 4
+check "--html-trials 4 of 4 trials: exit 64" is_rc 64
+check "--html-trials 4 of 4 trials: one line naming the trials run" one_line "trial 4 is not run: the trials are 0 to 3"
+check "--html-trials 4 of 4 trials: no page" absent "$T/q.html"
+run "$TSDT" "$C" --policy scripted --trials 4 --shard 0/2 --html "$T/q.html" --html-trials 1
+check "--html-trials 1 in shard 0/2: exit 64" is_rc 64
+run "$TSDT" "$C" --policy scripted --trials 4 --html "$T/q.html" --html-trials 1,x
+check "--html-trials 1,x: exit 64, one line" one_line "is not auto, all, or trial indices"
+run "$TSDT" "$C" --plan-only "$T/r.geojson" --html "$T/q.html"
+check "--plan-only with --html: exit 64" is_rc 64
+
 finish
