@@ -1,11 +1,11 @@
 // Fuzz target: a ROS map_server map (map.yaml, then its image), read and traced as tsdplan
-// reads it (with its units check), then planned when it has a start and a goal.
+// reads it, then planned when it has a start and a goal. (The units check tsdplan also runs on
+// every map is fuzzed by wkt_plan, with any polygons; here it would halve the rate.)
 
 #include <string>
 
 #include "fuzz_input.hpp"
 #include "tsd/geometry/map_io.hpp"
-#include "tsd/geometry/passage.hpp"
 #include "tsd/planning/planner.hpp"
 
 namespace {
@@ -15,7 +15,6 @@ void run(const std::vector<std::string>& parts) {
   const std::string yaml = tsd::fuzz::scratch_file("map.yaml", parts[0]);
   tsd::fuzz::scratch_file("map.pgm", parts[1]);
   const tsd::geometry::Map map = tsd::geometry::read_map_file(yaml);
-  (void)tsd::geometry::units_warning(map);
   if (!map.start || !map.goal) return;
   (void)tsd::planning::plan_route(map, tsd::planning::PlannerConfig{});
 }

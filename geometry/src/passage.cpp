@@ -96,8 +96,12 @@ class Eroder {
 
 }  // namespace
 
-std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min_width_m,
-                                          double max_width_m) {
+namespace {
+
+/// narrowest_passage_m, bisected `bisections` times once the ladder has found a passage (0: the
+/// ladder's rung, an upper bound up to kLadder too wide).
+std::optional<double> search(const PolygonData& polygon, double min_width_m, double max_width_m,
+                             int bisections) {
   if (!(min_width_m > 0) || !(max_width_m >= min_width_m) || !std::isfinite(max_width_m)) {
     throw Error(ErrorKind::kInternal, "",
                 fmt::format("narrowest_passage_m: widths must satisfy 0 < {} ≤ {}", min_width_m,
@@ -111,7 +115,7 @@ std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min
     double hi = std::min(kLadder * lo, top);
     Erosion high = eroder.at(hi);
     if (eroder.passage_closed(low, high)) {
-      for (int i = 0; i < kBisections; ++i) {
+      for (int i = 0; i < bisections; ++i) {
         const double mid = std::sqrt(lo * hi);
         Erosion m = eroder.at(mid);
         if (eroder.passage_closed(low, m)) {
@@ -129,6 +133,13 @@ std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min_width_m,
+                                          double max_width_m) {
+  return search(polygon, min_width_m, max_width_m, kBisections);
+}
+
 std::optional<std::string> units_warning(const Map& map) {
   const Box b = bounding_box(map);
   const double span = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
@@ -139,10 +150,14 @@ std::optional<std::string> units_warning(const Map& map) {
         span / 1000);
   }
   if (!(span > kMinSearched)) return std::nullopt;
+  // The ladder alone first: a passage it finds within kMaxPlausibleNarrowest settles it (the
+  // usual map, in metres); only a map that may be warned about is searched to within 1 %.
   std::optional<double> narrowest;
   for (const PolygonData& part : map.parts) {
-    if (const auto w = narrowest_passage_m(part, kMinSearched, narrowest.value_or(span)))
-      narrowest = w;
+    const auto rung = search(part, kMinSearched, narrowest.value_or(span), 0);
+    if (!rung) continue;
+    if (*rung <= kMaxPlausibleNarrowest) return std::nullopt;
+    narrowest = narrowest_passage_m(part, kMinSearched, *rung).value_or(*rung);
   }
   if (narrowest && *narrowest > kMaxPlausibleNarrowest) {
     return fmt::format(
