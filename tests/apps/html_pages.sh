@@ -53,7 +53,7 @@ cd "$T" || exit 70
 "$TSDPLAN" "$MAPS/maze.wkt" --lmax 4 --html plan.html --geojson plan.geojson 2>plan.stderr
 check "tsdplan --html: exit 0 and the page written" test -s plan.html
 browse "file://$T/plan.html?hover=5" plan.dom
-check "plan page: runs without an error ($(head -c 300 plan.dom.err | tr '\n' ' '))" clean plan.dom
+check "plan page: runs without an error" clean plan.dom
 check "plan page: a plan page" test "$(attribute plan.dom body data-kind)" = plan
 "$PY" - plan.geojson plan.dom >plan.check <<'EOF'
 import json, re, sys

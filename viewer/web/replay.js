@@ -18,6 +18,8 @@
   }
   window.addEventListener('error', (e) => report(e.message));
   window.addEventListener('unhandledrejection', (e) => report(e.reason));
+  const consoleError = console.error.bind(console);
+  console.error = (...args) => { report(args.join(' ')); consoleError(...args); };
 
   const data = JSON.parse(document.getElementById('tsd-data').textContent);
   const query = new URLSearchParams(window.location.search);
