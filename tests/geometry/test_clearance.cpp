@@ -2,28 +2,12 @@
 
 #include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/navmesh.hpp"
+#include "two_rooms.hpp"
 
 using namespace tsd;
 using namespace tsd::geometry;
-
-namespace {
-// Two 6 m rooms with a 1 m wall between them: kRooms leaves a 3.6 m opening, kDoor a 1.2 m door.
-const PolygonData kRooms{{{0, 0}, {13, 0}, {13, 6}, {7, 6}, {7, 3.6}, {6, 3.6}, {6, 6}, {0, 6}},
-                         {}};
-const PolygonData kDoor{{{0, 0},
-                         {6, 0},
-                         {6, 2.4},
-                         {7, 2.4},
-                         {7, 0},
-                         {13, 0},
-                         {13, 6},
-                         {7, 6},
-                         {7, 3.6},
-                         {6, 3.6},
-                         {6, 6},
-                         {0, 6}},
-                        {}};
-}  // namespace
+using tsd::geometry::test::kDoor;
+using tsd::geometry::test::kRooms;
 
 TEST(Clearance, DistancesAndSegments) {
   const ClearanceMap cm(PolygonData{{{0, 0}, {20, 0}, {20, 3}, {0, 3}}, {}}, 0.8);

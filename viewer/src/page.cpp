@@ -9,6 +9,7 @@
 
 #include "assets.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/core/xml.hpp"
 
 namespace tsd::viewer {
 namespace {
@@ -82,33 +83,10 @@ json scene_json(const Scene& s) {
   return j;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string legend(const Scene& s) {
   auto item = [](const std::string& swatch, const std::string& text) {
     return fmt::format("<li><svg viewBox=\"0 0 28 14\">{}</svg>{}</li>\n", swatch,
-                       html_escape(text));
+                       xml_escape(text));
   };
   std::string out;
   out += item(R"(<rect x="1" y="1" width="26" height="12" fill="#fff" stroke="#333"/>)",
@@ -292,7 +270,7 @@ std::string page_html(const Scene& scene) {
       data += c;
     }
   }
-  return fill(detail::kPageHtml, {{"@TITLE@", html_escape(scene.title)},
+  return fill(detail::kPageHtml, {{"@TITLE@", xml_escape(scene.title)},
                                   {"@STYLE@", detail::kReplayCss},
                                   {"@LEGEND@", legend(scene)},
                                   {"@DATA@", data},
