@@ -11,7 +11,7 @@ target_link_libraries(tsdsim PRIVATE tsd_app_common tsd::sim tsd::training tsd::
 add_executable(tsdtrain tsdtrain.cpp tsdtrain_cli.cpp train_progress.cpp)
 target_link_libraries(tsdtrain PRIVATE tsd_app_common tsd::training fmt::fmt)
 
-add_executable(tsdtransport tsdtransport.cpp tsdtransport_cli.cpp)
+add_executable(tsdtransport tsdtransport.cpp tsdtransport_cli.cpp tsdtransport_outputs.cpp)
 target_link_libraries(tsdtransport PRIVATE tsd_app_common tsd::planning tsd::training tsd::transport
                                            tsd::viewer
                                            fmt::fmt)

@@ -17,7 +17,7 @@
 #include "tsd/core/version.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/geometry/occupancy_grid.hpp"
-#include "tsd/geometry/passage.hpp"
+#include "tsd/geometry/units_check.hpp"
 
 namespace tsd::apps {
 
@@ -143,9 +143,9 @@ void add_html_flags(CLI::App& app, std::string& path, std::string* trials) {
   if (trials != nullptr) {
     app.add_option("--html-trials", *trials,
                    "trials the page replays: auto (the first 3 successes and every failure or "
-                   "recovered trial among the first 200), all (of the first 200), or a list "
-                   "0,5,137; at most 40")
-        ->default_val(*trials);
+                   "recovered trial), all (the first 40), or a list 0,5,137 (at most 40)")
+        ->default_val(*trials)
+        ->needs("--html");
   }
 }
 

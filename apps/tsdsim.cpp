@@ -80,6 +80,10 @@ int main(int argc, char** argv) {
     if (courses > 0 && !svg_path.empty()) {
       throw Error(ErrorKind::kUsage, "--svg", "draws one arena: not with --courses");
     }
+    if ((courses > 0 || config.goal_chain != 1) && !html_path.empty()) {
+      throw Error(ErrorKind::kUsage, "--html",
+                  "shows one arena and one goal: not with --courses or --goal-chain");
+    }
     if (!world_path.empty()) config.sim = sim::read_world_file(world_path);
     sim::PolicyFactory policy;
     if (act_epsilon >= 0 && (policy_name == "random" || policy_name == "scripted")) {
@@ -113,12 +117,9 @@ int main(int argc, char** argv) {
     }
     const viewer::TrialPick pick = viewer::parse_trial_pick(html_trials);
     viewer::check_listed(pick, episodes);
-    const bool html = !html_path.empty();
-    // The SVG draws every episode; the page only those it may show.
     const sim::RolloutSummary summary =
-        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty() || html, threads,
-                          tsd::apps::progress_line("episodes", quiet),
-                          svg_path.empty() ? viewer::kScanTrials : SIZE_MAX);
+        sim::run_episodes(*env, policy, episodes, seed, !svg_path.empty(), threads,
+                          tsd::apps::progress_line("episodes", quiet));
     std::vector<OutputFile> outputs;
     if (!svg_path.empty()) {
       const std::string title =
@@ -126,11 +127,11 @@ int main(int argc, char** argv) {
                       summary.successes, summary.trials);
       outputs.emplace_back(svg_path, sim::trajectories_svg(*env, summary, title));
     }
-    if (html) {
+    if (!html_path.empty()) {
       std::vector<std::string> lines = viewer::tally_lines(summary);
       lines.insert(lines.begin(), fmt::format("{}, {} policy", where, policy_name));
       outputs.emplace_back(html_path, viewer::page_html(viewer::sim_scene(
-                                          *env, summary, pick,
+                                          *env, policy, summary, pick,
                                           {fmt::format("{}: {} policy", where, policy_name),
                                            tsd::apps::command_line(program, argc, argv), lines})));
     }

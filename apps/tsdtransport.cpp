@@ -118,14 +118,11 @@ int main(int argc, char** argv) {
     const std::size_t draw_limit = shard.index + 10 * shard.count;
     const transport::TransportSummary summary = transport::run_trials(
         task, policy, a.config, a.trials, a.seed, a.threads, shard,
-        [&](std::size_t t) {
-          return every_pose || (draw && t < draw_limit) ||
-                 (!a.html_path.empty() && viewer::may_show(pick, t, viewer::kScanTrials));
-        },
+        [&](std::size_t t) { return every_pose || (draw && t < draw_limit); },
         tsd::apps::progress_line("trials", a.quiet));
 
     const std::vector<OutputFile> outputs = tsd::apps::transport_outputs(
-        a, task, summary, info, pick, tsd::apps::command_line(program, argc, argv));
+        a, task, policy, summary, info, pick, tsd::apps::command_line(program, argc, argv));
     write_files_atomic(outputs);
     if (!a.quiet) {
       std::cerr << fmt::format("{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n",

@@ -8,7 +8,6 @@
 #include "app_common.hpp"
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/transport/report.hpp"
-#include "tsd/viewer/scenes.hpp"
 
 namespace tsd::apps {
 
@@ -102,42 +101,6 @@ void add_transport_flags(CLI::App& app, TransportArgs& a) {
   app.add_option("--world", a.world_path,
                  "the robot and the object, a JSON world file (docs/world.md; default: the "
                  "TurtleBot3 waffle and the 1.2 x 0.8 m pallet)");
-}
-
-std::vector<OutputFile> transport_outputs(const TransportArgs& a,
-                                          const transport::TransportTask& task,
-                                          const transport::TransportSummary& summary,
-                                          const transport::RunInfo& info,
-                                          const viewer::TrialPick& pick,
-                                          const std::string& command) {
-  std::vector<OutputFile> outputs;
-  if (!a.svg_path.empty()) {
-    const std::string title =
-        fmt::format("{}: {}, L_max {:g} m, {} method: {}/{} successes", a.map_path, info.policy,
-                    info.lmax_m, a.method, summary.successes, summary.trials);
-    outputs.emplace_back(a.svg_path, transport::trajectories_svg(task, summary, title));
-  }
-  if (!a.html_path.empty()) {
-    std::vector<std::string> lines = viewer::tally_lines(summary);
-    lines.insert(lines.begin(),
-                 fmt::format("{} · {} method · L_max {:g} m · {} sub-goals, {:.1f} m", info.policy,
-                             a.method, info.lmax_m, info.subgoals, info.route_length_m));
-    outputs.emplace_back(a.html_path,
-                         viewer::page_html(viewer::transport_scene(
-                             task, summary, pick,
-                             {fmt::format("{}: {}", a.map_path, info.policy), command, lines})));
-  }
-  if (!a.trajectories_path.empty()) {
-    outputs.emplace_back(a.trajectories_path,
-                         transport::trajectories_csv(summary, task.env.sim.control_period_s));
-  }
-  if (!a.json_path.empty()) {
-    outputs.emplace_back(a.json_path, transport::summary_json(summary, info) + "\n");
-  }
-  if (a.json_path != "-") {
-    outputs.emplace_back("-", transport::table_header() + transport::table_row(summary, info));
-  }
-  return outputs;
 }
 
 int transport_merge_main(int argc, char** argv) {

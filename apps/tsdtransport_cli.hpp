@@ -11,9 +11,10 @@
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner_config.hpp"
+#include "tsd/sim/rollout.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/transport.hpp"
-#include "tsd/viewer/page.hpp"
+#include "tsd/viewer/trial_pick.hpp"
 
 namespace tsd::apps {
 
@@ -55,13 +56,12 @@ void add_transport_flags(CLI::App& app, TransportArgs& a);
 
 /// What a run writes, by its flags: the drawing (--svg), the page (--html), every pose
 /// (--trajectories), the summary JSON (--json) and, unless the JSON goes to stdout, the table
-/// row on stdout. `command` is the run's command line, for the page.
-std::vector<OutputFile> transport_outputs(const TransportArgs& a,
-                                          const transport::TransportTask& task,
-                                          const transport::TransportSummary& summary,
-                                          const transport::RunInfo& info,
-                                          const viewer::TrialPick& pick,
-                                          const std::string& command);
+/// row on stdout. `command` is the run's command line, for the page; the page's trials are run
+/// again with `policy` (viewer::transport_scene). In tsdtransport_outputs.cpp.
+std::vector<OutputFile> transport_outputs(
+    const TransportArgs& a, const transport::TransportTask& task, const sim::PolicyFactory& policy,
+    const transport::TransportSummary& summary, const transport::RunInfo& info,
+    const viewer::TrialPick& pick, const std::string& command);
 
 /// `tsdtransport merge F... [--json [F]]`: joins the --json outputs of a run's shards.
 int transport_merge_main(int argc, char** argv);

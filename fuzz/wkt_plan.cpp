@@ -5,7 +5,7 @@
 
 #include "fuzz_input.hpp"
 #include "tsd/geometry/map_io.hpp"
-#include "tsd/geometry/passage.hpp"
+#include "tsd/geometry/units_check.hpp"
 #include "tsd/planning/planner.hpp"
 
 namespace {

@@ -9,6 +9,7 @@ add_library(tsd_geometry
   src/split.cpp
   src/clearance.cpp
   src/passage.cpp
+  src/units_check.cpp
   src/simplify.cpp
   src/geos_convert.cpp
   src/navmesh.cpp

@@ -8,7 +8,7 @@ add_custom_command(
           -DWEB=${CMAKE_CURRENT_SOURCE_DIR}/web -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
   DEPENDS ${TSD_VIEWER_WEB} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
   COMMENT "Embedding the viewer's page, script and style")
-add_library(tsd_viewer src/page.cpp src/scenes.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
+add_library(tsd_viewer src/page.cpp src/trial_pick.cpp src/scenes.cpp ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
 add_library(tsd::viewer ALIAS tsd_viewer)
 target_include_directories(tsd_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

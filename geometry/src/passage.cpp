@@ -22,9 +22,6 @@ constexpr double kLadder = 1.3;  // ratio of one erosion's radius to the last
 constexpr int kBisections = 5;   // 1.3^(1/32) < 1.01
 constexpr int kQuadrantSegments = 4;
 constexpr double kSimplifyOfRadius = 0.05;  // the ring is simplified by this much of r
-// m: units_warning looks for passages from this wide (narrower ones need not be seen to tell
-// metres from decimetres, and a start this coarse keeps noisy rings cheap).
-constexpr double kMinSearched = 1.0;
 
 /// The free space eroded by one radius: its connected parts, prepared, with their hole counts.
 struct Erosion {
@@ -96,12 +93,9 @@ class Eroder {
 
 }  // namespace
 
-namespace {
-
-/// narrowest_passage_m, bisected `bisections` times once the ladder has found a passage (0: the
-/// ladder's rung, an upper bound up to kLadder too wide).
-std::optional<double> search(const PolygonData& polygon, double min_width_m, double max_width_m,
-                             int bisections) {
+std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min_width_m,
+                                          double max_width_m, bool refine) {
+  const int bisections = refine ? kBisections : 0;
   if (!(min_width_m > 0) || !(max_width_m >= min_width_m) || !std::isfinite(max_width_m)) {
     throw Error(ErrorKind::kInternal, "",
                 fmt::format("narrowest_passage_m: widths must satisfy 0 < {} ≤ {}", min_width_m,
@@ -129,42 +123,6 @@ std::optional<double> search(const PolygonData& polygon, double min_width_m, dou
     }
     lo = hi;
     low = std::move(high);
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min_width_m,
-                                          double max_width_m) {
-  return search(polygon, min_width_m, max_width_m, kBisections);
-}
-
-std::optional<std::string> units_warning(const Map& map) {
-  const Box b = bounding_box(map);
-  const double span = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
-  if (span > kMaxPlausibleSpan) {
-    return fmt::format(
-        "the map spans {:.1f} km; its coordinates are read as metres (a plan in "
-        "millimetres needs scaling by 0.001)",
-        span / 1000);
-  }
-  if (!(span > kMinSearched)) return std::nullopt;
-  // The ladder alone first: a passage it finds within kMaxPlausibleNarrowest settles it (the
-  // usual map, in metres); only a map that may be warned about is searched to within 1 %.
-  std::optional<double> narrowest;
-  for (const PolygonData& part : map.parts) {
-    const auto rung = search(part, kMinSearched, narrowest.value_or(span), 0);
-    if (!rung) continue;
-    if (*rung <= kMaxPlausibleNarrowest) return std::nullopt;
-    narrowest = narrowest_passage_m(part, kMinSearched, *rung).value_or(*rung);
-  }
-  if (narrowest && *narrowest > kMaxPlausibleNarrowest) {
-    return fmt::format(
-        "the map's narrowest passage is {:.1f} m wide, more than ten times a "
-        "1.2 m pallet's length; its coordinates are read as metres (a plan in "
-        "decimetres needs scaling by 0.1)",
-        *narrowest);
   }
   return std::nullopt;
 }

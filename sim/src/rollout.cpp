@@ -19,8 +19,6 @@ std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index) {
   return z ^ (z >> 31);
 }
 
-namespace {
-
 EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& make_policy, std::size_t index,
                           std::uint64_t seed, bool keep_paths) {
   EpisodeRecord rec;
@@ -51,12 +49,9 @@ EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& make_policy, std::s
   return rec;
 }
 
-}  // namespace
-
 RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std::size_t episodes,
                             std::uint64_t seed, bool keep_paths, int threads,
-                            const std::function<void(std::size_t, std::size_t)>& on_episode,
-                            std::size_t keep_below) {
+                            const std::function<void(std::size_t, std::size_t)>& on_episode) {
   const auto t0 = std::chrono::steady_clock::now();
   RolloutSummary s;
   s.seed = seed;
@@ -69,8 +64,7 @@ RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& make_policy, std:
   std::size_t done = 0;
   parallel_for(episodes, std::max(threads, 1), [&](int worker, std::size_t i) {
     PushEnv* e = worker > 0 ? others[static_cast<std::size_t>(worker)].get() : &env;
-    s.episodes[i] =
-        run_episode(*e, make_policy, i, episode_seed(seed, i), keep_paths && i < keep_below);
+    s.episodes[i] = run_episode(*e, make_policy, i, episode_seed(seed, i), keep_paths);
     if (on_episode) {
       const std::lock_guard<std::mutex> hold(progress_lock);
       on_episode(++done, episodes);

@@ -2,6 +2,7 @@
 
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/geometry/passage.hpp"
+#include "tsd/geometry/units_check.hpp"
 #include "two_rooms.hpp"
 
 using namespace tsd;

@@ -4,6 +4,7 @@
 
 #include "tsd/core/error.hpp"
 #include "tsd/viewer/page.hpp"
+#include "tsd/viewer/trial_pick.hpp"
 
 using namespace tsd;
 using namespace tsd::viewer;
@@ -61,10 +62,6 @@ TEST(ViewerPage, ListedTrialsMustBeRun) {
   EXPECT_THROW(check_listed(p, 6), Error);
   EXPECT_NO_THROW(check_listed(p, 7, 1, 5));  // 1 and 6 are shard 1 of 5
   EXPECT_THROW(check_listed(p, 7, 0, 5), Error);
-  EXPECT_TRUE(may_show(p, 6, kScanTrials));
-  EXPECT_FALSE(may_show(p, 2, kScanTrials));
-  EXPECT_TRUE(may_show(parse_trial_pick("auto"), kScanTrials - 1, kScanTrials));
-  EXPECT_FALSE(may_show(parse_trial_pick("auto"), kScanTrials, kScanTrials));
 }
 
 TEST(ViewerPage, AutoPicksThreeSuccessesAndEveryFailureOrRecovery) {

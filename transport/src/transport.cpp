@@ -245,6 +245,31 @@ void summarise(TransportSummary& s) {
   s.records = std::move(records);
 }
 
+namespace {
+
+/// An environment for trials of `task`.
+std::unique_ptr<sim::PushEnv> trial_env(const TransportTask& task) {
+  sim::EnvConfig env_config = task.env;
+  env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
+  return sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
+}
+
+}  // namespace
+
+std::vector<TrialRecord> rerun_trials(const TransportTask& task, const sim::PolicyFactory& policy,
+                                      const TransportConfig& config, std::uint64_t seed,
+                                      const std::vector<std::size_t>& indices) {
+  config.validate();
+  if (task.subgoals.empty()) throw Error(ErrorKind::kUsage, "", "a transport needs a sub-goal");
+  std::vector<TrialRecord> out;
+  if (indices.empty()) return out;
+  const std::unique_ptr<sim::PushEnv> env = trial_env(task);
+  for (const std::size_t t : indices) {
+    out.push_back(run_trial(*env, task, policy, config, trial_seed(seed, t), t, true));
+  }
+  return out;
+}
+
 TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory& policy,
                             const TransportConfig& config, std::size_t trials, std::uint64_t seed,
                             int threads, Shard shard,
@@ -272,16 +297,12 @@ TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory&
       return task.replan(p);
     };
   }
-  sim::EnvConfig env_config = task.env;
-  env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
   std::vector<std::unique_ptr<sim::PushEnv>> envs(static_cast<std::size_t>(threads));
   std::mutex progress_lock;
   std::size_t done = 0;
   parallel_for(mine.size(), threads, [&](int worker, std::size_t j) {
     auto& env = envs[static_cast<std::size_t>(worker)];
-    if (!env) {
-      env = sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
-    }
+    if (!env) env = trial_env(task);
     const std::size_t t = mine[j];
     s.records[j] = run_trial(*env, shared, policy, config, trial_seed(seed, t), t,
                              keep_paths && keep_paths(t));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "tsd/core/error.hpp"
 #include "tsd/core/rate.hpp"
 
 namespace tsd::viewer {
@@ -34,6 +35,16 @@ void fit(Scene& s) {
                       [](std::size_t n, const Track& t) { return n + t.step.size(); });
   s.every = decimation(poses);
   for (Track& t : s.tracks) t = decimated(std::move(t), s.every);
+}
+
+/// A re-run is the run's own trial again, or something is not deterministic: never draw it.
+void same_ending(std::size_t index, int steps_then, int steps_now, Ending then, Ending now) {
+  if (steps_then != steps_now || then != now) {
+    throw Error(ErrorKind::kInternal, "",
+                fmt::format("trial {} run again for the page ended otherwise ({} after {} steps) "
+                            "than in the run ({} after {} steps)",
+                            index, ending_name(now), steps_now, ending_name(then), steps_then));
+  }
 }
 
 std::vector<int> counting(std::size_t n) {
@@ -71,7 +82,8 @@ Scene plan_scene(const geometry::Map& map, const planning::Route& route, Caption
   return s;
 }
 
-Scene transport_scene(const transport::TransportTask& task,
+Scene transport_scene(const transport::TransportTask& task, const sim::PolicyFactory& policy,
+                      const transport::TransportConfig& config,
                       const transport::TransportSummary& summary, const TrialPick& pick,
                       Caption caption) {
   Scene s = captioned(Scene::Kind::kTransport, std::move(caption));
@@ -80,14 +92,17 @@ Scene transport_scene(const transport::TransportTask& task,
   s.subgoals = task.subgoals;
   s.goal = task.subgoals.back();
   set_bodies(s, task.env.sim);
-  std::vector<Outcome> kept;
+  std::vector<Outcome> outcomes;
   for (const transport::TrialRecord& r : summary.records) {
-    if (!r.pallet_path.empty()) kept.push_back({r.index, r.success, r.recoveries});
+    outcomes.push_back({r.index, r.success, r.recoveries});
   }
-  for (const std::size_t i : pick_trials(pick, kept)) {
-    const auto it = std::find_if(summary.records.begin(), summary.records.end(),
-                                 [i](const transport::TrialRecord& r) { return r.index == i; });
-    const transport::TrialRecord& r = *it;
+  const std::vector<std::size_t> picked = pick_trials(pick, outcomes);
+  for (const transport::TrialRecord& r :
+       transport::rerun_trials(task, policy, config, summary.seed, picked)) {
+    const auto was =
+        std::find_if(summary.records.begin(), summary.records.end(),
+                     [&r](const transport::TrialRecord& o) { return o.index == r.index; });
+    same_ending(r.index, was->steps, r.steps, was->ending, r.ending);
     Track t;
     t.index = r.index;
     t.seed = r.seed;
@@ -107,8 +122,8 @@ Scene transport_scene(const transport::TransportTask& task,
   return s;
 }
 
-Scene sim_scene(const sim::PushEnv& env, const sim::RolloutSummary& summary, const TrialPick& pick,
-                Caption caption) {
+Scene sim_scene(sim::PushEnv& env, const sim::PolicyFactory& policy,
+                const sim::RolloutSummary& summary, const TrialPick& pick, Caption caption) {
   Scene s = captioned(Scene::Kind::kSim, std::move(caption));
   const std::vector<Ring>& walls = env.walls();
   if (!walls.empty()) {
@@ -116,14 +131,14 @@ Scene sim_scene(const sim::PushEnv& env, const sim::RolloutSummary& summary, con
   }
   s.goal = env.goal();
   set_bodies(s, env.config().sim);
-  std::vector<Outcome> kept;
+  std::vector<Outcome> outcomes;
   for (std::size_t i = 0; i < summary.episodes.size(); ++i) {
-    if (!summary.episodes[i].pallet_path.empty()) {
-      kept.push_back({i, summary.episodes[i].success, 0});
-    }
+    outcomes.push_back({i, summary.episodes[i].success, 0});
   }
-  for (const std::size_t i : pick_trials(pick, kept)) {
-    const sim::EpisodeRecord& e = summary.episodes[i];
+  for (const std::size_t i : pick_trials(pick, outcomes)) {
+    const sim::EpisodeRecord& was = summary.episodes[i];
+    const sim::EpisodeRecord e = sim::run_episode(env, policy, i, was.seed, true);
+    same_ending(i, was.steps, e.steps, was.ending, e.ending);
     Track t;
     t.index = i;
     t.seed = e.seed;

@@ -1,8 +1,7 @@
 #pragma once
-// The narrowest passage of a polygon's free space, and the warnings a map's scale earns.
+// The narrowest passage of a polygon's free space.
 
 #include <optional>
-#include <string>
 
 #include "tsd/geometry/map.hpp"
 
@@ -15,19 +14,9 @@ namespace tsd::geometry {
 /// then by bisection to within 1 %; none (nullopt) when no passage closes there, e.g. in a room
 /// without obstacles, which shrinks to nothing without one. A passage that opens and is cut off
 /// between two rungs of the ladder (a small room behind a door barely narrower than the room)
-/// can be missed. About 15 GEOS buffers of the polygon for a map in metres.
+/// can be missed. About 15 GEOS buffers of the polygon for a map in metres. With `refine`
+/// false, no bisection: the ladder's rung, an upper bound at most 1.3 times too wide.
 std::optional<double> narrowest_passage_m(const PolygonData& polygon, double min_width_m,
-                                          double max_width_m);
-
-/// Maps that span more than this are most likely drawn in millimetres, m.
-inline constexpr double kMaxPlausibleSpan = 2000.0;
-/// Maps whose narrowest passage is wider than this, more than ten times a 1.2 m pallet, are
-/// most likely drawn in decimetres or centimetres, m.
-inline constexpr double kMaxPlausibleNarrowest = 12.0;
-
-/// A warning that `map`'s coordinates are probably not metres — it spans more than
-/// kMaxPlausibleSpan, or its narrowest passage (over its parts) is wider than
-/// kMaxPlausibleNarrowest — or none. Precondition: at least one vertex.
-std::optional<std::string> units_warning(const Map& map);
+                                          double max_width_m, bool refine = true);
 
 }  // namespace tsd::geometry

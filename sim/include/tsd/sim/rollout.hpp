@@ -41,16 +41,19 @@ struct RolloutSummary : RunTally {
 /// many episodes run, or in what order.
 std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t index);
 
+/// Episode `index` of a run, seeded `seed` (its episode_seed), in `env`; every pose kept when
+/// `keep_paths`. The same record whatever ran in `env` before (run_episodes is made of these).
+EpisodeRecord run_episode(PushEnv& env, const PolicyFactory& policy, std::size_t index,
+                          std::uint64_t seed, bool keep_paths);
+
 /// Runs `episodes` episodes of `env`, episode i from episode_seed(seed, i). Keeps every pose
-/// when `keep_paths`, of the episodes with index below `keep_below`. On `threads` threads (the
-/// others in env.fresh() copies), with the same
+/// when `keep_paths`. On `threads` threads (the others in env.fresh() copies), with the same
 /// summary for any count; `policy` must then be safe to call from several threads (every policy
 /// here is).
 /// `on_episode(done, total)`, when set, hears of each episode done, one call at a time.
 RolloutSummary run_episodes(PushEnv& env, const PolicyFactory& policy, std::size_t episodes,
                             std::uint64_t seed, bool keep_paths, int threads = 1,
-                            const std::function<void(std::size_t, std::size_t)>& on_episode = {},
-                            std::size_t keep_below = SIZE_MAX);
+                            const std::function<void(std::size_t, std::size_t)>& on_episode = {});
 
 /// `base` with, at each step, chance `epsilon` of a uniformly random action instead; the draws
 /// are seeded by the episode's seed, so a run stays reproducible whatever else runs.

@@ -135,6 +135,13 @@ TransportSummary run_trials(const TransportTask& task, const sim::PolicyFactory&
                             const std::function<bool(std::size_t)>& keep_paths,
                             const TrialProgress& on_trial = {});
 
+/// Trials `indices` of a run seeded `seed` (run_trials' other arguments alike) once more, on
+/// this thread, keeping every pose: each trial is seeded by its index alone, so each record is
+/// the one the run made, now with its paths (for pages of a few chosen trials of a long run).
+std::vector<TrialRecord> rerun_trials(const TransportTask& task, const sim::PolicyFactory& policy,
+                                      const TransportConfig& config, std::uint64_t seed,
+                                      const std::vector<std::size_t>& indices);
+
 /// Recomputes the totals and means of `s` from its records.
 void summarise(TransportSummary& s);
 

@@ -51,41 +51,9 @@ struct Scene {
   std::vector<Track> tracks;
 };
 
-/// Most tracks a page holds, and most poses over all of them (about 2.5 MB of page).
-inline constexpr std::size_t kMaxPageTracks = 40;
+/// Most poses a page keeps over all its tracks, about 2.5 MB of page (decimation(); each track
+/// also keeps its last pose).
 inline constexpr std::size_t kMaxPagePoses = 50'000;
-/// Successes a page shows by default (beside every failure).
-inline constexpr std::size_t kDefaultSuccesses = 3;
-/// auto and all choose among the first this many trials of a run (whose poses are kept).
-inline constexpr std::size_t kScanTrials = 200;
-
-/// Which trials a page shows (--html-trials): `auto` (the first kDefaultSuccesses successes
-/// and every failure or recovered trial, by index, up to kMaxPageTracks), `all`, or a list of
-/// indices "0,5,137".
-struct TrialPick {
-  enum class Mode { kAuto, kAll, kList };
-  Mode mode = Mode::kAuto;
-  std::vector<std::size_t> list;  ///< kList: ascending, unique
-};
-/// Parses --html-trials; throws Error(kUsage, "--html-trials") with the rule.
-TrialPick parse_trial_pick(const std::string& text);
-/// Throws Error(kUsage, "--html-trials") unless every trial `pick` lists is one a run of
-/// `trials` trials does in shard `shard_index` of `shard_count` (t mod count == index).
-void check_listed(const TrialPick& pick, std::size_t trials, std::size_t shard_index = 0,
-                  std::size_t shard_count = 1);
-/// True when trial `index` may be shown by `pick` (for keeping its poses while running):
-/// for auto and all, the first `scan` trials (auto chooses among them once they are done).
-bool may_show(const TrialPick& pick, std::size_t index, std::size_t scan);
-
-/// What a finished trial is, for picking.
-struct Outcome {
-  std::size_t index = 0;
-  bool success = false;
-  int recoveries = 0;
-};
-/// The trials `pick` shows among `outcomes` (those whose poses were kept), ascending, at most
-/// kMaxPageTracks; throws Error(kUsage, "--html-trials") when a listed trial is not among them.
-std::vector<std::size_t> pick_trials(const TrialPick& pick, const std::vector<Outcome>& outcomes);
 
 /// The decimation that keeps `poses` (over every track) within kMaxPagePoses: ≥ 1.
 int decimation(std::size_t poses);

@@ -10,6 +10,7 @@
 #include "tsd/sim/tally.hpp"
 #include "tsd/transport/transport.hpp"
 #include "tsd/viewer/page.hpp"
+#include "tsd/viewer/trial_pick.hpp"
 
 namespace tsd::viewer {
 
@@ -27,14 +28,19 @@ std::vector<std::string> tally_lines(const sim::RunTally& t);
 /// The route on every part of `map` (tsdplan --html).
 Scene plan_scene(const geometry::Map& map, const planning::Route& route, Caption caption);
 
-/// The trials of `summary` whose poses were kept and that `pick` chooses, along `task`'s route
-/// (tsdtransport --html); poses decimated to fit the page (decimation()).
-Scene transport_scene(const transport::TransportTask& task,
+/// The trials of `summary` that `pick` chooses, along `task`'s route (tsdtransport --html): run
+/// once more with their poses (transport::rerun_trials, the run's other arguments alike), and
+/// decimated to fit the page (decimation()). A re-run that ends otherwise than the run's own
+/// record is an internal error.
+Scene transport_scene(const transport::TransportTask& task, const sim::PolicyFactory& policy,
+                      const transport::TransportConfig& config,
                       const transport::TransportSummary& summary, const TrialPick& pick,
                       Caption caption);
 
-/// The episodes of `summary` (poses kept) that `pick` chooses, in `env`'s arena (tsdsim --html).
-Scene sim_scene(const sim::PushEnv& env, const sim::RolloutSummary& summary, const TrialPick& pick,
-                Caption caption);
+/// The episodes of `summary` that `pick` chooses, in `env`'s arena (tsdsim --html), run once
+/// more in `env` with their poses (sim::run_episode) and checked likewise. `env` must keep one
+/// arena and one goal (no training courses, a goal chain of 1).
+Scene sim_scene(sim::PushEnv& env, const sim::PolicyFactory& policy,
+                const sim::RolloutSummary& summary, const TrialPick& pick, Caption caption);
 
 }  // namespace tsd::viewer
