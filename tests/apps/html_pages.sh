@@ -116,6 +116,7 @@ EOF
   check "t=$t: the pallet is drawn at the recorded pose ($(cat "at$t.check"))" test $rc -eq 0
 done
 browse "file://$T/run.html?trial=$failed&t=6.0" again.dom --screenshot="$T/again.png"
+check "screenshots taken" test -s at6.0.png -a -s at21.4.png -a -s again.png
 check "screenshots: two times differ" bash -c "! cmp -s '$T/at6.0.png' '$T/at21.4.png'"
 check "screenshots: one time twice is the same" cmp -s "$T/at6.0.png" "$T/again.png"
 recoveries=$("$PY" -c "
@@ -128,10 +129,12 @@ browse "file://$T/run.html?trial=999" bad.dom
 check "?trial=999 (not in the page) is reported on the page" test "$(attribute bad.dom body data-errors)" = 1
 
 # ---- a sim page ---------------------------------------------------------------------------
-"$TSDSIM" --sle 6 --policy scripted --trials 5 --html sim.html --quiet
+"$TSDSIM" --sle 6 --policy random --trials 5 --html sim.html --json >sim.json
 browse "file://$T/sim.html?t=3" sim.dom
 check "sim page: runs without an error" clean sim.dom
-check "sim page: 3 successes, or fewer and every failure" test "$(attribute sim.dom body data-trials)" -ge 3
+want=$("$PY" -c "import json; d = json.load(open('sim.json')); print(min(d['successes'], 3) + d['trials'] - d['successes'])")
+check "sim page: the first 3 successes and every failure, $want (got $(attribute sim.dom body data-trials))" \
+  test "$(attribute sim.dom body data-trials)" = "$want"
 check "sim page: a sim page" test "$(attribute sim.dom body data-kind)" = sim
 
 echo "html pages: $pass passed, $fail failed"

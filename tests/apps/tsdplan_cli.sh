@@ -152,6 +152,13 @@ echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 23000 0, 23000 4000, 0 4000, 0 0)), POINT
 run millimetres.wkt --json
 check "a map in millimetres: planned (exit 0)" is_rc 0
 check "a map in millimetres: one warning line" one_err_line "warning: the map spans 23.0 km"
+run "$MAPS/maze.wkt" --lmax 4 --html "$OUT/maze.html" --geojson "$OUT/maze.geojson"
+check "--html: a page whose route has the GeoJSON's sub-goals" "$PY" -c '
+import json, re, sys
+h = open(sys.argv[1]).read(); g = json.load(open(sys.argv[2]))
+d = json.loads(re.search(r"id=\"tsd-data\">(.*?)</script>", h, re.S).group(1))
+n = sum(1 for f in g["features"] if f["properties"].get("kind") == "subgoal")
+sys.exit(0 if d["kind"] == "plan" and len(d["route"]) == n + 1 and "<script src" not in h else 1)' "$OUT/maze.html" "$OUT/maze.geojson"
 # the two 6 m rooms and their 3.6 m opening of the geometry tests, in decimetres
 echo 'GEOMETRYCOLLECTION(POLYGON((0 0, 130 0, 130 60, 70 60, 70 36, 60 36, 60 60, 0 60, 0 0)), POINT(30 30), POINT(100 30))' >decimetres.wkt
 run decimetres.wkt --json

@@ -100,13 +100,22 @@
   }
 
   // ---- scale bar and legend ----------------------------------------------------------------
+  // With preserveAspectRatio meet the view box fits the larger of its two ratios.
+  function metresPerPixel() {
+    return Math.max(box[2] / svg.clientWidth, box[3] / svg.clientHeight);
+  }
+  // The world point (in SVG user units) under a pointer event.
+  function userPoint(e) {
+    const m = svg.getScreenCTM().inverse();
+    return new DOMPoint(e.clientX, e.clientY).matrixTransform(m);
+  }
   function drawScale() {
     const bar = document.getElementById('scale');
-    const metresPerPixel = box[2] / svg.clientWidth;
-    const want = 120 * metresPerPixel;
+    const perPixel = metresPerPixel();
+    const want = 120 * perPixel;
     const pow = Math.pow(10, Math.floor(Math.log10(want)));
     const len = [1, 2, 5, 10].map((m) => m * pow).filter((m) => m <= want).pop() || pow;
-    bar.querySelector('.bar').style.width = `${len / metresPerPixel}px`;
+    bar.querySelector('.bar').style.width = `${len / perPixel}px`;
     bar.querySelector('.text').textContent = `${len >= 1 ? len : len.toPrecision(1)} m`;
   }
 
@@ -118,7 +127,7 @@
   });
   svg.addEventListener('pointermove', (e) => {
     if (!drag) return;
-    const s = box[2] / svg.clientWidth;
+    const s = metresPerPixel();
     box[0] = drag.box[0] - (e.clientX - drag.x) * s;
     box[1] = drag.box[1] - (e.clientY - drag.y) * s;
     applyBox();
@@ -127,10 +136,8 @@
   svg.addEventListener('wheel', (e) => {
     e.preventDefault();
     const f = Math.exp(0.0015 * e.deltaY);
-    const r = svg.getBoundingClientRect();
-    const mx = box[0] + (e.clientX - r.left) / r.width * box[2];
-    const my = box[1] + (e.clientY - r.top) / r.height * box[3];
-    box = [mx - (mx - box[0]) * f, my - (my - box[1]) * f, box[2] * f, box[3] * f];
+    const p = userPoint(e);  // stays under the pointer
+    box = [p.x - (p.x - box[0]) * f, p.y - (p.y - box[1]) * f, box[2] * f, box[3] * f];
     applyBox();
     drawScale();
   }, { passive: false });
@@ -261,14 +268,16 @@
                         `${trial.subgoals.length}`;
   }
 
+  let loop = 0;  // the animation frame requested, 0: none
   function setPlaying(on) {
     playing = on && frame < trial.step.length - 1;
     playButton.textContent = playing ? 'pause' : 'play';
     body.dataset.playing = playing ? '1' : '0';
     lastTick = null;
-    if (playing) requestAnimationFrame(tick);
+    if (playing && !loop) loop = requestAnimationFrame(tick);
   }
   function tick(now) {
+    loop = 0;
     if (!playing) return;
     if (lastTick !== null) {
       simTime += (now - lastTick) / 1000 * Number(speedPick.value);
@@ -279,7 +288,7 @@
       if (f >= trial.step.length - 1) { setPlaying(false); return; }
     }
     lastTick = now;
-    requestAnimationFrame(tick);
+    loop = requestAnimationFrame(tick);
   }
 
   picker.addEventListener('change', () => { choose(Number(picker.value)); setPlaying(true); });
@@ -291,7 +300,7 @@
   document.getElementById('back').addEventListener('click', () => { setPlaying(false); show(frame - 1); });
   document.getElementById('forward').addEventListener('click', () => { setPlaying(false); show(frame + 1); });
   document.addEventListener('keydown', (e) => {
-    if (e.target.tagName === 'SELECT') return;
+    if (['SELECT', 'INPUT', 'BUTTON'].includes(e.target.tagName)) return;  // they have their own
     if (e.key === ' ') { e.preventDefault(); playButton.click(); }
     if (e.key === 'ArrowLeft') { setPlaying(false); show(frame - 1); }
     if (e.key === 'ArrowRight') { setPlaying(false); show(frame + 1); }
@@ -303,7 +312,13 @@
     if (first < 0) report(`no trial ${query.get('trial')} in this page`);
     first = Math.max(first, 0);
   }
-  if (query.has('speed')) speedPick.value = query.get('speed');
+  if (query.has('speed')) {
+    // The listed speed nearest the one asked for.
+    const want = Number(query.get('speed'));
+    const speeds = Array.from(speedPick.options, (o) => Number(o.value));
+    if (!(want > 0)) report(`speed=${query.get('speed')} is not a speed (1 to 100)`);
+    else speedPick.value = String(speeds.reduce((a, b) => Math.abs(b - want) < Math.abs(a - want) ? b : a));
+  }
   choose(first);
   if (query.has('t')) {
     show(frameAt(Number(query.get('t'))));
