@@ -8,6 +8,7 @@ add_library(tsd_geometry
   src/nearest.cpp
   src/split.cpp
   src/clearance.cpp
+  src/footprint_space.cpp
   src/passage.cpp
   src/units_check.cpp
   src/simplify.cpp

@@ -12,6 +12,7 @@ add_executable(geometry_tests
   geometry/test_split.cpp
   geometry/test_clearance.cpp
   geometry/test_passage.cpp
+  geometry/test_footprint_space.cpp
   geometry/test_occupancy_grid.cpp)
 # Tests of the geometry module may look inside it (exact EPECK points of split_segment; GEOS
 # measures of traced grids; OpenCV writes their test images).

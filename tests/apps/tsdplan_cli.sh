@@ -115,6 +115,7 @@ fail_case "map start outside the free space" 65 "outside the free space" start_o
 fail_case "map start inside a hole" 65 "hole" start_hole.wkt
 fail_case "--start outside the free space" 64 "outside the free space" room.wkt --start 30,30 --goal 3,3
 fail_case "--start inside a hole" 64 "hole" room.wkt --start 10,10 --goal 3,3
+fail_case "doors map: the disc route is refused, naming the 1.0 m door" 1 "passage of 1.00 m near (16.30 4.00)" "$MAPS/doors.wkt"
 fail_case "corridor narrower than the pallet" 1 "is narrower than the 1.64 m the pallet needs" narrow.wkt
 check "narrow: 'passage of X m near (x y) is narrower than the 1.64 m the pallet needs'" \
   err_matches 'passage of [0-9]+(\.[0-9]+)? m near \(-?[0-9.]+ -?[0-9.]+\) is narrower than the 1\.64 m the pallet needs'

@@ -67,7 +67,7 @@ TEST(Passage, UnitsWarnings) {
 
 TEST(Passage, TheShippedMapsGetNoUnitsWarning) {
   for (const char* name : {"corridor", "simple_polygon", "complex_polygon", "maze", "maze_grid",
-                           "sle6", "sle8", "sle12"}) {
+                           "sle6", "sle8", "sle12", "doors", "l_corridor"}) {
     const Map map = read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
     const auto w = units_warning(map);
     EXPECT_FALSE(w.has_value()) << name << ": " << *w;
