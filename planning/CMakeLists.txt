@@ -2,6 +2,7 @@ add_library(tsd_planning
   src/planner_config.cpp
   src/route.cpp
   src/planner.cpp
+  src/footprint_path.cpp
   src/graph.cpp
   src/shortest_path.cpp
   src/paper_route.cpp

@@ -24,7 +24,8 @@ add_executable(planning_tests
   planning/test_funnel.cpp
   planning/test_planner.cpp
   planning/test_properties.cpp
-  planning/test_writers.cpp)
+  planning/test_writers.cpp
+  planning/test_footprint_path.cpp)
 target_include_directories(planning_tests PRIVATE ${CMAKE_SOURCE_DIR}/planning/src)
 target_link_libraries(planning_tests PRIVATE tsd::planning nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
 target_compile_definitions(planning_tests PRIVATE TSD_MAPS_DIR="${TSD_MAPS_DIR}")
