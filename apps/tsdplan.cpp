@@ -36,9 +36,13 @@ int main(int argc, char** argv) {
                  "object centre to walls, m (default: pallet half-diagonal + 0.1)")
       ->default_val(config.clearance_m);
   std::string method = "auto";
-  app.add_option("--method", method, "paper: Algorithms 2-4; auto: shortest path with clearance")
-      ->check(CLI::IsMember({"paper", "auto"}))
+  app.add_option("--method", method,
+                 "paper: Algorithms 2-4; auto: shortest path with clearance; footprint: auto, "
+                 "or where the disc does not fit the pallet's rectangle in SE(2) (OMPL)")
+      ->check(CLI::IsMember({"paper", "auto", "footprint"}))
       ->default_val(method);
+  std::uint64_t seed = config.seed;
+  tsd::apps::add_seed_flag(app, seed);
   app.add_option("--turn-room", config.turn_room_m,
                  "move each turn of the route (up to 1.5 m) so the pallet has this much more "
                  "room than the clearance there, m (0: off; tsdtransport uses 0.5)")
@@ -57,7 +61,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress output (tsdplan prints none)");
 
   return tsd::apps::run_main(program, app, argc, argv, [&]() {
-    config.method = method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
+    config.method = planning::method_named(method);
+    config.seed = seed;
     planning::Endpoints ends;
     if (!start_text.empty()) ends.start = tsd::apps::parse_point(start_text, "--start");
     if (!goal_text.empty()) ends.goal = tsd::apps::parse_point(goal_text, "--goal");

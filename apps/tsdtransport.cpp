@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     const bool leg_steps_given = a.leg_steps_opt->count() > 0;
     a.config.recovery = !a.no_recovery;
     a.config.validate();  // before the model is read and the route planned
-    a.plan_config.method = a.method == "paper" ? planning::Method::kPaper : planning::Method::kAuto;
+    a.plan_config.method = planning::method_named(a.method);
     a.plan_config.validate();
     planning::Endpoints ends;
     if (!a.start_text.empty()) ends.start = tsd::apps::parse_point(a.start_text, "--start");

@@ -37,8 +37,9 @@ void add_transport_flags(CLI::App& app, TransportArgs& a) {
   a.method_opt =
       app.add_option("--method", a.method,
                      "paper: Algorithms 2-4 (default; auto when its midpoint graph does not "
-                     "connect); auto: shortest path with clearance")
-          ->check(CLI::IsMember({"paper", "auto"}))
+                     "connect); auto: shortest path with clearance; footprint: auto, or the "
+                     "pallet's rectangle in SE(2) where the disc does not fit")
+          ->check(CLI::IsMember({"paper", "auto", "footprint"}))
           ->default_val(a.method);
   app.add_option("--clearance", a.plan_config.clearance_m, "object centre to walls, m")
       ->default_val(a.plan_config.clearance_m);

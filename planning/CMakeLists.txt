@@ -3,6 +3,7 @@ add_library(tsd_planning
   src/route.cpp
   src/planner.cpp
   src/footprint_path.cpp
+  src/footprint_route.cpp
   src/graph.cpp
   src/shortest_path.cpp
   src/paper_route.cpp

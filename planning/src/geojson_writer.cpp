@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tsd/core/version.hpp"
 #include "geojson_crs.hpp"
+#include "tsd/core/version.hpp"
 #include "tsd/planning/writers.hpp"
 
 namespace tsd::planning {
@@ -144,8 +144,28 @@ std::string route_to_geojson(const Route& route) {
     features.push_back(
         feature("midpoint", point_geometry(route.midpoints[i].p), Json{{"index", i}}));
   }
+  if (!route.footprint_path.empty()) {
+    // The pallet's centre every kFootprintPathStep at most, and its heading there: enough to
+    // check that its rectangle stays in the free space along the whole route.
+    Json line = Json::array();
+    Json headings = Json::array();
+    for (const Pose& p : route.footprint_path) {
+      line.push_back(position(p.p));
+      headings.push_back(round_to(wrap_angle(p.theta), 1e6));
+    }
+    features.push_back(feature("footprint_path",
+                               Json{{"type", "LineString"}, {"coordinates", std::move(line)}},
+                               Json{{"headings_rad", std::move(headings)},
+                                    {"length_m", metres(route.footprint_length_m)},
+                                    {"width_m", metres(route.footprint_width_m)},
+                                    {"margin_m", metres(route.footprint_margin_m)}}));
+  }
   for (std::size_t i = 0; i < route.subgoals.size(); ++i) {
-    features.push_back(feature("subgoal", point_geometry(route.subgoals[i]), Json{{"index", i}}));
+    Json props{{"index", i}};
+    if (i < route.subgoal_headings.size()) {
+      props["heading_rad"] = round_to(route.subgoal_headings[i], 1e6);
+    }
+    features.push_back(feature("subgoal", point_geometry(route.subgoals[i]), std::move(props)));
   }
   features.push_back(feature("start", point_geometry(route.start)));
   features.push_back(feature("goal", point_geometry(route.goal)));

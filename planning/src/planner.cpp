@@ -80,6 +80,7 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
                       const Endpoints& overrides) {
   const auto t0 = std::chrono::steady_clock::now();
   config.validate();
+  if (config.method == Method::kFootprint) return plan_footprint_route(map, config, overrides);
   const std::optional<Vec2> start = overrides.start ? overrides.start : map.start;
   const std::optional<Vec2> goal = overrides.goal ? overrides.goal : map.goal;
   if (!start || !goal) {

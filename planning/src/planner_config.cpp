@@ -18,7 +18,23 @@ std::optional<std::string> clearance_warning(double clearance_m, double length_m
 }
 
 const char* method_name(Method m) {
-  return m == Method::kPaper ? "paper" : "auto";
+  switch (m) {
+    case Method::kPaper:
+      return "paper";
+    case Method::kAuto:
+      return "auto";
+    case Method::kFootprint:
+      return "footprint";
+  }
+  return "auto";
+}
+
+Method method_named(const std::string& name) {
+  for (const Method m : {Method::kPaper, Method::kAuto, Method::kFootprint}) {
+    if (name == method_name(m)) return m;
+  }
+  throw Error(ErrorKind::kUsage, "--method",
+              fmt::format("'{}' is not paper, auto or footprint", name));
 }
 
 void PlannerConfig::validate() const {
@@ -45,6 +61,16 @@ void PlannerConfig::validate() const {
   if (!std::isfinite(min_turn_gap_m) || min_turn_gap_m < 0) {
     throw Error(ErrorKind::kUsage, "min_turn_gap_m",
                 fmt::format("must be non-negative metres, got {}", min_turn_gap_m));
+  }
+  if (!(object_length_m > 0) || !(object_width_m > 0) || !std::isfinite(object_length_m) ||
+      !std::isfinite(object_width_m) || !(footprint_margin_m >= 0) ||
+      !std::isfinite(footprint_margin_m)) {
+    throw Error(ErrorKind::kUsage, "footprint",
+                fmt::format("the object's {} × {} m must be positive and the margin {} m ≥ 0",
+                            object_length_m, object_width_m, footprint_margin_m));
+  }
+  if (footprint_iterations < 1) {
+    throw Error(ErrorKind::kUsage, "footprint_iterations", "must be ≥ 1");
   }
   if (arc_segments < 2 || arc_segments > 256) {
     throw Error(ErrorKind::kUsage, "arc_segments",

@@ -10,6 +10,16 @@
 
 namespace tsd::planning {
 
+struct PlannerConfig;
+struct Endpoints;
+struct PlanResult;
+
+/// --method footprint (footprint_route.cpp): auto's route when the disc fits or the parts
+/// differ; else the pallet's rectangle in SE(2) along the route of a disc as wide as it, with
+/// headings at the sub-goals and Route::footprint_path.
+PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& config,
+                                const Endpoints& overrides);
+
 /// Nearest candidates whose visibility is tested per node of the paper's midpoint graph: the
 /// graph stays O(m·k) edges instead of all O(m²) pairs.
 inline constexpr std::size_t kPaperNeighbours = 24;

@@ -262,6 +262,31 @@ void draw_route(Svg& svg, const View& v, const Route& route, const std::vector<b
           R"(stroke-linejoin="round" stroke-linecap="round"/>)",
           pts, kRoute);
 
+  // The pallet's rectangle with its margin where the route plans its heading: at every sub-goal,
+  // and faintly every half metre along the footprint path between them.
+  if (!route.subgoal_headings.empty()) {
+    const double hl = 0.5 * route.footprint_length_m + route.footprint_margin_m;
+    const double hw = 0.5 * route.footprint_width_m + route.footprint_margin_m;
+    auto rectangle = [&](const Pose& pose, double opacity) {
+      const Vec2 f = heading(pose.theta);
+      const Vec2 l{-f.y, f.x};
+      std::string corners;
+      for (const Vec2 c : {pose.p - hl * f - hw * l, pose.p + hl * f - hw * l,
+                           pose.p + hl * f + hw * l, pose.p - hl * f + hw * l}) {
+        corners += fmt::format("{:.2f},{:.2f} ", v.X(c.x), v.Y(c.y));
+      }
+      svg.add(R"(<polygon points="{}" opacity="{:.2f}"/>)", corners, opacity);
+    };
+    svg.add(R"(<g id="footprints" fill="none" stroke="{}" stroke-width="1">)", kRoute);
+    for (std::size_t i = 0; i < route.footprint_path.size(); i += 5) {
+      rectangle(route.footprint_path[i], 0.3);
+    }
+    for (std::size_t i = 0; i < route.subgoals.size() && i < route.subgoal_headings.size(); ++i) {
+      rectangle({route.subgoals[i], route.subgoal_headings[i]}, 1.0);
+    }
+    svg.add("</g>");
+  }
+
   // The goal's square goes under the last sub-goal (they coincide) so its number stays legible.
   svg.add(R"(<g id="goal">)");
   svg.goal(v.X(route.goal.x), v.Y(route.goal.y));

@@ -115,6 +115,18 @@ fail_case "map start outside the free space" 65 "outside the free space" start_o
 fail_case "map start inside a hole" 65 "hole" start_hole.wkt
 fail_case "--start outside the free space" 64 "outside the free space" room.wkt --start 30,30 --goal 3,3
 fail_case "--start inside a hole" 64 "hole" room.wkt --start 10,10 --goal 3,3
+run "$MAPS/doors.wkt" --method footprint --geojson "$OUT/d.geojson" --svg "$OUT/d.svg"
+check "--method footprint through the doors: exit 0" is_rc 0
+check "--method footprint: sub-goals with heading_rad and a footprint_path at most 0.1 m a step" "$PY" -c '
+import json, math, sys
+g = json.load(open(sys.argv[1])); f = g["features"]
+sub = [x for x in f if x["properties"]["kind"] == "subgoal"]
+path = [x for x in f if x["properties"]["kind"] == "footprint_path"][0]
+c, h = path["geometry"]["coordinates"], path["properties"]["headings_rad"]
+ok = all("heading_rad" in s["properties"] for s in sub) and len(c) == len(h) and g["tsd"]["method"] == "footprint"
+ok = ok and all(math.dist(c[i - 1], c[i]) <= 0.1 + 1e-6 for i in range(1, len(c)))
+sys.exit(0 if ok else 1)' "$OUT/d.geojson"
+check "--method footprint: the SVG draws the pallet at the sub-goals" grep -q '<g id="footprints"' "$OUT/d.svg"
 fail_case "doors map: the disc route is refused, naming the 1.0 m door" 1 "passage of 1.00 m near (16.30 4.00)" "$MAPS/doors.wkt"
 fail_case "corridor narrower than the pallet" 1 "is narrower than the 1.64 m the pallet needs" narrow.wkt
 check "narrow: 'passage of X m near (x y) is narrower than the 1.64 m the pallet needs'" \

@@ -4,6 +4,7 @@
 
 #include "footprint_path.hpp"
 #include "tsd/geometry/map_io.hpp"
+#include "tsd/planning/planner.hpp"
 
 using namespace tsd;
 using namespace tsd::planning;
@@ -67,4 +68,119 @@ TEST(FootprintPath, NoneWhenThePalletIsTooWideForTheDoor) {
   EXPECT_FALSE(footprint_path(space, geometry::bounding_box(m), {*m.start, 0.0}, {*m.goal, 0.0},
                               {*m.start, *m.goal}, search)
                    .has_value());
+}
+
+namespace {
+
+// An independent check of a rectangle in a polygon (not FootprintSpace's GEOS): every corner
+// inside the outer ring (even-odd) and no wall segment crossing or touching a side.
+double cross(Vec2 o, Vec2 a, Vec2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) &&
+         ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) && std::min(a.x, b.x) <= std::max(c.x, d.x) &&
+         std::min(c.x, d.x) <= std::max(a.x, b.x) && std::min(a.y, b.y) <= std::max(c.y, d.y) &&
+         std::min(c.y, d.y) <= std::max(a.y, b.y);
+}
+bool inside(const Ring& ring, Vec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    if ((ring[i].y > p.y) != (ring[j].y > p.y) &&
+        p.x < (ring[j].x - ring[i].x) * (p.y - ring[i].y) / (ring[j].y - ring[i].y) + ring[i].x) {
+      in = !in;
+    }
+  }
+  return in;
+}
+bool rectangle_inside(const Ring& ring, const Pose& pose, double hl, double hw) {
+  const Vec2 f = heading(pose.theta);
+  const Vec2 l{-f.y, f.x};
+  const Vec2 c[4] = {pose.p - hl * f - hw * l, pose.p + hl * f - hw * l, pose.p + hl * f + hw * l,
+                     pose.p - hl * f + hw * l};
+  for (int k = 0; k < 4; ++k) {
+    if (!inside(ring, c[k])) return false;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      if (segments_meet(c[k], c[(k + 1) % 4], ring[i], ring[(i + 1) % ring.size()])) return false;
+    }
+  }
+  return true;
+}
+
+PlannerConfig footprint_config() {
+  PlannerConfig c;
+  c.method = Method::kFootprint;
+  return c;
+}
+
+}  // namespace
+
+TEST(FootprintRoute, ThroughTheDoorsEveryPoseKeepsTheRectangleInside) {
+  const geometry::Map m = map("doors");
+  const PlanResult r = plan_route(m, footprint_config());
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Route& route = r.route;
+  EXPECT_EQ(route.method, Method::kFootprint);
+  ASSERT_EQ(route.subgoal_headings.size(), route.subgoals.size());
+  EXPECT_EQ(route.subgoals.back(), *m.goal);
+  ASSERT_GE(route.footprint_path.size(), 2u);
+  EXPECT_EQ(route.footprint_path.front().p, *m.start);
+  EXPECT_EQ(route.footprint_path.back().p, *m.goal);
+  const double hl = 0.5 * route.footprint_length_m + route.footprint_margin_m;
+  const double hw = 0.5 * route.footprint_width_m + route.footprint_margin_m;
+  EXPECT_DOUBLE_EQ(hw, 0.45);
+  // The check itself: a rectangle wider than the 1.0 m door does not fit in it.
+  EXPECT_TRUE(rectangle_inside(m.parts[0].outer, {{16.3, 4.0}, 0.0}, hl, 0.49));
+  EXPECT_FALSE(rectangle_inside(m.parts[0].outer, {{16.3, 4.0}, 0.0}, hl, 0.51));
+  for (std::size_t i = 0; i < route.footprint_path.size(); ++i) {
+    EXPECT_TRUE(rectangle_inside(m.parts[0].outer, route.footprint_path[i], hl, hw))
+        << "pose " << i;
+    if (i > 0) {
+      EXPECT_LE(distance(route.footprint_path[i - 1].p, route.footprint_path[i].p),
+                kFootprintPathStep + 1e-9);
+    }
+  }
+  for (std::size_t i = 0; i < route.subgoals.size(); ++i) {
+    EXPECT_TRUE(
+        rectangle_inside(m.parts[0].outer, {route.subgoals[i], route.subgoal_headings[i]}, hl, hw))
+        << "sub-goal " << i;
+  }
+  for (std::size_t i = 1; i < route.polyline().size(); ++i) {
+    EXPECT_LE(distance(route.polyline()[i - 1], route.polyline()[i]), 4.0 + 1e-9);
+  }
+  // Deterministic: the same poses again.
+  const PlanResult again = plan_route(m, footprint_config());
+  ASSERT_TRUE(again.ok());
+  ASSERT_EQ(again.route.footprint_path.size(), route.footprint_path.size());
+  for (std::size_t i = 0; i < route.footprint_path.size(); ++i) {
+    EXPECT_EQ(again.route.footprint_path[i].p, route.footprint_path[i].p);
+  }
+}
+
+TEST(FootprintRoute, TheDiscRouteWhereItFits) {
+  const geometry::Map m = map("maze");
+  PlannerConfig automatic;
+  const PlanResult disc = plan_route(m, automatic);
+  const PlanResult fp = plan_route(m, footprint_config());
+  ASSERT_TRUE(disc.ok() && fp.ok());
+  EXPECT_EQ(fp.route.method, Method::kFootprint);
+  EXPECT_EQ(fp.route.subgoals, disc.route.subgoals);
+  EXPECT_TRUE(fp.route.subgoal_headings.empty());
+  EXPECT_TRUE(fp.route.footprint_path.empty());
+}
+
+TEST(FootprintRoute, APassageNarrowerThanThePalletIsRefusedByName) {
+  // The doors map with its 1.0 m door narrowed to 0.85 m: less than 0.8 m + 2 × 0.05 m.
+  geometry::Map m = map("doors");
+  for (Vec2& v : m.parts[0].outer) {
+    if (v.x > 16 && v.x < 16.5 && v.y == 3.5) v.y = 3.575;
+    if (v.x > 16 && v.x < 16.5 && v.y == 4.5) v.y = 4.425;
+  }
+  const PlanResult r = plan_route(m, footprint_config());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.failure, PlanFailure::kNarrowPassage);
+  EXPECT_NE(r.message.find("passage of 0.85 m near (16.30 4.00) is narrower than the 0.90 m"),
+            std::string::npos)
+      << r.message;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -9,14 +10,20 @@ namespace tsd::planning {
 enum class Method {
   kPaper,  ///< Algorithms 2–4: midpoints ordered by a shortest path, legs split by Algorithm 3
   kAuto,   ///< shortest path that keeps the clearance, legs split evenly (our default)
+  /// Ours, beyond the paper: auto's route where the disc fits; else the pallet's rectangle
+  /// planned in SE(2) (x, y, θ) with OMPL through passages the disc refuses, sub-goals with
+  /// headings (issue 15).
+  kFootprint,
 };
 
 /// A warning when `clearance_m` is less than the half-diagonal of an object `length_m` ×
 /// `width_m`: the object cannot turn on the spot where the route passes; none otherwise.
 std::optional<std::string> clearance_warning(double clearance_m, double length_m, double width_m);
 
-/// "paper" / "auto".
+/// "paper" / "auto" / "footprint".
 const char* method_name(Method m);
+/// The method of that name; throws Error(kUsage, "--method") for any other.
+Method method_named(const std::string& name);
 
 /// The default object, the paper's pallet: length and width, m (the world file's defaults).
 inline constexpr double kPalletLength = 1.2;
@@ -49,6 +56,13 @@ struct PlannerConfig {
   /// m, auto: turns nearer than this to the turn before them (or to the goal) are merged where
   /// the clearance allows; 2 ε_success, the paper's 0.3 m sub-goal radius (≥ 0; 0: off).
   double min_turn_gap_m = 0.6;
+  /// footprint: the object's rectangle (length along its heading, width across) and the margin
+  /// kept round it from every wall, m; RRT-Connect's seed and iterations (deterministic).
+  double object_length_m = kPalletLength;
+  double object_width_m = kPalletWidth;
+  double footprint_margin_m = 0.05;
+  std::uint64_t seed = 1;
+  unsigned footprint_iterations = 20'000;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tsd/core/pose.hpp"
 #include "tsd/geometry/map.hpp"
 #include "tsd/geometry/midpoints.hpp"
 #include "tsd/geometry/workspace.hpp"
@@ -15,6 +16,9 @@ namespace tsd::planning {
 
 /// A planned route. `subgoals` are in visiting order and the last one equals `goal`; every leg
 /// (start → subgoals[0] → …) is at most lmax long and keeps the clearance.
+/// m, the longest step between two poses of Route::footprint_path.
+inline constexpr double kFootprintPathStep = 0.1;
+
 struct Route {
   Vec2 start;
   Vec2 goal;
@@ -28,6 +32,16 @@ struct Route {
   geometry::PolygonData workspace;
   std::vector<geometry::ClassifiedVertex> vertices;  ///< inner and outer vertices (no flats)
   std::vector<geometry::Midpoint> midpoints;         ///< Algorithm 2's output on `workspace`
+  /// footprint, where the disc did not fit: the pallet's heading at each sub-goal, rad, and
+  /// its poses along the whole route no more than kFootprintPathStep apart (first the start).
+  /// Empty otherwise.
+  std::vector<double> subgoal_headings;
+  std::vector<Pose> footprint_path;
+
+  /// The object's rectangle and margin the footprint path keeps, m (0 when none).
+  double footprint_length_m = 0.0;
+  double footprint_width_m = 0.0;
+  double footprint_margin_m = 0.0;
 
   /// Start followed by every sub-goal.
   std::vector<Vec2> polyline() const;
