@@ -48,6 +48,15 @@ void register_all() {
                                  [map](benchmark::State& s) { plan_map(s, map, Method::kPaper); })
         ->Unit(benchmark::kMillisecond);
   }
+  // --method footprint: SE(2) where the disc does not fit (doors, l_corridor), and on maps where
+  // the disc fits, its cost beside auto's.
+  for (const char* name : {"doors", "l_corridor", "maze", "complex_polygon"}) {
+    const auto map = tsd::geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/" + name + ".wkt");
+    benchmark::RegisterBenchmark(
+        (std::string("BM_Plan/") + name + "/footprint").c_str(),
+        [map](benchmark::State& s) { plan_map(s, map, Method::kFootprint); })
+        ->Unit(benchmark::kMillisecond);
+  }
   // Generated mazes for the growth rate (35×35 ≈ 4,900 vertices): vertices grow with side²,
   // cost should grow close to n log n.
   for (int side : {10, 20, 35, 50}) {
