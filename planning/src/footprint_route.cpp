@@ -114,14 +114,16 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
     const double len = distance(a.p, b.p);
     const auto legs = std::max<long>(1, static_cast<long>(std::ceil(len / config.lmax_m)));
     for (long k = 1; k <= legs; ++k) {
-      const Pose s = between(a, b, static_cast<double>(k) / static_cast<double>(legs));
+      // The last one exactly at b (a + (b − a) may miss it by a rounding).
+      const Pose s =
+          k == legs ? b : between(a, b, static_cast<double>(k) / static_cast<double>(legs));
       route.subgoals.push_back(s.p);
       route.subgoal_headings.push_back(wrap_angle(s.theta));
     }
     const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
     for (long k = 1; k <= steps; ++k) {
       route.footprint_path.push_back(
-          between(a, b, static_cast<double>(k) / static_cast<double>(steps)));
+          k == steps ? b : between(a, b, static_cast<double>(k) / static_cast<double>(steps)));
     }
   }
   route.length_m = polyline_length(route.polyline());
