@@ -30,6 +30,7 @@ browse() {
   local url=$1 out=$2; shift 2
   timeout $((120 * ${TSD_TIMEOUT_SCALE:-1})) "$CHROMIUM" --headless --no-sandbox --disable-gpu \
     --hide-scrollbars --window-size=1300,900 --virtual-time-budget=4000 --no-first-run \
+    --disable-dev-shm-usage \
     --user-data-dir="$T/profile" --enable-logging=stderr --v=0 "$@" --dump-dom "$url" \
     >"$out" 2>"$out.err"
 }
