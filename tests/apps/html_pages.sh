@@ -66,7 +66,7 @@ dom = open(sys.argv[2]).read()
 drawn = len(re.findall(r'<circle class="subgoal', dom))
 tip = re.search(r'<div id="tooltip"[^>]*>([^<]*)<', dom)
 x, y = subgoals[4]
-want = "sub-goal 5 of %d: (%.2f, %.2f) m" % (len(subgoals), x, y)
+want = "sub-goal 5 of %d (GeoJSON index 4): (%.2f, %.2f) m" % (len(subgoals), x, y)
 print("drawn %d of %d sub-goals; tooltip %r, want %r" % (drawn, len(subgoals), tip and tip.group(1), want))
 sys.exit(0 if drawn == len(subgoals) and tip and tip.group(1).startswith(want) else 1)
 EOF

@@ -60,6 +60,9 @@ json scene_json(const Scene& s) {
   route.insert(route.end(), s.subgoals.begin(), s.subgoals.end());
   j["route"] = points(route);
   j["goal"] = s.goal ? point(*s.goal) : json(nullptr);
+  json headings = json::array();
+  for (const double h : s.subgoal_headings) headings.push_back(mm(h));
+  j["headings"] = headings;
   j["pallet"] = {s.pallet_length_m, s.pallet_width_m};
   j["robot"] = {s.robot_length_m, s.robot_width_m};
   j["dt"] = s.control_period_s;
@@ -100,6 +103,12 @@ std::string legend(const Scene& s) {
                 "sub-goal, numbered (hover: where, leg length)");
   }
   if (s.kind == Scene::Kind::kPlan) {
+    if (!s.subgoal_headings.empty()) {
+      out += item(
+          R"(<rect x="4" y="2" width="20" height="10" fill="none" stroke="#2a6fdb"/><line x1="14" y1="7" x2="24" y2="7" stroke="#2a6fdb"/>)",
+          fmt::format("the pallet ({:g} × {:g} m) at a sub-goal, at its planned heading",
+                      s.pallet_length_m, s.pallet_width_m));
+    }
     out += item(R"(<circle cx="14" cy="7" r="5" fill="#2a9d3a"/>)", "start");
     if (s.goal)
       out += item(R"(<circle cx="14" cy="7" r="5" fill="none" stroke="#c0392b" stroke-width="2"/>)",

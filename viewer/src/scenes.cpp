@@ -78,6 +78,11 @@ Scene plan_scene(const geometry::Map& map, const planning::Route& route, Caption
   s.map = map.parts;
   s.start = route.start;
   s.subgoals = route.subgoals;
+  s.subgoal_headings = route.subgoal_headings;
+  if (route.footprint_length_m > 0) {
+    s.pallet_length_m = route.footprint_length_m;
+    s.pallet_width_m = route.footprint_width_m;
+  }
   s.goal = route.goal;
   return s;
 }

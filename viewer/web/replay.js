@@ -81,7 +81,8 @@
                                'data-index': k + 1 }, routeLayer);
       const label = el('text', { class: 'label', x: g[0] + unit, y: -g[1] - unit }, routeLayer);
       label.textContent = String(k + 1);
-      const text = `sub-goal ${k + 1} of ${subgoals.length}: (${fmt(g[0])}, ${fmt(g[1])}) m, ` +
+      const text = `sub-goal ${k + 1} of ${subgoals.length} (GeoJSON index ${k}): ` +
+                   `(${fmt(g[0])}, ${fmt(g[1])}) m, ` +
                    `leg ${fmt(leg)} m from ${k === 0 ? 'the start' : 'sub-goal ' + k}`;
       c.addEventListener('mouseenter', () => showTip(c, text));
       c.addEventListener('mouseleave', () => { tip.hidden = true; });
@@ -168,6 +169,12 @@
 
   if (data.kind === 'plan' || !trials.length) {
     drawRoute(data.route[0] || [0, 0], data.route.slice(1));
+    // Where the route plans the pallet's heading (--method footprint): its rectangle there.
+    (data.headings || []).forEach((h, k) => {
+      const g = rectangle('planned', data.pallet);
+      const p = data.route[k + 1];
+      place(g, p[0], p[1], h);
+    });
     document.getElementById('player').hidden = true;
     if (data.goal) {
       el('circle', { class: 'goal', cx: data.goal[0], cy: -data.goal[1], r: 1.1 * unit }, markLayer);

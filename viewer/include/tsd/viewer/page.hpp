@@ -41,6 +41,9 @@ struct Scene {
   std::vector<geometry::PolygonData> map;
   Vec2 start;                  ///< m, the pallet's start
   std::vector<Vec2> subgoals;  ///< the planned route after the start (plan pages), m
+  /// The pallet's heading at each sub-goal, rad, when the route plans it (--method footprint);
+  /// the page draws the rectangle there. Empty otherwise.
+  std::vector<double> subgoal_headings;
   std::optional<Vec2> goal;    ///< m
   double pallet_length_m = 1.2;
   double pallet_width_m = 0.8;
