@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
     a.read.start = ends.start;
     a.read.goal = ends.goal;
     const geometry::Map map = tsd::apps::read_map(program, a.map_path, a.read, a.quiet);
+    a.plan_config.object_length_m = world.pallet_length_m;  // --method footprint plans for it
+    a.plan_config.object_width_m = world.pallet_width_m;
     if (!a.quiet) {
       tsd::apps::print_warning(
           program, planning::clearance_warning(a.plan_config.clearance_m, world.pallet_length_m,

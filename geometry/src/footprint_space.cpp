@@ -55,8 +55,14 @@ bool FootprintSpace::pose_free(const Pose& pose, double extra_m) const {
 }
 
 bool FootprintSpace::motion_free(const Pose& a, const Pose& b, double step_m) const {
-  if (!(step_m > 0)) {
-    throw Error(ErrorKind::kUsage, "footprint", fmt::format("step {} m must be > 0", step_m));
+  return motion_free(a, b, step_m, 0.5 * step_m);
+}
+
+bool FootprintSpace::motion_free(const Pose& a, const Pose& b, double step_m, double grow_m) const {
+  if (!(step_m > 0) || !(grow_m >= 0.5 * step_m)) {
+    throw Error(ErrorKind::kUsage, "footprint",
+                fmt::format("step {} m must be > 0 and the growth {} m at least half of it", step_m,
+                            grow_m));
   }
   const Vec2 dp = b.p - a.p;
   const double dtheta = wrap_angle(b.theta - a.theta);
@@ -65,7 +71,7 @@ bool FootprintSpace::motion_free(const Pose& a, const Pose& b, double step_m) co
   const auto steps = static_cast<long>(std::ceil(sweep / step_m));
   for (long i = 0; i <= steps; ++i) {
     const double t = steps == 0 ? 0.0 : static_cast<double>(i) / static_cast<double>(steps);
-    if (!pose_free({a.p + t * dp, a.theta + t * dtheta}, 0.5 * step_m)) return false;
+    if (!pose_free({a.p + t * dp, a.theta + t * dtheta}, grow_m)) return false;
   }
   return true;
 }

@@ -29,8 +29,10 @@ class FootprintMotion : public ob::MotionValidator {
                   double step_m)
       : ob::MotionValidator(si), space_(space), step_m_(step_m) {}
 
+  // Stricter than the route's own check (motion_free at step_m, grown by half of it): each
+  // tested rectangle grown by a whole step, so that check passes on any piece of this motion.
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    return space_.motion_free(as_pose(a), as_pose(b), step_m_);
+    return space_.motion_free(as_pose(a), as_pose(b), step_m_, step_m_);
   }
 
   bool checkMotion(const ob::State* a, const ob::State* b,
@@ -42,7 +44,7 @@ class FootprintMotion : public ob::MotionValidator {
     for (int i = 0; i < 20; ++i) {
       const double m = 0.5 * (lo + hi);
       si_->getStateSpace()->interpolate(a, b, m, mid);
-      (space_.motion_free(as_pose(a), as_pose(mid), step_m_) ? lo : hi) = m;
+      (space_.motion_free(as_pose(a), as_pose(mid), step_m_, step_m_) ? lo : hi) = m;
     }
     si_->freeState(mid);
     if (last.first != nullptr) si_->getStateSpace()->interpolate(a, b, lo, last.first);
@@ -141,16 +143,28 @@ std::optional<std::vector<Pose>> footprint_path(const geometry::FootprintSpace& 
   planner->setRange(search.range_m);
   ss.setPlanner(planner);
   ss.setup();
-  // Stops after so many evaluations of the condition (RRT-Connect asks once an iteration), never
-  // on wall time: the same seed gives the same poses on any machine.
+  // Stops after so many evaluations of the condition (RRT-Connect asks about once an iteration,
+  // and while it samples start and goal), never on wall time: the same seed gives the same poses
+  // on any machine. OMPL's seed is process-wide: plans must run one at a time (they do: tsdplan
+  // plans once, tsdtransport's re-planner runs under a lock).
   unsigned asked = 0;
   const ob::PlannerStatus status = ss.solve(
       ob::PlannerTerminationCondition([&asked, &search] { return ++asked > search.iterations; }));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  auto poses = [](og::PathGeometric& path) {
+    std::vector<Pose> out;
+    for (const ob::State* st : path.getStates()) out.push_back(as_pose(st));
+    return out;
+  };
+  const std::vector<Pose> found = poses(ss.getSolutionPath());
   ss.simplifySolution();
-  std::vector<Pose> out;
-  for (const ob::State* st : ss.getSolutionPath().getStates()) out.push_back(as_pose(st));
-  return out;
+  // The simplified path if each of its motions passes the search's own check (smoothing may
+  // add states), else the path as found, every motion of which did.
+  std::vector<Pose> simple = poses(ss.getSolutionPath());
+  for (std::size_t i = 1; i < simple.size(); ++i) {
+    if (!space.motion_free(simple[i - 1], simple[i], search.step_m, search.step_m)) return found;
+  }
+  return simple;
 }
 
 }  // namespace tsd::planning

@@ -25,9 +25,11 @@ struct FootprintSearch {
 };
 
 /// Poses from `start` to `goal` (the first and last) inside `bounds`, every motion between two
-/// free in `space`, after OMPL's simplification; nullopt when none is found within the
-/// iterations. `guide` (≥ 2 points: e.g. the route of a disc as wide as the rectangle) is where
-/// most samples are drawn, headed along it.
+/// free in `space` with each tested rectangle grown by a whole step_m (so the route's check,
+/// grown by half a step, passes on any piece of it), after OMPL's simplification where that
+/// keeps it so; nullopt when none is found within the iterations, or when start or goal is not
+/// free grown by a step. Not reentrant (OMPL's seed is process-wide). `guide` (≥ 2 points: e.g. the
+/// route of a disc as wide as the rectangle) is where most samples are drawn, headed along it.
 std::optional<std::vector<Pose>> footprint_path(const geometry::FootprintSpace& space,
                                                 const geometry::Box& bounds, const Pose& start,
                                                 const Pose& goal, const std::vector<Vec2>& guide,

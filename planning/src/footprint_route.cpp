@@ -25,12 +25,13 @@ double direction(Vec2 a, Vec2 b) {
 
 /// `p` at the heading along `prefer`, or the nearest heading (in 64ths of a turn) at which the
 /// rectangle is free there; none when it fits at no heading.
-std::optional<Pose> free_pose(const geometry::FootprintSpace& space, Vec2 p, double prefer) {
+std::optional<Pose> free_pose(const geometry::FootprintSpace& space, Vec2 p, double prefer,
+                              double grow_m) {
   constexpr int kTurns = 64;
   for (int k = 0; k <= kTurns / 2; ++k) {
     for (const int sign : {1, -1}) {
       const Pose pose{p, prefer + sign * k * 2 * std::numbers::pi / kTurns};
-      if (space.pose_free(pose)) return pose;
+      if (space.pose_free(pose, grow_m)) return pose;
     }
   }
   return std::nullopt;
@@ -63,7 +64,9 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   // The guide: the route of a disc as wide as the rectangle with its margin. Where even that
   // does not pass, the pallet passes at no heading: its message names the place.
   PlannerConfig thin = disc;
-  thin.clearance_m = 0.5 * config.object_width_m + config.footprint_margin_m;
+  // As footprint_path tests the rectangle: with its margin, grown by a step of the search.
+  const FootprintSearch defaults;
+  thin.clearance_m = 0.5 * config.object_width_m + config.footprint_margin_m + defaults.step_m;
   thin.turn_room_m = 0.0;
   thin.min_turn_gap_m = 0.0;
   PlanResult guided = plan_route(map, thin, overrides);
@@ -77,8 +80,9 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   const std::vector<Vec2> guide = route.polyline();
   const geometry::FootprintSpace space(route.workspace, config.object_length_m,
                                        config.object_width_m, config.footprint_margin_m);
-  const auto start = free_pose(space, route.start, direction(guide[0], guide[1]));
-  const auto goal = free_pose(space, route.goal, direction(guide[guide.size() - 2], guide.back()));
+  const auto start = free_pose(space, route.start, direction(guide[0], guide[1]), defaults.step_m);
+  const auto goal = free_pose(space, route.goal, direction(guide[guide.size() - 2], guide.back()),
+                              defaults.step_m);
   for (const auto& [pose, name, failure] : {std::tuple{start, "start", PlanFailure::kStartNearWall},
                                             std::tuple{goal, "goal", PlanFailure::kGoalNearWall}}) {
     if (!pose) {
@@ -91,7 +95,9 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
     }
   }
   FootprintSearch search;
+  // OMPL's seed is 32 bits and 0 means "any": fold the 64 bits, and never to 0.
   search.seed = static_cast<unsigned>(config.seed ^ (config.seed >> 32));
+  if (search.seed == 0) search.seed = 0x9E3779B9U;
   search.iterations = config.footprint_iterations;
   geometry::Map part;
   part.parts = {route.workspace};

@@ -145,8 +145,8 @@ std::string route_to_geojson(const Route& route) {
         feature("midpoint", point_geometry(route.midpoints[i].p), Json{{"index", i}}));
   }
   if (!route.footprint_path.empty()) {
-    // The pallet's centre every kFootprintPathStep at most, and its heading there: enough to
-    // check that its rectangle stays in the free space along the whole route.
+    // The pallet's centre every kFootprintPathStep at most, and its heading there; between two
+    // the pallet moves straight and turns the shorter way (docs/cli.md).
     Json line = Json::array();
     Json headings = Json::array();
     for (const Pose& p : route.footprint_path) {

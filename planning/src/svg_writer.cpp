@@ -263,7 +263,7 @@ void draw_route(Svg& svg, const View& v, const Route& route, const std::vector<b
           pts, kRoute);
 
   // The pallet's rectangle with its margin where the route plans its heading: at every sub-goal,
-  // and faintly every half metre along the footprint path between them.
+  // and faintly at every fifth pose of the footprint path (at most half a metre apart).
   if (!route.subgoal_headings.empty()) {
     const double hl = 0.5 * route.footprint_length_m + route.footprint_margin_m;
     const double hw = 0.5 * route.footprint_width_m + route.footprint_margin_m;

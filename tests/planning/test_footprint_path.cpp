@@ -43,7 +43,7 @@ TEST(FootprintPath, ThroughBothDoorsLengthwise) {
   ASSERT_TRUE(again.has_value());
   ASSERT_EQ(again->size(), path->size());
   for (std::size_t i = 0; i < path->size(); ++i) {
-    EXPECT_EQ((*again)[i].p.x, (*path)[i].p.x);
+    EXPECT_EQ((*again)[i].p, (*path)[i].p);
     EXPECT_EQ((*again)[i].theta, (*path)[i].theta);
   }
 }
@@ -155,6 +155,7 @@ TEST(FootprintRoute, ThroughTheDoorsEveryPoseKeepsTheRectangleInside) {
   ASSERT_EQ(again.route.footprint_path.size(), route.footprint_path.size());
   for (std::size_t i = 0; i < route.footprint_path.size(); ++i) {
     EXPECT_EQ(again.route.footprint_path[i].p, route.footprint_path[i].p);
+    EXPECT_EQ(again.route.footprint_path[i].theta, route.footprint_path[i].theta);
   }
 }
 
@@ -171,7 +172,7 @@ TEST(FootprintRoute, TheDiscRouteWhereItFits) {
 }
 
 TEST(FootprintRoute, APassageNarrowerThanThePalletIsRefusedByName) {
-  // The doors map with its 1.0 m door narrowed to 0.85 m: less than 0.8 m + 2 × 0.05 m.
+  // The doors map with its 1.0 m door narrowed to 0.85 m: less than 0.8 m + 2 × (0.05 + 0.01) m.
   geometry::Map m = map("doors");
   for (Vec2& v : m.parts[0].outer) {
     if (v.x > 16 && v.x < 16.5 && v.y == 3.5) v.y = 3.575;
@@ -180,7 +181,20 @@ TEST(FootprintRoute, APassageNarrowerThanThePalletIsRefusedByName) {
   const PlanResult r = plan_route(m, footprint_config());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.failure, PlanFailure::kNarrowPassage);
-  EXPECT_NE(r.message.find("passage of 0.85 m near (16.30 4.00) is narrower than the 0.90 m"),
+  EXPECT_NE(r.message.find("passage of 0.85 m near (16.30 4.00) is narrower than the 0.92 m"),
             std::string::npos)
       << r.message;
+}
+
+TEST(FootprintRoute, ThirtySeedsEachPlanBothMapsWithinTheirChecks) {
+  // The route's own check (an internal error if it fails) runs on every plan: no seed trips it.
+  for (const char* name : {"doors", "l_corridor"}) {
+    const geometry::Map m = map(name);
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      PlannerConfig c = footprint_config();
+      c.seed = seed;
+      const PlanResult r = plan_route(m, c);
+      EXPECT_TRUE(r.ok()) << name << " seed " << seed << ": " << r.message;
+    }
+  }
 }

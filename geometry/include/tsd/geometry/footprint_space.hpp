@@ -31,6 +31,10 @@ class FootprintSpace {
   /// rectangle moves more than `step_m`, each grown by step_m / 2, so no pose between two tests
   /// can reach a wall.
   bool motion_free(const Pose& a, const Pose& b, double step_m = 0.01) const;
+  /// The same with each tested rectangle grown by `grow_m` (≥ step_m / 2) instead: with
+  /// grow_m = step_m, every pose between a and b is free grown by step_m / 2 — so any finer test
+  /// of the same motion, at any poses, also passes.
+  bool motion_free(const Pose& a, const Pose& b, double step_m, double grow_m) const;
 
   double length_m() const { return length_m_; }
   double width_m() const { return width_m_; }

@@ -14,11 +14,11 @@
 
 namespace tsd::planning {
 
-/// A planned route. `subgoals` are in visiting order and the last one equals `goal`; every leg
-/// (start → subgoals[0] → …) is at most lmax long and keeps the clearance.
 /// m, the longest step between two poses of Route::footprint_path.
 inline constexpr double kFootprintPathStep = 0.1;
 
+/// A planned route. `subgoals` are in visiting order and the last one equals `goal`; every leg
+/// (start → subgoals[0] → …) is at most lmax long and keeps the clearance.
 struct Route {
   Vec2 start;
   Vec2 goal;
