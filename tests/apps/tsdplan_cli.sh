@@ -127,6 +127,8 @@ ok = all("heading_rad" in s["properties"] for s in sub) and len(c) == len(h) and
 ok = ok and all(math.dist(c[i - 1], c[i]) <= 0.1 + 1e-6 for i in range(1, len(c)))
 sys.exit(0 if ok else 1)' "$OUT/d.geojson"
 check "--method footprint: the SVG draws the pallet at the sub-goals" grep -q '<g id="footprints"' "$OUT/d.svg"
+sed 's/16.2 3.5, 16.4 3.5/16.2 3.575, 16.4 3.575/; s/16.4 4.5, 16.2 4.5/16.4 4.425, 16.2 4.425/' "$MAPS/doors.wkt" >door85.wkt
+fail_case "--method footprint, a 0.85 m door: refused naming it" 1 "passage of 0.85 m near (16.30 4.00) is narrower than the 0.92 m the pallet needs" door85.wkt --method footprint
 fail_case "doors map: the disc route is refused, naming the 1.0 m door" 1 "passage of 1.00 m near (16.30 4.00)" "$MAPS/doors.wkt"
 fail_case "corridor narrower than the pallet" 1 "is narrower than the 1.64 m the pallet needs" narrow.wkt
 check "narrow: 'passage of X m near (x y) is narrower than the 1.64 m the pallet needs'" \
