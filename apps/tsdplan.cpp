@@ -10,7 +10,7 @@
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/planning/writers.hpp"
-#include "tsd/viewer/scenes.hpp"
+#include "tsd/viewer/plan_scene.hpp"
 
 int main(int argc, char** argv) {
   using namespace tsd;

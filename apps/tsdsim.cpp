@@ -13,7 +13,7 @@
 #include "tsd/sim/rollout.hpp"
 #include "tsd/sim/world_file.hpp"
 #include "tsd/training/sle_training.hpp"
-#include "tsd/viewer/scenes.hpp"
+#include "tsd/viewer/run_scenes.hpp"
 
 int main(int argc, char** argv) {
   using namespace tsd;

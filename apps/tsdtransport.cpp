@@ -18,7 +18,7 @@
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/run_route.hpp"
-#include "tsd/viewer/scenes.hpp"
+#include "tsd/viewer/run_scenes.hpp"
 #include "tsdtransport_cli.hpp"
 
 using namespace tsd;

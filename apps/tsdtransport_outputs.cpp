@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "tsd/transport/report.hpp"
-#include "tsd/viewer/scenes.hpp"
+#include "tsd/viewer/run_scenes.hpp"
 #include "tsdtransport_cli.hpp"
 
 namespace tsd::apps {

@@ -44,7 +44,7 @@ struct Scene {
   /// The pallet's heading at each sub-goal, rad, when the route plans it (--method footprint);
   /// the page draws the rectangle there. Empty otherwise.
   std::vector<double> subgoal_headings;
-  std::optional<Vec2> goal;    ///< m
+  std::optional<Vec2> goal;  ///< m
   double pallet_length_m = 1.2;
   double pallet_width_m = 0.8;
   double robot_length_m = 0.281;

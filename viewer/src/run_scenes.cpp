@@ -1,4 +1,4 @@
-#include "tsd/viewer/scenes.hpp"
+#include "tsd/viewer/run_scenes.hpp"
 
 #include <fmt/format.h>
 
@@ -10,15 +10,6 @@
 
 namespace tsd::viewer {
 namespace {
-
-Scene captioned(Scene::Kind kind, Caption caption) {
-  Scene s;
-  s.kind = kind;
-  s.title = std::move(caption.title);
-  s.command = std::move(caption.command);
-  s.summary = std::move(caption.summary);
-  return s;
-}
 
 void set_bodies(Scene& s, const sim::SimConfig& sim) {
   s.pallet_length_m = sim.pallet_length_m;
@@ -71,20 +62,6 @@ std::vector<std::string> tally_lines(const sim::RunTally& t) {
   if (!failures.empty()) lines.push_back(failures);
   lines.push_back(fmt::format("seed {}", t.seed));
   return lines;
-}
-
-Scene plan_scene(const geometry::Map& map, const planning::Route& route, Caption caption) {
-  Scene s = captioned(Scene::Kind::kPlan, std::move(caption));
-  s.map = map.parts;
-  s.start = route.start;
-  s.subgoals = route.subgoals;
-  s.subgoal_headings = route.subgoal_headings;
-  if (route.footprint_length_m > 0) {
-    s.pallet_length_m = route.footprint_length_m;
-    s.pallet_width_m = route.footprint_width_m;
-  }
-  s.goal = route.goal;
-  return s;
 }
 
 Scene transport_scene(const transport::TransportTask& task, const sim::PolicyFactory& policy,
