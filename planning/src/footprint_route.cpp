@@ -15,10 +15,6 @@
 namespace tsd::planning {
 namespace {
 
-std::string where(Vec2 p) {
-  return fmt::format("({:.2f} {:.2f})", p.x, p.y);
-}
-
 double direction(Vec2 a, Vec2 b) {
   return std::atan2(b.y - a.y, b.x - a.x);
 }
@@ -40,13 +36,6 @@ std::optional<Pose> free_pose(const geometry::FootprintSpace& space, Vec2 p, dou
 /// The pose a fraction `t` of the way from `a` to `b` (x, y linear, θ the shorter way).
 Pose between(const Pose& a, const Pose& b, double t) {
   return {a.p + t * (b.p - a.p), a.theta + t * wrap_angle(b.theta - a.theta)};
-}
-
-PlanResult failed(PlanFailure f, std::string message) {
-  PlanResult r;
-  r.failure = f;
-  r.message = std::move(message);
-  return r;
 }
 
 }  // namespace
@@ -86,7 +75,7 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   for (const auto& [pose, name, failure] : {std::tuple{start, "start", PlanFailure::kStartNearWall},
                                             std::tuple{goal, "goal", PlanFailure::kGoalNearWall}}) {
     if (!pose) {
-      return failed(
+      return no_route(
           failure,
           fmt::format("the {} × {} m pallet with its {:g} m margin fits {} {} at no "
                       "heading",
@@ -104,11 +93,12 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   const auto poses =
       footprint_path(space, geometry::bounding_box(part), *start, *goal, guide, search);
   if (!poses) {
-    return failed(PlanFailure::kNarrowPassage,
-                  fmt::format("no way for the {} × {} m pallet with its {:g} m margin found in {} "
-                              "iterations (seed {}); more may find one",
-                              config.object_length_m, config.object_width_m,
-                              config.footprint_margin_m, config.footprint_iterations, config.seed));
+    return no_route(
+        PlanFailure::kNarrowPassage,
+        fmt::format("no way for the {} × {} m pallet with its {:g} m margin found in {} "
+                    "iterations (seed {}); more may find one",
+                    config.object_length_m, config.object_width_m, config.footprint_margin_m,
+                    config.footprint_iterations, config.seed));
   }
   // Sub-goals at the path's turns, legs longer than L_max split evenly; its poses every
   // kFootprintPathStep at most.

@@ -19,10 +19,6 @@ namespace {
 /// More sub-goals than any robot will follow: a sign of an --lmax far too small for the map.
 constexpr double kMaxSubgoals = 1e6;
 
-std::string where(Vec2 p) {
-  return fmt::format("({:.2f} {:.2f})", p.x, p.y);
-}
-
 /// The part holding `p`, or throws naming where `p` is instead.
 std::size_t part_holding(const std::vector<geometry::Workspace>& parts, Vec2 p, const char* name,
                          bool from_flag) {
@@ -49,14 +45,18 @@ std::optional<std::vector<Vec2>> path_in(const geometry::ClearanceMap& space, Ve
   return shortest_path(mesh, start, goal);
 }
 
+}  // namespace
+
+std::string where(Vec2 p) {
+  return fmt::format("({:.2f} {:.2f})", p.x, p.y);
+}
+
 PlanResult no_route(PlanFailure failure, std::string message) {
   PlanResult r;
   r.failure = failure;
   r.message = std::move(message);
   return r;
 }
-
-}  // namespace
 
 std::string_view plan_failure_name(PlanFailure f) {
   switch (f) {

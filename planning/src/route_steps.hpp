@@ -1,7 +1,9 @@
 #pragma once
 // The planner's steps, one function each (planner.cpp strings them together).
 
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tsd/geometry/clearance.hpp"
@@ -13,6 +15,12 @@ namespace tsd::planning {
 struct PlannerConfig;
 struct Endpoints;
 struct PlanResult;
+enum class PlanFailure : std::uint8_t;
+
+/// "(x.xx y.yy)": a place in a message (planner.cpp).
+std::string where(Vec2 p);
+/// The answer "no route" for `failure`, with its message (planner.cpp).
+PlanResult no_route(PlanFailure failure, std::string message);
 
 /// --method footprint (footprint_route.cpp): auto's route when the disc fits or the parts
 /// differ; else the pallet's rectangle in SE(2) along the route of a disc as wide as it, with
