@@ -89,7 +89,12 @@ Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& con
   auto shared = std::make_shared<const geometry::Map>(map);
   return [shared, config, goal](Vec2 pallet) -> std::optional<std::vector<Vec2>> {
     const planning::Endpoints from{pallet, goal};
-    for (const double clearance : {config.clearance_m, planning::kPalletHalfDiagonal}) {
+    // A smaller disc second; footprint plans its rectangle either way, so once.
+    std::vector<double> clearances{config.clearance_m};
+    if (config.method != planning::Method::kFootprint) {
+      clearances.push_back(planning::kPalletHalfDiagonal);
+    }
+    for (const double clearance : clearances) {
       planning::PlannerConfig c = config;
       c.clearance_m = std::min(c.clearance_m, clearance);
       try {
