@@ -64,4 +64,17 @@ bool inside(const std::vector<Ring>& rings, Vec2 p) {
   return in;
 }
 
+bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap) {
+  if (!inside(rings, p)) return false;
+  for (const Ring& r : rings) {
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+      const Vec2 d = r[i] - r[j];
+      const double len2 = dot(d, d);
+      const double t = len2 > 0 ? std::clamp(dot(p - r[j], d) / len2, 0.0, 1.0) : 0.0;
+      if (distance(p, r[j] + t * d) < gap) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace tsd::sim::detail

@@ -25,4 +25,7 @@ double ray_exit(double theta, double length, double width, Vec2 u);
 /// ring and outside every hole).
 bool inside(const std::vector<Ring>& rings, Vec2 p);
 
+/// Whether `p` is inside the rings (as `inside`) and at least `gap` from every edge of them.
+bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap);
+
 }  // namespace tsd::sim::detail

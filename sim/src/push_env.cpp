@@ -143,7 +143,7 @@ std::size_t PushEnv::observation_size() const {
 
 std::optional<EpisodeStart> PushEnv::sample_start(std::mt19937_64& rng, int tries,
                                                   bool random_pallet, Vec2 pallet_at,
-                                                  double pallet_gap) {
+                                                  double pallet_gap, bool robot_behind) {
   const SimConfig& s = config_.sim;
   const double gap = config_.place_gap_m;
   for (int attempt = 0; attempt < tries; ++attempt) {
@@ -172,6 +172,7 @@ std::optional<EpisodeStart> PushEnv::sample_start(std::mt19937_64& rng, int trie
     const double behind =
         detail::extent_along(pallet.theta, s.pallet_length_m, s.pallet_width_m, u) +
         s.robot_length_m / 2 + config_.room_behind_m;
+    if (robot_behind && dot(robot.p - pallet.p, u) > -behind + 0.1) continue;
     const Pose pusher{pallet.p - behind * u, std::atan2(u.y, u.x)};
     world_->place(pusher, pallet);
     if (world_->robot_wall_gap(kWallSearch) < gap ||
@@ -219,9 +220,14 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   world_ =
       std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0}, Pose{bounds_.max, 0});
   if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it; placement needs it
-  const std::optional<EpisodeStart> start =
+  std::optional<EpisodeStart> start =
       sample_start(rng, kPlacementTries, random_pallet_, pallet_start_,
                    std::max(config_.place_gap_m, config_.pallet_wall_gap_m));
+  if (!start && !random_pallet_) {
+    // A start in a narrow place (a corridor about as wide as the pallet): the pallet only
+    // place_gap_m from the walls, and the robot behind it, for it could not get round.
+    start = sample_start(rng, kPlacementTries, false, pallet_start_, config_.place_gap_m, true);
+  }
   if (!start) {
     throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
   }

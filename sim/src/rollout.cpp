@@ -107,8 +107,12 @@ PolicyFactory scripted_policy() {
   return [](std::size_t, std::uint64_t) -> Policy {
     auto pusher = std::make_shared<std::optional<ScriptedPusher>>();
     return [pusher](const PushEnv& env, const std::vector<float>&) {
-      if (!*pusher) pusher->emplace(env.config().sim);
-      return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal());
+      if (!*pusher) {
+        pusher->emplace(env.config().sim);
+        (*pusher)->set_walls(env.walls());
+      }
+      return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
+                            env.goal_heading());
     };
   };
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "footprint.hpp"
 #include "tsd/sim/mdp.hpp"
@@ -14,6 +15,19 @@ double angle_of(Vec2 v) {
 }
 
 }  // namespace
+
+bool ScriptedPusher::clear_of(Pose pallet, Vec2 from, Vec2 to) const {
+  const double keep = 0.5 * std::hypot(sim_.robot_length_m, sim_.robot_width_m) + 0.05;
+  const Vec2 ax = heading(pallet.theta);
+  const double n = std::max(1.0, std::ceil(distance(from, to) / 0.05));
+  for (double i = 0; i <= n; ++i) {
+    const Vec2 q = from + (i / n) * (to - from) - pallet.p;
+    const double dx = std::max(std::abs(dot(q, ax)) - sim_.pallet_length_m / 2, 0.0);
+    const double dy = std::max(std::abs(cross(ax, q)) - sim_.pallet_width_m / 2, 0.0);
+    if (std::hypot(dx, dy) < keep) return false;
+  }
+  return true;
+}
 
 ScriptedPusher::ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config)
     : sim_(sim), config_(config) {}
@@ -29,7 +43,86 @@ std::size_t ScriptedPusher::drive_towards(Pose robot, Vec2 target) const {
   return kF;
 }
 
-std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
+Vec2 ScriptedPusher::goal_axis(Vec2 goal, double goal_heading) const {
+  const Vec2 axis = heading(goal_heading);
+  return dot(axis, goal - leg_from_) < 0 ? -1.0 * axis : axis;
+}
+
+std::optional<Vec2> ScriptedPusher::approach_point(Pose pallet, Vec2 goal, double goal_heading) {
+  if (!(goal.x == last_goal_.x && goal.y == last_goal_.y)) {
+    last_goal_ = goal;
+    leg_from_ = pallet.p;
+    approached_ = false;
+  }
+  if (approached_) return std::nullopt;
+  const Vec2 axis = goal_axis(goal, goal_heading);
+  const Vec2 pre = goal - config_.align_approach_m * axis;
+  const bool on_line = std::abs(cross(axis, pallet.p - goal)) < config_.align_line_m;
+  // Lined up from here once on the line or there, or when there is no room there.
+  const bool room =
+      walls_.empty() ||
+      detail::clear_inside(walls_, pre,
+                           0.5 * std::hypot(sim_.pallet_length_m, sim_.pallet_width_m));
+  if (on_line || !room || distance(pallet.p, pre) < config_.align_line_m) {
+    approached_ = true;
+    return std::nullopt;
+  }
+  return pre;
+}
+
+ScriptedPusher::Aligned ScriptedPusher::aligned(Pose pallet, Vec2 goal, double goal_heading) {
+  // The line through the goal along its heading, directed the way the leg goes.
+  const Vec2 axis = goal_axis(goal, goal_heading);
+  // (Never beyond the goal: a pallet that passes it to one side comes back to it.)
+  const Vec2 target =
+      goal + std::min(dot(pallet.p - goal, axis) + config_.align_lookahead_m, 0.0) * axis;
+  const Vec2 off = target - pallet.p;
+  const Vec2 want = (1.0 / std::max(norm(off), 1e-9)) * off;
+  // The pallet's long axis off the goal's, modulo π.
+  const double turn = wrap_angle(2 * (goal_heading - pallet.theta)) / 2;
+  rotating_ = std::abs(turn) > (rotating_ ? config_.align_done_rad : config_.align_start_rad);
+  const Vec2 ax = heading(pallet.theta);
+  const Vec2 side = heading(pallet.theta + 1.5707963267948966);
+  if (rotating_) {
+    // Turn it: push a long face square to it near an end, so the push's moment beats the floor's
+    // (ends and faces that turn it the right way: +end from −side or −end from +side for
+    // counter-clockwise); of the two, the push that also goes the way the pallet should.
+    const double end = config_.align_end_frac * sim_.pallet_length_m / 2;
+    const double sign = turn > 0 ? 1.0 : -1.0;
+    const Vec2 push_a = sign * side;   // at the +x end
+    const Vec2 push_b = -sign * side;  // at the −x end
+    // Where the robot stands to push there, and whether it has room (it knows no walls: yes).
+    const double back = sim_.pallet_width_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
+    const double keep = sim_.robot_width_m / 2;
+    auto room = [&](Vec2 origin, Vec2 u) {
+      return walls_.empty() || detail::clear_inside(walls_, origin - back * u, keep);
+    };
+    const Vec2 at_a = pallet.p + end * ax;
+    const Vec2 at_b = pallet.p - end * ax;
+    const bool room_a = room(at_a, push_a);
+    const bool room_b = room(at_b, push_b);
+    if (room_a || room_b) {
+      const bool a = room_a && (!room_b || dot(push_a, want) >= dot(push_b, want));
+      const Vec2 u = a ? push_a : push_b;
+      const Vec2 origin = a ? at_a : at_b;
+      return {u, origin, sim_.pallet_width_m / 2, origin + config_.aim_ahead_m * u};
+    }
+    // No room to turn it: push it end first, as lined up.
+  }
+  // Lined up: push the end away from the goal, steering the push (not the pallet, which the
+  // floor holds) towards the line; the end nearer the way leads, the other once clearly nearer.
+  Vec2 lead = lead_forward_ ? ax : -1.0 * ax;
+  if (dot(-1.0 * lead, want) > dot(lead, want) + 0.3) {
+    lead_forward_ = !lead_forward_;
+    lead = -1.0 * lead;
+  }
+  const double e = wrap_angle(angle_of(want) - angle_of(lead));
+  const double steer = std::clamp(e, -config_.align_steer_rad, config_.align_steer_rad);
+  return {lead, pallet.p, sim_.pallet_length_m / 2,
+          pallet.p + config_.aim_ahead_m * heading(angle_of(lead) + steer)};
+}
+
+std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading) {
   // Stuck against something it does not see (a wall across its way round): back off, then go
   // round the other way for a while.
   ++steps_;
@@ -41,22 +134,42 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
     last_check_ = robot;
   }
   if (steps_ < backoff_until_) return kB;
+  // Off the goal's line: first (as with no heading) to a point on it before the goal.
+  if (std::isfinite(goal_heading)) {
+    if (const auto pre = approach_point(pallet, goal, goal_heading)) {
+      goal = *pre;
+      goal_heading = NAN;
+    }
+  }
   const Vec2 to_goal = goal - pallet.p;
   const double d_goal = norm(to_goal);
-  const Vec2 u = d_goal > 1e-9 ? (1.0 / d_goal) * to_goal : heading(robot.theta);
+  Vec2 u = d_goal > 1e-9 ? (1.0 / d_goal) * to_goal : heading(robot.theta);
+  const bool with_heading = std::isfinite(goal_heading);
+  Vec2 aim = pallet.p + config_.aim_ahead_m * u;
+  Vec2 origin = pallet.p;  // the push line runs through here along u
+  std::optional<double> face_m;
+  if (with_heading) {
+    const Aligned a = aligned(pallet, goal, goal_heading);
+    u = a.u;
+    origin = a.origin;
+    face_m = a.face_m;
+    aim = a.aim;
+  }
   // Where the push line meets the pallet's face (not its widest corner).
-  const double face = detail::ray_exit(pallet.theta, sim_.pallet_length_m, sim_.pallet_width_m, u);
+  const double face =
+      face_m ? *face_m
+             : detail::ray_exit(pallet.theta, sim_.pallet_length_m, sim_.pallet_width_m, u);
   const double contact = face + sim_.robot_length_m / 2;
   const Vec2 rel = robot.p - pallet.p;
-  const double along = dot(rel, u);      // negative: behind the pallet
-  const double lateral = cross(u, rel);  // signed offset from the push line
+  const double along = dot(robot.p - origin, u);      // negative: behind the pallet
+  const double lateral = cross(u, robot.p - origin);  // signed offset from the push line
   const double heading_err = wrap_angle(angle_of(u) - robot.theta);
 
   // Push while behind the pallet, near its face, on the push line and facing the goal.
   const bool behind = along < -(contact - 0.08) && along > -(contact + config_.stage_gap_m + 0.1);
   const bool lined_up = std::abs(lateral) < config_.push_lateral_m &&
                         std::abs(heading_err) < config_.push_heading_rad;
-  const Vec2 stage = pallet.p - (contact + config_.stage_gap_m) * u;
+  const Vec2 stage = origin - (contact + config_.stage_gap_m) * u;
   if (restage_ && distance(robot.p, stage) < 0.1 && std::abs(heading_err) < 0.25) {
     restage_ = false;
   }
@@ -65,9 +178,17 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
   if (pushing_ && !was_pushing) {
     push_since_ = steps_;
     push_from_m_ = d_goal;
+    push_from_ = pallet;
   }
   if (pushing_ && steps_ - push_since_ >= config_.push_window_steps) {
-    if (push_from_m_ - d_goal < config_.push_progress_m) {
+    // Along a heading a push may lead away from the goal for a while, or turn the pallet: it
+    // must move it (a tenth of a radian counting as push_progress_m).
+    const double progress = with_heading
+                                ? distance(push_from_.p, pallet.p) +
+                                      std::abs(wrap_angle(pallet.theta - push_from_.theta)) *
+                                          config_.push_progress_m / 0.1
+                                : push_from_m_ - d_goal;
+    if (progress < config_.push_progress_m) {
       // Circling with the pallet rather than moving it: back off and line up again.
       pushing_ = false;
       restage_ = true;
@@ -76,8 +197,9 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
     }
     push_since_ = steps_;
     push_from_m_ = d_goal;
+    push_from_ = pallet;
   }
-  if (pushing_) return drive_towards(robot, pallet.p + config_.aim_ahead_m * u);
+  if (pushing_) return drive_towards(robot, aim);
 
   // Otherwise get to the staging point behind the pallet: round the pallet on a circle that
   // clears it whatever its heading, then straight in along the push line.
@@ -91,7 +213,10 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal) {
   const double d_r = norm(rel);
   const double a_r = angle_of(rel);
   const double to_stage = wrap_angle(angle_of(stage - pallet.p) - a_r);
-  if (std::abs(to_stage) < 0.35 && along < 0) {
+  // Along a heading (narrow places, where the way round may be through a wall): straight to
+  // the staging point too whenever that way keeps clear of the pallet.
+  if ((std::abs(to_stage) < 0.35 && along < 0) ||
+      (with_heading && clear_of(pallet, robot.p, stage))) {
     escaping_ = false;
     return drive_towards(robot, stage);
   }

@@ -120,12 +120,55 @@ TEST(Env, PlacementKeepsBodiesApartAndInside) {
   }
 }
 
+// A start in a corridor 1.3 m wide (maps/l_corridor.wkt's), where the pallet cannot keep
+// pallet_wall_gap_m from the walls: it is placed place_gap_m from them, lengthwise, and the robot
+// behind it (away from the goal), for it could not get round it.
+TEST(Env, ANarrowStartPutsTheRobotBehindThePallet) {
+  geometry::PolygonData l_corridor;
+  l_corridor.outer = {{0, 0}, {12, 0}, {12, 1.3}, {1.3, 1.3}, {1.3, 12}, {0, 12}};
+  const Vec2 goal{7.3, 0.65};
+  auto env = PushEnv::on_map(l_corridor, Vec2{10.5, 0.65}, goal, EnvConfig{});
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    env->reset(seed);
+    const Pose pallet = env->world().pallet();
+    const Pose robot = env->world().robot();
+    EXPECT_GE(env->world().pallet_wall_gap(0.5), 0.05) << seed;
+    EXPECT_GE(env->world().robot_wall_gap(0.5), 0.05) << seed;
+    EXPECT_LT(std::abs(std::sin(pallet.theta)), 0.4) << seed;  // lengthwise: it fits no other way
+    EXPECT_GT(robot.p.x, pallet.p.x + 0.6) << seed;            // behind it, away from the goal
+  }
+}
+
 TEST(ScriptedPusher, SolvesTheSixMetreSle) {
   auto env = PushEnv::sle(6, EnvConfig{});
   const RolloutSummary scripted = run_episodes(*env, scripted_policy(), 100, 1, false);
   EXPECT_GE(scripted.successes, 90u);
   const RolloutSummary random = run_episodes(*env, random_policy(), 100, 1, false);
   EXPECT_LE(random.successes, 10u);
+}
+
+// Given a heading for the pallet at the goal, the scripted pusher turns it and pushes it end
+// first: it arrives with its long axis along that heading (modulo π), which without one it
+// rarely does. (In the SLE, starts near the goal leave little room to line up.)
+TEST(ScriptedPusher, BringsThePalletInAtTheGoalsHeading) {
+  auto env = PushEnv::sle(8, EnvConfig{});
+  auto lined_up = [&](double heading) {
+    env->set_goal_heading(heading);
+    const RolloutSummary s = run_episodes(*env, scripted_policy(), 40, 3, true);
+    std::size_t within = 0;
+    for (const EpisodeRecord& e : s.episodes) {
+      const double off = wrap_angle(2 * (e.pallet_path.back().theta - 0.5)) / 2;
+      within += e.success && std::abs(off) < 0.1 ? 1 : 0;
+    }
+    return std::pair{s.successes, within};
+  };
+  // (Measured: 36 reached, 31 of them within 0.1 rad; with no heading 40 and 0.)
+  const auto [reached, aligned] = lined_up(0.5);
+  EXPECT_GE(reached, 32u);
+  EXPECT_GE(aligned, 28u);
+  const auto [reached_free, aligned_free] = lined_up(NAN);
+  EXPECT_GE(reached_free, 36u);
+  EXPECT_LE(aligned_free, 8u);
 }
 
 TEST(Rollout, RandomActionsAtTheGivenRateSeededByTheEpisode) {

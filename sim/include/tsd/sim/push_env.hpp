@@ -1,6 +1,7 @@
 #pragma once
 // The pushing task as an Environment: the paper's SLE, or any map with any goal.
 
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -66,6 +67,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   static std::unique_ptr<PushEnv> sle(double side_m, const EnvConfig& config);
   /// A map part: its outer ring and holes are the walls; each episode the pallet starts at
   /// `pallet_start` with a random heading and the robot at a random free pose within 1.5 m of it.
+  /// Where the pallet cannot keep pallet_wall_gap_m from the walls there (a narrow corridor), it
+  /// keeps place_gap_m and the robot starts on its side away from the goal.
   static std::unique_ptr<PushEnv> on_map(const geometry::PolygonData& polygon, Vec2 pallet_start,
                                          Vec2 goal, const EnvConfig& config);
   ~PushEnv() override;
@@ -103,6 +106,11 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// Changes the goal mid-episode (sub-goals) and returns the observation relative to it: every
   /// stacked frame is recomputed from the remembered poses. The step count carries on.
   std::vector<float> set_goal(Vec2 goal);
+  /// Ours (routes planned for the pallet's rectangle): the heading its long axis should have at
+  /// the goal, rad, modulo π; NaN for none. Only a policy that reads it uses it (the paper's
+  /// observation does not hold it); kept until set again (set_goal and reset leave it).
+  void set_goal_heading(double heading_rad) { goal_heading_ = heading_rad; }
+  double goal_heading() const { return goal_heading_; }
 
   Vec2 goal() const { return goal_; }
   const PushWorld& world() const { return *world_; }
@@ -117,8 +125,10 @@ class PushEnv : public Environment, public GoalEnvironment {
   PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bool random_pallet,
           Vec2 pallet_start);
   /// A random start for the current walls and goal; nullopt after `tries` failed attempts.
+  /// `robot_behind`: the robot only on the side of the pallet away from the goal.
   std::optional<EpisodeStart> sample_start(std::mt19937_64& rng, int tries, bool random_pallet,
-                                           Vec2 pallet_at, double pallet_gap);
+                                           Vec2 pallet_at, double pallet_gap,
+                                           bool robot_behind = false);
   /// Back to the walls the environment was made with (after a course).
   void use_arena();
   /// Draws a course, a leg and a start; makes the world. Throws when no course has room.
@@ -143,6 +153,7 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::shared_ptr<const Course> course_;
   std::size_t course_goal_ = 0;  ///< the index in its route of the goal in force
   Vec2 goal_;
+  double goal_heading_ = NAN;  ///< rad, none when NaN
   Vec2 first_goal_;            ///< the goal every episode starts with
   int goals_left_ = 1;         ///< of the chain, this one included
   Vec2 leg_from_;              ///< where the pallet was when this leg began

@@ -2,9 +2,17 @@
 // A hand-written geometric pushing controller over the same eight actions as the DQN. It sees
 // the pallet's full pose (the DQN sees only the paper's robot-relative observation): go round
 // the pallet to the side away from the goal, line up, push, correct, and back off to re-approach
-// when the contact slides off.
+// when the contact slides off. Given a heading for the pallet at the goal (routes planned for its
+// rectangle, through doors), it first turns the pallet to that heading where it has room, then
+// pushes it end first and steers the push onto the goal's line: the floor's friction (a moment
+// limit of its own, PushWorld) keeps a pallet pushed near its axis from turning, so a push a
+// little off the axis moves it sideways instead.
 
+#include <cmath>
 #include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "tsd/core/pose.hpp"
 #include "tsd/sim/sim_config.hpp"
@@ -24,6 +32,19 @@ struct ScriptedPusherConfig {
   /// it stops, backs off and lines up again (a push off the pallet's centre turns it in circles).
   long push_window_steps = 25;
   double push_progress_m = 0.1;  ///< m
+  /// m, with a goal heading: it steers the pallet at the point this far ahead of it on the line
+  /// through the goal along that heading (pure pursuit), so that it arrives lined up.
+  double align_lookahead_m = 0.8;
+  double align_steer_rad = 0.45;  ///< rad, the most a push along the axis steers off it
+  /// rad: the pallet is turned (pushed on a long face near an end) once its axis is this far
+  /// off the goal's heading, until it is within align_done_rad
+  double align_start_rad = 0.06;
+  double align_done_rad = 0.02;  ///< rad
+  double align_end_frac = 0.75;  ///< of the half length: where on a long face it pushes to turn
+  /// m: a pallet more than align_line_m off the goal's line is first pushed (as with no
+  /// heading) to the point align_approach_m before the goal on it
+  double align_line_m = 0.2;
+  double align_approach_m = 1.5;  ///< m
 };
 
 /// The controller; keeps a little state (whether it is pushing). Deterministic.
@@ -42,15 +63,46 @@ class ScriptedPusher {
     pushing_ = escaping_ = reversed_ = restage_ = false;
     steps_ = backoff_until_ = reverse_until_ = push_since_ = 0;
     push_from_m_ = 0.0;
+    push_from_ = {};
+    leg_from_ = {};
+    last_goal_ = {NAN, NAN};
+    lead_forward_ = true;
+    rotating_ = approached_ = false;
     last_check_ = {};
   }
-  /// The action (eq. 4 index) for the current poses and goal.
-  std::size_t act(Pose robot, Pose pallet, Vec2 goal);
+  /// The walls, when it may know them (copied): it then turns the pallet only where it has
+  /// room beside it (in a corridor about as wide as the pallet, the walls line it up).
+  void set_walls(std::vector<Ring> walls) { walls_ = std::move(walls); }
+  /// The action (eq. 4 index) for the current poses and goal. With a finite `goal_heading`
+  /// (rad, the pallet's long axis at the goal, modulo π), it pushes the pallet end first, on the
+  /// face square to its long axis, and steers it onto the line through the goal along that
+  /// heading, so that it arrives lined up (through a door it fits only lengthwise).
+  std::size_t act(Pose robot, Pose pallet, Vec2 goal, double goal_heading = NAN);
 
  private:
   std::size_t drive_towards(Pose robot, Vec2 target) const;
+  /// Whether the robot's footprint (as a disc) keeps 5 cm clear of the pallet all the way from
+  /// `from` to `to`.
+  bool clear_of(Pose pallet, Vec2 from, Vec2 to) const;
+  /// With a goal heading: the pallet's end that should lead (unit, along its long axis) and the
+  /// point a push steers at: first turning it on the spot until its axis is within
+  /// align_done_rad of the heading, then pushing it end first.
+  struct Aligned {
+    Vec2 u;         ///< the way it pushes (unit)
+    Vec2 origin;    ///< the push line runs through here along u...
+    double face_m;  ///< ...and meets the pallet's face this far behind it
+    Vec2 aim;       ///< where a push steers
+  };
+  Aligned aligned(Pose pallet, Vec2 goal, double goal_heading);
+  /// The goal's heading as a unit vector the way the leg goes (from where it began).
+  Vec2 goal_axis(Vec2 goal, double goal_heading) const;
+  /// Starts a leg at a new goal; while the pallet is more than align_line_m off the goal's
+  /// line, the point align_approach_m before the goal on it, where there is room (once on the
+  /// line, none for the rest of the leg).
+  std::optional<Vec2> approach_point(Pose pallet, Vec2 goal, double goal_heading);
   SimConfig sim_;
   ScriptedPusherConfig config_;
+  std::vector<Ring> walls_;  ///< none: it assumes room everywhere
   /// Steps between checks that the robot is still getting somewhere.
   static constexpr long kStuckCheck = 10;
   bool pushing_ = false;
@@ -63,6 +115,13 @@ class ScriptedPusher {
   bool restage_ = false;      ///< a push made no progress: go back to the staging point first
   long push_since_ = 0;       ///< step at which the current progress window began
   double push_from_m_ = 0.0;  ///< m, the pallet's distance to the goal then
+  Pose push_from_;            ///< with a goal heading: the pallet's pose then
+  // With a goal heading.
+  Vec2 last_goal_{NAN, NAN};  ///< the goal of the last call (a new one starts a leg)
+  Vec2 leg_from_;             ///< where the pallet was when the leg began
+  bool lead_forward_ = true;  ///< the pallet's +x end leads
+  bool rotating_ = false;     ///< turning the pallet to the goal's heading
+  bool approached_ = false;   ///< on the goal's line (or no room to get there) this leg
 };
 
 }  // namespace tsd::sim
