@@ -185,7 +185,7 @@ TEST(Pursuit, ARecoveryRePlansAndPursuesTheNewRoute) {
   int replans = 0;
   task.replan = [&](Vec2) {
     ++replans;
-    return std::optional<std::vector<Vec2>>(std::vector<Vec2>{goal});
+    return std::optional<Subgoals>(Subgoals{{goal}, {}});
   };
   TransportConfig c;
   c.pursuit.lookahead_m = 1.5;
@@ -312,6 +312,47 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   EXPECT_EQ(limited.failures.at(Ending::kStepLimit), 2u);
   EXPECT_EQ(limited.recoveries, 0u);
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
+}
+
+// Through doors of 1.2 and 1.0 m (maps/doors.wkt) planned for the pallet's rectangle: the
+// scripted pusher, shown each sub-goal's heading, turns the pallet lengthwise and pushes it
+// through end first; without the headings it arrives broadside and jams at the first door.
+TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/doors.wkt");
+  planning::PlannerConfig config;
+  config.method = planning::Method::kFootprint;
+  const planning::PlanResult plan = planning::plan_route(map, config);
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  TransportTask task;
+  task.workspace = plan.route.workspace;
+  task.start = plan.route.start;
+  task.subgoals = plan.route.subgoals;
+  task.subgoal_headings = plan.route.subgoal_headings;
+  ASSERT_EQ(task.subgoal_headings.size(), task.subgoals.size());
+  TransportConfig c;
+  c.pursuit.lookahead_m = 1.5;  // as tsdtransport: not used for a route with headings
+  const TransportSummary lined = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
+  EXPECT_GE(lined.successes, 9u);
+  task.subgoal_headings.clear();
+  const TransportSummary free = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
+  EXPECT_LE(free.successes, 2u);
+  for (const TrialRecord& r : free.records) EXPECT_LT(r.legs_done, 2) << r.index;  // 8.8 m: past it
+}
+
+// A re-planner whose route starts with a sub-goal at the pallet starts a fresh leg after every
+// recovery (the sub-goal is reached at once): the trial still ends, after max_recoveries × the
+// route's sub-goals recoveries in all (it once recovered for ever).
+TEST(Transport, RecoveriesAreBoundedOverATrialToo) {
+  TransportTask task = corridor_task();
+  const Vec2 goal = task.subgoals.back();
+  task.replan = [goal](Vec2 pallet) {
+    return std::optional<Subgoals>(Subgoals{{pallet, goal}, {}});
+  };
+  TransportConfig c;
+  c.stall_steps = 30;
+  const auto s = run_trials(task, constant(sim::kLT), c, 1, 1, 1, {}, {});
+  EXPECT_EQ(s.successes, 0u);
+  EXPECT_EQ(s.recoveries, static_cast<std::size_t>(c.max_recoveries) * task.subgoals.size());
 }
 
 // The robot's travel is split: before the pallet first moves (all of it, for a robot turning
@@ -448,7 +489,8 @@ TEST(RunRoute, TheReplannerPlansFromThePalletOrKeepsTheSubgoals) {
   const Replanner replan = replanner(corridor, planning::PlannerConfig{}, *corridor.goal);
   const auto from_start = replan(*corridor.start);
   ASSERT_TRUE(from_start.has_value());
-  EXPECT_EQ(from_start->back(), *corridor.goal);
+  EXPECT_EQ(from_start->points.back(), *corridor.goal);
+  EXPECT_TRUE(from_start->headings_rad.empty());       // a disc route has no headings
   EXPECT_FALSE(replan(Vec2{-100, -100}).has_value());  // off the map: the old sub-goals stay
 }
 

@@ -65,6 +65,7 @@ TransportTask task_along(const geometry::Map& map, const RunRoute& route,
   task.workspace = r.workspace;
   task.start = r.start;
   task.subgoals = end_to_end ? std::vector<Vec2>{r.goal} : r.subgoals;
+  if (!end_to_end) task.subgoal_headings = r.subgoal_headings;
   if (!end_to_end) task.replan = replanner(map, route.config, r.goal);
   return task;
 }
@@ -87,7 +88,7 @@ void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
 
 Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal) {
   auto shared = std::make_shared<const geometry::Map>(map);
-  return [shared, config, goal](Vec2 pallet) -> std::optional<std::vector<Vec2>> {
+  return [shared, config, goal](Vec2 pallet) -> std::optional<Subgoals> {
     const planning::Endpoints from{pallet, goal};
     // A smaller disc second; footprint plans its rectangle either way, so once.
     std::vector<double> clearances{config.clearance_m};
@@ -99,7 +100,7 @@ Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& con
       c.clearance_m = std::min(c.clearance_m, clearance);
       try {
         const planning::PlanResult r = planning::plan_route(*shared, c, from);
-        if (r.ok()) return r.route.subgoals;
+        if (r.ok()) return Subgoals{r.route.subgoals, r.route.subgoal_headings};
       } catch (const Error&) {
         // The pallet is off the free space it can be planned in: keep the old sub-goals.
       }

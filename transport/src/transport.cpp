@@ -112,17 +112,31 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   rec.index = index;
   rec.seed = seed;
   rec.subgoals = task.subgoals;
+  rec.subgoal_headings = task.subgoal_headings;
+  if (!rec.subgoal_headings.empty() && rec.subgoal_headings.size() != rec.subgoals.size()) {
+    throw Error(ErrorKind::kInternal, "",
+                fmt::format("transport: {} sub-goal headings for {} sub-goals",
+                            rec.subgoal_headings.size(), rec.subgoals.size()));
+  }
   std::size_t k = 0;       // the sub-goal in force
   Vec2 from = task.start;  // where the leg to it began
   int leg_recoveries = 0;
-  // The goal the policy is shown: the sub-goal, or the moving goal when pursuing the route.
+  // The goal the policy is shown: the sub-goal, or the moving goal when pursuing the route. A
+  // route with headings is not pursued: the policy is shown each sub-goal and its heading (the
+  // line through it is what the scripted pusher follows).
+  const bool pursuing = config.pursuit.on() && task.subgoal_headings.empty();
   auto shown = [&](Vec2 pallet) {
-    return config.pursuit.on() ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit)
-                               : rec.subgoals[k];
+    return pursuing ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit)
+                    : rec.subgoals[k];
+  };
+  // The heading wanted at sub-goal k (none: NaN), for the policies that read it.
+  auto heading_in_force = [&] {
+    env.set_goal_heading(rec.subgoal_headings.empty() ? NAN : rec.subgoal_headings[k]);
   };
   env.set_goal(rec.subgoals[k]);
+  heading_in_force();
   std::vector<float> obs = env.reset(seed);
-  if (config.pursuit.on()) obs = env.set_goal(shown(env.world().pallet().p));
+  if (pursuing) obs = env.set_goal(shown(env.world().pallet().p));
   sim::Policy policy = make_policy(index, seed);
   auto keep_pose = [&] {
     if (!keep_paths) return;
@@ -154,11 +168,18 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
     after_step();
+    fmt::print(stderr,
+               "DBG step {} k {} n {} rec {} leg {} pallet {:.2f},{:.2f},{:.3f} robot "
+               "{:.2f},{:.2f} sub {:.2f},{:.2f}\n",
+               env.steps(), k, rec.subgoals.size(), rec.recoveries, leg.steps,
+               env.world().pallet().p.x, env.world().pallet().p.y, env.world().pallet().theta,
+               env.world().robot().p.x, env.world().robot().p.y, rec.subgoals[k].x,
+               rec.subgoals[k].y);
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
     if (d < env.config().mdp.eps_success_m ||
         subgoal_passed(rec.subgoals, k, from, pallet, config.pass_radius_m) ||
-        (config.pursuit.on() && on_next_leg(rec.subgoals, k, from, pallet))) {
+        (pursuing && on_next_leg(rec.subgoals, k, from, pallet))) {
       // Algorithm 5, lines 7–10: the next sub-goal, or done.
       ++rec.legs_done;
       if (++k == rec.subgoals.size()) {
@@ -167,15 +188,21 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
         break;
       }
       from = rec.subgoals[k - 1];
+      heading_in_force();
       obs = env.set_goal(shown(pallet));
       leg.start(distance(pallet, rec.subgoals[k]));
       leg_recoveries = 0;
       continue;
     }
-    obs = config.pursuit.on() ? env.set_goal(shown(pallet)) : std::move(out.observation);
+    obs = pursuing ? env.set_goal(shown(pallet)) : std::move(out.observation);
     const Ending failure = leg.step(d, config);
     if (failure == Ending::kNone) continue;
-    if (!config.recovery || leg_recoveries >= config.max_recoveries) {
+    // Per leg, and in all: a re-planned route whose first sub-goal is reached at once starts a
+    // leg afresh each time, and would otherwise recover for ever.
+    const auto trial_recoveries =
+        static_cast<std::size_t>(config.max_recoveries) * task.subgoals.size();
+    if (!config.recovery || leg_recoveries >= config.max_recoveries ||
+        static_cast<std::size_t>(rec.recoveries) >= trial_recoveries) {
       rec.ending = failure;
       break;
     }
@@ -203,12 +230,21 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
       }
     }
     if (task.replan) {
-      if (auto fresh = task.replan(env.world().pallet().p); fresh && !fresh->empty()) {
+      if (auto fresh = task.replan(env.world().pallet().p); fresh && !fresh->points.empty()) {
         rec.subgoals.resize(k);
-        rec.subgoals.insert(rec.subgoals.end(), fresh->begin(), fresh->end());
+        rec.subgoals.insert(rec.subgoals.end(), fresh->points.begin(), fresh->points.end());
+        // Headings go on only where both routes have them, one per sub-goal.
+        const bool headed =
+            !rec.subgoal_headings.empty() && fresh->headings_rad.size() == fresh->points.size();
+        rec.subgoal_headings.resize(headed ? k : 0);
+        if (headed) {
+          rec.subgoal_headings.insert(rec.subgoal_headings.end(), fresh->headings_rad.begin(),
+                                      fresh->headings_rad.end());
+        }
         from = env.world().pallet().p;  // the new route starts at the pallet
       }
     }
+    heading_in_force();
     obs = env.set_goal(shown(env.world().pallet().p));
     // A fresh policy (the scripted pusher keeps state), seeded apart from the first.
     policy =

@@ -17,16 +17,25 @@
 
 namespace tsd::transport {
 
+/// Sub-goals in visiting order and, for a route planned for the pallet's rectangle, the heading
+/// of its long axis at each (rad, modulo π; empty: none).
+struct Subgoals {
+  std::vector<Vec2> points;
+  std::vector<double> headings_rad;
+};
+
 /// Sub-goals from the pallet's current position to the final goal, or nullopt when none.
-using Replanner = std::function<std::optional<std::vector<Vec2>>(Vec2 pallet)>;
+using Replanner = std::function<std::optional<Subgoals>(Vec2 pallet)>;
 
 /// What is transported where.
 struct TransportTask {
   geometry::PolygonData workspace;  ///< walls: the map part holding the start
   Vec2 start;                       ///< m, the pallet's start
   std::vector<Vec2> subgoals;       ///< visiting order; the last is the goal (non-empty)
-  Replanner replan;                 ///< may be empty: recovery then only backs off
-  sim::EnvConfig env;               ///< physics and MDP (its max_steps is not used)
+  /// rad, the pallet's heading at each sub-goal (PushEnv::set_goal_heading), or empty for none
+  std::vector<double> subgoal_headings;
+  Replanner replan;    ///< may be empty: recovery then only backs off
+  sim::EnvConfig env;  ///< physics and MDP (its max_steps is not used)
 };
 
 /// Limits and recovery of a trial.
@@ -41,7 +50,8 @@ struct TransportConfig {
   /// deterministic policy does not meet the same state again), re-plan from where the pallet
   /// is and go on, at most max_recoveries times per leg. False: the paper's behaviour.
   bool recovery = true;
-  int max_recoveries = 3;  ///< per leg
+  /// per leg, and max_recoveries × the task's sub-goals over a whole trial
+  int max_recoveries = 3;
   int backoff_steps = 10;  ///< control steps of reversing (0.06 m each) when recovering
   int max_turn_steps = 8;  ///< then up to this many steps of turning in place, either way
   /// Going past the paper: a sub-goal before the last also counts as reached once the pallet
@@ -52,7 +62,7 @@ struct TransportConfig {
   /// Going past the paper: show the policy a goal moving along the route ahead of the pallet
   /// instead of the sub-goal itself; sub-goal k then also counts as reached once the pallet is
   /// on the leg after it (on_next_leg). Off (the paper) by default here; tsdtransport turns it
-  /// on.
+  /// on. Not for a task with sub-goal headings (it is shown each sub-goal).
   Pursuit pursuit;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
@@ -73,8 +83,8 @@ struct TrialRecord {
   bool success = false;
   Ending ending = Ending::kNone;  ///< kSuccess, kStepLimit or kNoProgress
   int steps = 0;
-  int legs_done = 0;   ///< sub-goals reached
-  int recoveries = 0;  ///< over the whole trial
+  int legs_done = 0;                ///< sub-goals reached
+  int recoveries = 0;               ///< over the whole trial
   std::vector<int> recovery_steps;  ///< the control step at which each began
   double object_distance_m = 0.0;
   double robot_distance_m = 0.0;
@@ -83,11 +93,12 @@ struct TrialRecord {
   /// ...and later, in control steps in which the pallet stood still (moved less than
   /// kStillStep): re-staging round it, recovering.
   double robot_still_m = 0.0;
-  double time_s = 0.0;            ///< simulated
-  std::vector<Pose> robot_path;   ///< every pose, when kept
-  std::vector<Pose> pallet_path;  ///< every pose, when kept
-  std::vector<int> leg_of_step;   ///< index of the sub-goal in force at each kept pose
-  std::vector<Vec2> subgoals;     ///< the sub-goals it ended with (re-planning changes them)
+  double time_s = 0.0;                   ///< simulated
+  std::vector<Pose> robot_path;          ///< every pose, when kept
+  std::vector<Pose> pallet_path;         ///< every pose, when kept
+  std::vector<int> leg_of_step;          ///< index of the sub-goal in force at each kept pose
+  std::vector<Vec2> subgoals;            ///< the sub-goals it ended with (re-planning changes them)
+  std::vector<double> subgoal_headings;  ///< rad, theirs, or empty
 };
 
 /// Which trials a run does: those with index mod count == index_of_shard.
