@@ -9,6 +9,7 @@
 #include "footprint_path.hpp"
 #include "route_steps.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/footprint_space.hpp"
 #include "tsd/planning/planner.hpp"
 
@@ -36,6 +37,66 @@ std::optional<Pose> free_pose(const geometry::FootprintSpace& space, Vec2 p, dou
 /// The pose a fraction `t` of the way from `a` to `b` (x, y linear, θ the shorter way).
 Pose between(const Pose& a, const Pose& b, double t) {
   return {a.p + t * (b.p - a.p), a.theta + t * wrap_angle(b.theta - a.theta)};
+}
+
+/// A polyline's points every `step` m at most along it (its vertices included), with the arc
+/// length at each.
+struct Samples {
+  std::vector<Vec2> points;
+  std::vector<double> s;
+};
+Samples sample_polyline(const std::vector<Vec2>& line, double step) {
+  Samples out{{line.front()}, {0.0}};
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const double len = distance(line[i - 1], line[i]);
+    const auto n = std::max<long>(1, static_cast<long>(std::ceil(len / step)));
+    for (long k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(n);
+      out.points.push_back(k == n ? line[i] : line[i - 1] + t * (line[i] - line[i - 1]));
+      out.s.push_back(out.s.back() + len / static_cast<double>(n));
+    }
+  }
+  return out;
+}
+
+/// The part of `line` (sampled as `at`) from sample a to sample b.
+std::vector<Vec2> piece_of(const std::vector<Vec2>& line, const Samples& at, std::size_t a,
+                           std::size_t b) {
+  std::vector<Vec2> out{at.points[a]};
+  // Vertices of the line strictly between the two samples' arc lengths.
+  double s = 0.0;
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    s += distance(line[i - 1], line[i]);
+    if (s > at.s[a] + 1e-9 && s < at.s[b] - 1e-9) out.push_back(line[i]);
+  }
+  out.push_back(at.points[b]);
+  return out;
+}
+
+/// The stretches of the guide where the disc does not fit, each widened by `margin_m` along it
+/// (overlapping ones joined): [first, last] sample indices. The samples outside all of them are
+/// where the disc fits.
+std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
+    const geometry::ClearanceMap& disc, const Samples& at, double margin_m) {
+  const std::size_t n = at.points.size();
+  std::vector<char> narrow(n, 0);
+  for (std::size_t i = 0; i < n; ++i) narrow[i] = disc.component_of(at.points[i]) < 0 ? 1 : 0;
+  std::vector<char> near(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!narrow[i]) continue;
+    for (std::size_t j = i; j < n && at.s[j] - at.s[i] <= margin_m; ++j) near[j] = 1;
+    for (std::size_t j = i + 1; j-- > 0 && at.s[i] - at.s[j] <= margin_m;) near[j] = 1;
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!near[i]) continue;
+    if (!out.empty() && out.back().second + 1 == i) {
+      out.back().second = i;
+    } else {
+      out.emplace_back(i, i);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -90,36 +151,105 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   search.iterations = config.footprint_iterations;
   geometry::Map part;
   part.parts = {route.workspace};
-  const auto poses =
-      footprint_path(space, geometry::bounding_box(part), *start, *goal, guide, search);
-  if (!poses) {
-    return no_route(
-        PlanFailure::kNarrowPassage,
-        fmt::format("no way for the {} × {} m pallet with its {:g} m margin found in {} "
-                    "iterations (seed {}); more may find one",
-                    config.object_length_m, config.object_width_m, config.footprint_margin_m,
-                    config.footprint_iterations, config.seed));
-  }
-  // Sub-goals at the path's turns, legs longer than L_max split evenly; its poses every
-  // kFootprintPathStep at most.
+  const geometry::Box bounds = geometry::bounding_box(part);
   route.subgoals.clear();
-  route.footprint_path = {poses->front()};
-  for (std::size_t i = 1; i < poses->size(); ++i) {
-    const Pose& a = (*poses)[i - 1];
-    const Pose& b = (*poses)[i];
-    const double len = distance(a.p, b.p);
-    const auto legs = std::max<long>(1, static_cast<long>(std::ceil(len / config.lmax_m)));
-    for (long k = 1; k <= legs; ++k) {
-      // The last one exactly at b (a + (b − a) may miss it by a rounding).
-      const Pose s =
-          k == legs ? b : between(a, b, static_cast<double>(k) / static_cast<double>(legs));
-      route.subgoals.push_back(s.p);
-      route.subgoal_headings.push_back(wrap_angle(s.theta));
+  route.subgoal_headings.clear();
+  route.footprint_path = {*start};
+
+  // Appends the rectangle's SE(2) path from a to b along `along`: sub-goals at its turns with
+  // their headings, legs longer than L_max split evenly, poses every kFootprintPathStep at most.
+  auto append_se2 = [&](const Pose& a, const Pose& b, const std::vector<Vec2>& along) {
+    const auto poses = footprint_path(space, bounds, a, b, along, search);
+    if (!poses) return false;
+    if (distance(route.footprint_path.back().p, a.p) > 1e-9 ||
+        std::abs(wrap_angle(route.footprint_path.back().theta - a.theta)) > 1e-9) {
+      route.footprint_path.push_back(a);  // turning where the disc fits: any heading does
     }
-    const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
-    for (long k = 1; k <= steps; ++k) {
-      route.footprint_path.push_back(
-          k == steps ? b : between(a, b, static_cast<double>(k) / static_cast<double>(steps)));
+    for (std::size_t i = 1; i < poses->size(); ++i) {
+      const Pose& p = (*poses)[i - 1];
+      const Pose& q = (*poses)[i];
+      const double len = distance(p.p, q.p);
+      const auto legs = std::max<long>(1, static_cast<long>(std::ceil(len / config.lmax_m)));
+      for (long k = 1; k <= legs; ++k) {
+        // The last one exactly at q (p + (q − p) may miss it by a rounding).
+        const Pose g =
+            k == legs ? q : between(p, q, static_cast<double>(k) / static_cast<double>(legs));
+        route.subgoals.push_back(g.p);
+        route.subgoal_headings.push_back(wrap_angle(g.theta));
+      }
+      const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
+      for (long k = 1; k <= steps; ++k) {
+        route.footprint_path.push_back(
+            k == steps ? q : between(p, q, static_cast<double>(k) / static_cast<double>(steps)));
+      }
+    }
+    return true;
+  };
+  // Appends auto's route for the disc from a to b (sub-goals without headings but the last,
+  // which gets `arrive`: the pose the SE(2) path after it starts from), poses headed along it.
+  auto append_disc = [&](Vec2 a, Vec2 b, double arrive) {
+    const PlanResult piece = plan_route(map, disc, Endpoints{a, b});
+    if (!piece.ok()) return false;
+    Vec2 at = a;
+    for (const Vec2 g : piece.route.subgoals) {
+      const double h = direction(at, g);
+      const double len = distance(at, g);
+      const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
+      route.footprint_path.push_back({at, h});
+      for (long k = 1; k <= steps; ++k) {
+        const double t = static_cast<double>(k) / static_cast<double>(steps);
+        route.footprint_path.push_back({k == steps ? g : at + t * (g - at), h});
+      }
+      route.subgoals.push_back(g);
+      route.subgoal_headings.push_back(NAN);
+      at = g;
+    }
+    route.subgoal_headings.back() = arrive;
+    return true;
+  };
+
+  // Only where the disc does not fit (widened by the pallet's length, so that it is lined up
+  // before a door and still after it) is the rectangle searched in SE(2); elsewhere auto's route.
+  // Where that cannot be joined up, the whole route in SE(2).
+  const geometry::ClearanceMap disc_space(route.workspace, config.clearance_m);
+  const Samples at = sample_polyline(guide, kFootprintPathStep);
+  const auto stretches = narrow_stretches(disc_space, at, config.object_length_m);
+  const std::size_t last = at.points.size() - 1;
+  auto along_at = [&](std::size_t i) {
+    return i < last ? direction(at.points[i], at.points[i + 1])
+                    : direction(at.points[i - 1], at.points[i]);
+  };
+  bool pieced =
+      !stretches.empty() && (stretches.front().first > 0 || stretches.back().second < last);
+  if (pieced) {
+    Vec2 cursor = route.start;
+    for (const auto& [first, final] : stretches) {
+      const std::optional<std::size_t> a =
+          first > 0 ? std::optional<std::size_t>(first - 1) : std::nullopt;
+      const std::optional<std::size_t> b =
+          final < last ? std::optional<std::size_t>(final + 1) : std::nullopt;
+      const auto pa = a ? free_pose(space, at.points[*a], along_at(*a), defaults.step_m) : start;
+      const auto pb = b ? free_pose(space, at.points[*b], along_at(*b), defaults.step_m) : goal;
+      pieced = pa && pb && (!a || append_disc(cursor, at.points[*a], wrap_angle(pa->theta))) &&
+               append_se2(*pa, *pb, piece_of(guide, at, a.value_or(0), b.value_or(last)));
+      if (!pieced) break;
+      cursor = pb->p;
+    }
+    if (pieced && stretches.back().second < last) {
+      pieced = append_disc(cursor, route.goal, NAN);
+    }
+  }
+  if (!pieced) {
+    route.subgoals.clear();
+    route.subgoal_headings.clear();
+    route.footprint_path = {*start};
+    if (!append_se2(*start, *goal, guide)) {
+      return no_route(
+          PlanFailure::kNarrowPassage,
+          fmt::format("no way for the {} × {} m pallet with its {:g} m margin found in {} "
+                      "iterations (seed {}); more may find one",
+                      config.object_length_m, config.object_width_m, config.footprint_margin_m,
+                      config.footprint_iterations, config.seed));
     }
   }
   route.length_m = polyline_length(route.polyline());

@@ -162,7 +162,7 @@ std::string route_to_geojson(const Route& route) {
   }
   for (std::size_t i = 0; i < route.subgoals.size(); ++i) {
     Json props{{"index", i}};
-    if (i < route.subgoal_headings.size()) {
+    if (i < route.subgoal_headings.size() && std::isfinite(route.subgoal_headings[i])) {
       props["heading_rad"] = round_to(route.subgoal_headings[i], 1e6);
     }
     features.push_back(feature("subgoal", point_geometry(route.subgoals[i]), std::move(props)));

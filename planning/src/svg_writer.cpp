@@ -282,7 +282,9 @@ void draw_route(Svg& svg, const View& v, const Route& route, const std::vector<b
       rectangle(route.footprint_path[i], 0.3);
     }
     for (std::size_t i = 0; i < route.subgoals.size() && i < route.subgoal_headings.size(); ++i) {
-      rectangle({route.subgoals[i], route.subgoal_headings[i]}, 1.0);
+      if (std::isfinite(route.subgoal_headings[i])) {
+        rectangle({route.subgoals[i], route.subgoal_headings[i]}, 1.0);
+      }
     }
     svg.add("</g>");
   }

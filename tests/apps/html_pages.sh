@@ -75,12 +75,12 @@ check "plan page: every sub-goal drawn and ?hover=5 tells sub-goal 5 as the GeoJ
 check "plan page: self-contained (no src= or href=, no http(s) but the SVG namespace)" \
   "$PY" -c "import re,sys; h=open('plan.html').read(); sys.exit(1 if re.search(r'\b(src|href)=', h) or re.sub(r'http://www.w3.org/2000/svg', '', h).count('http') else 0)"
 
-# ---- a footprint plan page: the pallet drawn at every sub-goal at its planned heading --------
+# ---- a footprint plan page: the pallet drawn at every sub-goal with a planned heading -------
 "$TSDPLAN" "$MAPS/doors.wkt" --method footprint --html fp.html --geojson fp.geojson 2>fp.stderr
 browse "file://$T/fp.html" fp.dom
 check "footprint plan page: runs without an error" clean fp.dom
-n=$("$PY" -c "import json; print(sum(1 for f in json.load(open('fp.geojson'))['features'] if f['properties']['kind'] == 'subgoal'))")
-check "footprint plan page: a rectangle at each of the $n sub-goals (got $(grep -o '<g class="planned"' fp.dom | wc -l))" \
+n=$("$PY" -c "import json; print(sum(1 for f in json.load(open('fp.geojson'))['features'] if f['properties']['kind'] == 'subgoal' and 'heading_rad' in f['properties']))")
+check "footprint plan page: a rectangle at each of the $n sub-goals with a heading (got $(grep -o '<g class="planned"' fp.dom | wc -l))" \
   test "$(grep -o '<g class="planned"' fp.dom | wc -l)" -eq "$n"
 
 # ---- a transport page: 6 trials, short legs so that some recover and some fail ---------------

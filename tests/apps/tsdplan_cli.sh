@@ -117,13 +117,17 @@ fail_case "--start outside the free space" 64 "outside the free space" room.wkt 
 fail_case "--start inside a hole" 64 "hole" room.wkt --start 10,10 --goal 3,3
 run "$MAPS/doors.wkt" --method footprint --geojson "$OUT/d.geojson" --svg "$OUT/d.svg"
 check "--method footprint through the doors: exit 0" is_rc 0
-check "--method footprint: sub-goals with heading_rad and a footprint_path at most 0.1 m a step" "$PY" -c '
+check "--method footprint: heading_rad at the doors' sub-goals only, a footprint_path start to goal at most 0.1 m a step" "$PY" -c '
 import json, math, sys
 g = json.load(open(sys.argv[1])); f = g["features"]
 sub = [x for x in f if x["properties"]["kind"] == "subgoal"]
 path = [x for x in f if x["properties"]["kind"] == "footprint_path"][0]
 c, h = path["geometry"]["coordinates"], path["properties"]["headings_rad"]
-ok = all("heading_rad" in s["properties"] for s in sub) and len(c) == len(h) and g["tsd"]["method"] == "footprint"
+headed = [s for s in sub if "heading_rad" in s["properties"]]
+door = lambda s: min(abs(s["geometry"]["coordinates"][0] - x) for x in (8.1, 16.3)) < 1.0
+ok = all("heading_rad" in s["properties"] for s in sub if door(s)) and 2 <= len(headed) < len(sub)
+ok = ok and len(c) == len(h) and g["tsd"]["method"] == "footprint"
+ok = ok and c[0] == [2.0, 4.0] and c[-1] == [22.4, 4.0]
 ok = ok and all(math.dist(c[i - 1], c[i]) <= 0.1 + 1e-6 for i in range(1, len(c)))
 sys.exit(0 if ok else 1)' "$OUT/d.geojson"
 check "--method footprint: the SVG draws the pallet at the sub-goals" grep -q '<g id="footprints"' "$OUT/d.svg"

@@ -141,11 +141,24 @@ TEST(FootprintRoute, ThroughTheDoorsEveryPoseKeepsTheRectangleInside) {
                 kFootprintPathStep + 1e-9);
     }
   }
+  // Sub-goals with a heading: the rectangle at it fits; without one (where the disc fits, in
+  // the rooms), at every heading; and the doors' stretches have headings.
+  std::size_t headed = 0;
   for (std::size_t i = 0; i < route.subgoals.size(); ++i) {
-    EXPECT_TRUE(
-        rectangle_inside(m.parts[0].outer, {route.subgoals[i], route.subgoal_headings[i]}, hl, hw))
-        << "sub-goal " << i;
+    const double h = route.subgoal_headings[i];
+    headed += std::isfinite(h) ? 1 : 0;
+    for (int k = 0; k < (std::isfinite(h) ? 1 : 16); ++k) {
+      const double at = std::isfinite(h) ? h : k * std::numbers::pi / 16;
+      EXPECT_TRUE(rectangle_inside(m.parts[0].outer, {route.subgoals[i], at}, hl, hw))
+          << "sub-goal " << i << " at " << at;
+    }
+    const bool in_a_door =
+        std::abs(route.subgoals[i].x - 8.1) < 1.0 || std::abs(route.subgoals[i].x - 16.3) < 1.0;
+    if (in_a_door) EXPECT_TRUE(std::isfinite(h)) << "sub-goal " << i;
   }
+  // Only the doors' stretches were searched in SE(2): the rooms keep auto's route.
+  EXPECT_GE(headed, 2u);
+  EXPECT_LT(headed, route.subgoals.size());
   for (std::size_t i = 1; i < route.polyline().size(); ++i) {
     EXPECT_LE(distance(route.polyline()[i - 1], route.polyline()[i]), 4.0 + 1e-9);
   }

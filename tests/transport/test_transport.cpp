@@ -327,7 +327,8 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   task.workspace = plan.route.workspace;
   task.start = plan.route.start;
   task.subgoals = plan.route.subgoals;
-  task.subgoal_headings = plan.route.subgoal_headings;
+  task.subgoal_headings =
+      lengthwise(plan.route.subgoals, plan.route.subgoal_headings, plan.route.start);
   ASSERT_EQ(task.subgoal_headings.size(), task.subgoals.size());
   TransportConfig c;
   c.pursuit.lookahead_m = 1.5;  // as tsdtransport: not used for a route with headings
@@ -336,7 +337,23 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   task.subgoal_headings.clear();
   const TransportSummary free = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
   EXPECT_LE(free.successes, 2u);
-  for (const TrialRecord& r : free.records) EXPECT_LT(r.legs_done, 2) << r.index;  // 8.8 m: past it
+  // Never past the first door (x 8–8.2 m).
+  std::size_t past = 0;
+  while (past < task.subgoals.size() && task.subgoals[past].x < 8.2) ++past;
+  for (const TrialRecord& r : free.records) {
+    EXPECT_LE(r.legs_done, static_cast<int>(past)) << r.index;
+  }
+}
+
+// Sub-goals with no heading get their leg's direction; the route's own headings stay.
+TEST(RunRoute, LengthwiseFillsTheHeadingsARouteLeavesOpen) {
+  const std::vector<Vec2> subgoals{{2, 0}, {2, 3}, {5, 3}};
+  const std::vector<double> filled = lengthwise(subgoals, {NAN, 0.25, NAN}, Vec2{0, 0});
+  ASSERT_EQ(filled.size(), 3u);
+  EXPECT_DOUBLE_EQ(filled[0], 0.0);
+  EXPECT_DOUBLE_EQ(filled[1], 0.25);
+  EXPECT_DOUBLE_EQ(filled[2], 0.0);
+  EXPECT_TRUE(lengthwise(subgoals, {}, Vec2{0, 0}).empty());
 }
 
 // A re-planner whose route starts with a sub-goal at the pallet starts a fresh leg after every

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "tsd/core/error.hpp"
@@ -57,6 +58,17 @@ void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, boo
   if (!keep_leg_steps) config.leg_step_limit = end_to_end_steps;
 }
 
+std::vector<double> lengthwise(const std::vector<Vec2>& subgoals,
+                               const std::vector<double>& headings, Vec2 start) {
+  std::vector<double> out = headings;
+  for (std::size_t k = 0; k < out.size() && k < subgoals.size(); ++k) {
+    if (std::isfinite(out[k])) continue;
+    const Vec2 from = k == 0 ? start : subgoals[k - 1];
+    out[k] = std::atan2(subgoals[k].y - from.y, subgoals[k].x - from.x);
+  }
+  return out;
+}
+
 TransportTask task_along(const geometry::Map& map, const RunRoute& route,
                          const sim::SimConfig& world, bool end_to_end) {
   const planning::Route& r = route.plan.route;
@@ -65,7 +77,7 @@ TransportTask task_along(const geometry::Map& map, const RunRoute& route,
   task.workspace = r.workspace;
   task.start = r.start;
   task.subgoals = end_to_end ? std::vector<Vec2>{r.goal} : r.subgoals;
-  if (!end_to_end) task.subgoal_headings = r.subgoal_headings;
+  if (!end_to_end) task.subgoal_headings = lengthwise(r.subgoals, r.subgoal_headings, r.start);
   if (!end_to_end) task.replan = replanner(map, route.config, r.goal);
   return task;
 }
@@ -100,7 +112,10 @@ Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& con
       c.clearance_m = std::min(c.clearance_m, clearance);
       try {
         const planning::PlanResult r = planning::plan_route(*shared, c, from);
-        if (r.ok()) return Subgoals{r.route.subgoals, r.route.subgoal_headings};
+        if (r.ok()) {
+          return Subgoals{r.route.subgoals,
+                          lengthwise(r.route.subgoals, r.route.subgoal_headings, pallet)};
+        }
       } catch (const Error&) {
         // The pallet is off the free space it can be planned in: keep the old sub-goals.
       }

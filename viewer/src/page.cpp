@@ -61,7 +61,10 @@ json scene_json(const Scene& s) {
   j["route"] = points(route);
   j["goal"] = s.goal ? point(*s.goal) : json(nullptr);
   json headings = json::array();
-  for (const double h : s.subgoal_headings) headings.push_back(mm(h));
+  // None (null) where the route plans no heading (the disc's stretches).
+  for (const double h : s.subgoal_headings) {
+    headings.push_back(std::isfinite(h) ? json(mm(h)) : json(nullptr));
+  }
   j["headings"] = headings;
   j["pallet"] = {s.pallet_length_m, s.pallet_width_m};
   j["robot"] = {s.robot_length_m, s.robot_width_m};

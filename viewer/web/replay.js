@@ -171,6 +171,7 @@
     drawRoute(data.route[0] || [0, 0], data.route.slice(1));
     // Where the route plans the pallet's heading (--method footprint): its rectangle there.
     (data.headings || []).forEach((h, k) => {
+      if (h === null) return;  // none planned there (where the disc fits)
       const g = rectangle('planned', data.pallet);
       const p = data.route[k + 1];
       place(g, p[0], p[1], h);

@@ -40,6 +40,14 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
 void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, bool keep_leg_steps,
                      int end_to_end_steps);
 
+/// The headings a run shows the policy for a route's sub-goals: the route's, and where it plans
+/// none (the disc's stretches of a footprint route) the leg's direction, so that the pallet goes
+/// lengthwise all the way (measured with the scripted pusher: 287/300 through maps/doors.wkt
+/// against 244/300 when those sub-goals had none). `start` is where the first leg begins. Empty
+/// stays empty.
+std::vector<double> lengthwise(const std::vector<Vec2>& subgoals,
+                               const std::vector<double>& headings, Vec2 start);
+
 /// The task a run pushes along `route`: its walls, start and sub-goals (only the goal when
 /// `end_to_end`), the world, and recovery's re-planner (none end to end).
 TransportTask task_along(const geometry::Map& map, const RunRoute& route,
