@@ -59,10 +59,9 @@ std::optional<Vec2> ScriptedPusher::approach_point(Pose pallet, Vec2 goal, doubl
   const Vec2 pre = goal - config_.align_approach_m * axis;
   const bool on_line = std::abs(cross(axis, pallet.p - goal)) < config_.align_line_m;
   // Lined up from here once on the line or there, or when there is no room there.
-  const bool room =
-      walls_.empty() ||
-      detail::clear_inside(walls_, pre,
-                           0.5 * std::hypot(sim_.pallet_length_m, sim_.pallet_width_m));
+  const bool room = walls_.empty() ||
+                    detail::clear_inside(
+                        walls_, pre, 0.5 * std::hypot(sim_.pallet_length_m, sim_.pallet_width_m));
   if (on_line || !room || distance(pallet.p, pre) < config_.align_line_m) {
     approached_ = true;
     return std::nullopt;
