@@ -154,7 +154,9 @@ TEST(FootprintRoute, ThroughTheDoorsEveryPoseKeepsTheRectangleInside) {
     }
     const bool in_a_door =
         std::abs(route.subgoals[i].x - 8.1) < 1.0 || std::abs(route.subgoals[i].x - 16.3) < 1.0;
-    if (in_a_door) EXPECT_TRUE(std::isfinite(h)) << "sub-goal " << i;
+    if (in_a_door) {
+      EXPECT_TRUE(std::isfinite(h)) << "sub-goal " << i;
+    }
   }
   // Only the doors' stretches were searched in SE(2): the rooms keep auto's route.
   EXPECT_GE(headed, 2u);
