@@ -224,14 +224,17 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   if (pieced) {
     Vec2 cursor = route.start;
     for (const auto& [first, final] : stretches) {
-      const std::optional<std::size_t> a =
-          first > 0 ? std::optional<std::size_t>(first - 1) : std::nullopt;
-      const std::optional<std::size_t> b =
-          final < last ? std::optional<std::size_t>(final + 1) : std::nullopt;
-      const auto pa = a ? free_pose(space, at.points[*a], along_at(*a), defaults.step_m) : start;
-      const auto pb = b ? free_pose(space, at.points[*b], along_at(*b), defaults.step_m) : goal;
-      pieced = pa && pb && (!a || append_disc(cursor, at.points[*a], wrap_angle(pa->theta))) &&
-               append_se2(*pa, *pb, piece_of(guide, at, a.value_or(0), b.value_or(last)));
+      // The samples just outside the stretch, where the disc fits (none at the route's ends).
+      const bool from_room = first > 0;
+      const bool to_room = final < last;
+      const std::size_t a = from_room ? first - 1 : 0;
+      const std::size_t b = to_room ? final + 1 : last;
+      const auto pa =
+          from_room ? free_pose(space, at.points[a], along_at(a), defaults.step_m) : start;
+      const auto pb = to_room ? free_pose(space, at.points[b], along_at(b), defaults.step_m) : goal;
+      pieced = pa && pb &&
+               (!from_room || append_disc(cursor, at.points[a], wrap_angle(pa->theta))) &&
+               append_se2(*pa, *pb, piece_of(guide, at, a, b));
       if (!pieced) break;
       cursor = pb->p;
     }
