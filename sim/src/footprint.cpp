@@ -64,6 +64,28 @@ bool inside(const std::vector<Ring>& rings, Vec2 p) {
   return in;
 }
 
+bool sees(const std::vector<Ring>& rings, Vec2 a, Vec2 b) {
+  auto side = [](Vec2 p, Vec2 q, Vec2 r) { return cross(q - p, r - p); };
+  for (const Ring& ring : rings) {
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Vec2 c = ring[j];
+      const Vec2 d = ring[i];
+      const double d1 = side(a, b, c);
+      const double d2 = side(a, b, d);
+      const double d3 = side(c, d, a);
+      const double d4 = side(c, d, b);
+      if (d1 * d2 <= 0 && d3 * d4 <= 0 &&
+          std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <=
+              std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
+          std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <=
+              std::min(std::max(a.y, b.y), std::max(c.y, d.y))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap) {
   if (!inside(rings, p)) return false;
   for (const Ring& r : rings) {

@@ -25,6 +25,9 @@ double ray_exit(double theta, double length, double width, Vec2 u);
 /// ring and outside every hole).
 bool inside(const std::vector<Ring>& rings, Vec2 p);
 
+/// Whether segment ab crosses no edge of the rings (touching counts as crossing).
+bool sees(const std::vector<Ring>& rings, Vec2 a, Vec2 b);
+
 /// Whether `p` is inside the rings (as `inside`) and at least `gap` from every edge of them.
 bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap);
 

@@ -69,7 +69,8 @@ std::optional<Vec2> ScriptedPusher::approach_point(Pose pallet, Vec2 goal, doubl
   return pre;
 }
 
-ScriptedPusher::Aligned ScriptedPusher::aligned(Pose pallet, Vec2 goal, double goal_heading) {
+ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 goal,
+                                                double goal_heading) {
   // The line through the goal along its heading, directed the way the leg goes.
   const Vec2 axis = goal_axis(goal, goal_heading);
   // (Never beyond the goal: a pallet that passes it to one side comes back to it.)
@@ -93,8 +94,11 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose pallet, Vec2 goal, double g
     // Where the robot stands to push there, and whether it has room (it knows no walls: yes).
     const double back = sim_.pallet_width_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
     const double keep = sim_.robot_width_m / 2;
+    // (And in sight of the robot: not beyond a wall, in the next room through a door.)
     auto room = [&](Vec2 origin, Vec2 u) {
-      return walls_.empty() || detail::clear_inside(walls_, origin - back * u, keep);
+      const Vec2 stand = origin - back * u;
+      return walls_.empty() ||
+             (detail::clear_inside(walls_, stand, keep) && detail::sees(walls_, robot.p, stand));
     };
     const Vec2 at_a = pallet.p + end * ax;
     const Vec2 at_b = pallet.p - end * ax;
@@ -148,7 +152,7 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
   Vec2 origin = pallet.p;  // the push line runs through here along u
   std::optional<double> face_m;
   if (with_heading) {
-    const Aligned a = aligned(pallet, goal, goal_heading);
+    const Aligned a = aligned(robot, pallet, goal, goal_heading);
     u = a.u;
     origin = a.origin;
     face_m = a.face_m;

@@ -93,7 +93,7 @@ class ScriptedPusher {
     double face_m;  ///< ...and meets the pallet's face this far behind it
     Vec2 aim;       ///< where a push steers
   };
-  Aligned aligned(Pose pallet, Vec2 goal, double goal_heading);
+  Aligned aligned(Pose robot, Pose pallet, Vec2 goal, double goal_heading);
   /// The goal's heading as a unit vector the way the leg goes (from where it began).
   Vec2 goal_axis(Vec2 goal, double goal_heading) const;
   /// Starts a leg at a new goal; while the pallet is more than align_line_m off the goal's
