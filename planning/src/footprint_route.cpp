@@ -265,11 +265,7 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
                               where(route.footprint_path[i].p)));
     }
   }
-  PlanResult result;
-  result.route = std::move(route);
-  result.plan_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return result;
+  return planned(std::move(route), t0);
 }
 
 }  // namespace tsd::planning

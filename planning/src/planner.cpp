@@ -58,6 +58,14 @@ PlanResult no_route(PlanFailure failure, std::string message) {
   return r;
 }
 
+PlanResult planned(Route route, std::chrono::steady_clock::time_point t0) {
+  PlanResult result;
+  result.route = std::move(route);
+  result.plan_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
 std::string_view plan_failure_name(PlanFailure f) {
   switch (f) {
     case PlanFailure::kNone:
@@ -195,11 +203,7 @@ PlanResult plan_route(const geometry::Map& map, const PlannerConfig& config,
     }
   }
 
-  PlanResult result;
-  result.route = std::move(route);
-  result.plan_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return result;
+  return planned(std::move(route), t0);
 }
 
 }  // namespace tsd::planning

@@ -1,6 +1,7 @@
 #pragma once
 // The planner's steps, one function each (planner.cpp strings them together).
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,12 +16,15 @@ namespace tsd::planning {
 struct PlannerConfig;
 struct Endpoints;
 struct PlanResult;
+struct Route;
 enum class PlanFailure : std::uint8_t;
 
 /// "(x.xx y.yy)": a place in a message (planner.cpp).
 std::string where(Vec2 p);
 /// The answer "no route" for `failure`, with its message (planner.cpp).
 PlanResult no_route(PlanFailure failure, std::string message);
+/// The answer `route`, planned since `t0` (planner.cpp).
+PlanResult planned(Route route, std::chrono::steady_clock::time_point t0);
 
 /// --method footprint (footprint_route.cpp): auto's route when the disc fits or the parts
 /// differ; else the pallet's rectangle in SE(2) along the route of a disc as wide as it, with
