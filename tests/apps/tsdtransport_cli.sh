@@ -12,6 +12,7 @@ C=$MAPS/corridor.wkt
 
 run "$TSDT" "$C" --policy scripted --trials 4 --seed 3 --threads 1 --json "$T/a.json" --svg "$T/a.svg" --trajectories "$T/a.csv"
 check "scripted run: exit 0" is_rc 0
+check "stderr: the one summary line, nothing per step" one_line "successes"
 check "summary JSON has the contract's members" json_is 'all(k in d for k in ["trials","successes","success_rate","mean_object_distance_m","mean_robot_distance_m","mean_time_s","failures","seed","wall_s"]) and d["trials"]==4' "$T/a.json"
 check "stdout is the Table 5 row" grep -q '^| corridor | scripted | 4 m | [0-9]*/4 (' "$T/out"
 check "SVG written" grep -q '</svg>' "$T/a.svg"

@@ -168,13 +168,6 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   for (;;) {
     StepOutcome out = env.step(policy(env, obs));
     after_step();
-    fmt::print(stderr,
-               "DBG step {} k {} n {} rec {} leg {} pallet {:.2f},{:.2f},{:.3f} robot "
-               "{:.2f},{:.2f} sub {:.2f},{:.2f}\n",
-               env.steps(), k, rec.subgoals.size(), rec.recoveries, leg.steps,
-               env.world().pallet().p.x, env.world().pallet().p.y, env.world().pallet().theta,
-               env.world().robot().p.x, env.world().robot().p.y, rec.subgoals[k].x,
-               rec.subgoals[k].y);
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
     if (d < env.config().mdp.eps_success_m ||
