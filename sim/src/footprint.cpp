@@ -99,4 +99,12 @@ bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap) {
   return true;
 }
 
+bool fits(const std::vector<Ring>& rings, Pose pose, double length, double width, double gap) {
+  const auto c = corners(pose, length + 2 * gap, width + 2 * gap);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!inside(rings, c[i]) || !sees(rings, c[i], c[(i + 1) % c.size()])) return false;
+  }
+  return true;
+}
+
 }  // namespace tsd::sim::detail

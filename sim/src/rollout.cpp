@@ -112,7 +112,7 @@ PolicyFactory scripted_policy() {
         (*pusher)->set_walls(env.walls());
       }
       return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
-                            env.goal_heading());
+                            env.goal_heading(), env.next_goal());
     };
   };
 }

@@ -102,15 +102,50 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
     };
     const Vec2 at_a = pallet.p + end * ax;
     const Vec2 at_b = pallet.p - end * ax;
-    const bool room_a = room(at_a, push_a);
-    const bool room_b = room(at_b, push_b);
+    // (And only where the pallet itself can turn there: a corner as narrow as the L's jams it.)
+    bool turns = true;
+    const bool far = std::abs(turn) > config_.align_pivot_rad;
+    for (int k = 1; k <= 8 && turns && far && !walls_.empty(); ++k) {
+      const Pose p{pallet.p, pallet.theta + turn * k / 8};
+      turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
+    }
+    const bool room_a = turns && room(at_a, push_a);
+    const bool room_b = turns && room(at_b, push_b);
     if (room_a || room_b) {
       const bool a = room_a && (!room_b || dot(push_a, want) >= dot(push_b, want));
       const Vec2 u = a ? push_a : push_b;
       const Vec2 origin = a ? at_a : at_b;
       return {u, origin, sim_.pallet_width_m / 2, origin + config_.aim_ahead_m * u};
     }
-    // No room to turn it: push it end first, as lined up.
+  }
+  // No room to turn it from the side (a corridor about as wide as the pallet): turn it by
+  // pushing the trailing face off its centre, on the side that brings the leading end round to
+  // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
+  // wall). Only a push with the robot's face on the pallet's corner turns it as it slides (the
+  // floor's moment limit, PushWorld); one nearer the axis moves it without turning it.
+  if (!walls_.empty()) {
+    const Vec2 lead = dot(ax, want) >= 0 ? ax : -1.0 * ax;
+    const double swing = wrap_angle(angle_of(axis) - angle_of(lead));
+    pivoting_ =
+        std::abs(swing) > (pivoting_ ? config_.align_pivot_done_rad : config_.align_pivot_rad);
+    if (pivoting_) {
+      // A push along `lead` at o·n off the centre turns it by −o: as far off as the robot has
+      // room for (its face then on the pallet's corner).
+      const Vec2 n = (swing > 0 ? -1.0 : 1.0) * heading(angle_of(lead) + 1.5707963267948966);
+      const double back = sim_.pallet_length_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
+      for (double o = config_.align_pivot_offset_m; o >= config_.align_pivot_min_m - 1e-9;
+           o -= 0.05) {
+        const Vec2 origin = pallet.p + o * n;
+        if (detail::clear_inside(walls_, origin - back * lead, sim_.robot_width_m / 2 + 0.02)) {
+          return {lead, origin, sim_.pallet_length_m / 2, origin + config_.aim_ahead_m * lead};
+        }
+      }
+      // No room on that side: push it end first away from it, to make some.
+      return {lead, pallet.p, sim_.pallet_length_m / 2,
+              pallet.p +
+                  config_.aim_ahead_m *
+                      heading(angle_of(lead) + (swing > 0 ? 1.0 : -1.0) * config_.align_steer_rad)};
+    }
   }
   // Lined up: push the end away from the goal, steering the push (not the pallet, which the
   // floor holds) towards the line; the end nearer the way leads, the other once clearly nearer.
@@ -125,7 +160,17 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
           pallet.p + config_.aim_ahead_m * heading(angle_of(lead) + steer)};
 }
 
-std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading) {
+bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_heading) const {
+  const double turn = wrap_angle(2 * (next_heading - goal_heading)) / 2;
+  for (int k = 0; k <= 8 && !walls_.empty(); ++k) {
+    const Pose p{goal, goal_heading + turn * k / 8};
+    if (!detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02)) return false;
+  }
+  return true;
+}
+
+std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading,
+                                std::optional<Pose> next) {
   // Stuck against something it does not see (a wall across its way round): back off, then go
   // round the other way for a while.
   ++steps_;
@@ -137,6 +182,16 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
     last_check_ = robot;
   }
   if (steps_ < backoff_until_) return kB;
+  // A goal where the pallet cannot turn to the next heading: handed over early (and for good).
+  if (next && std::isfinite(goal_heading) && std::isfinite(next->theta)) {
+    const bool handed = goal.x == ahead_of_.x && goal.y == ahead_of_.y;
+    if (handed || (distance(pallet.p, goal) < config_.align_ahead_m &&
+                   !turns_at(goal, goal_heading, next->theta))) {
+      ahead_of_ = goal;
+      goal = next->p;
+      goal_heading = next->theta;
+    }
+  }
   // Off the goal's line: first (as with no heading) to a point on it before the goal.
   if (std::isfinite(goal_heading)) {
     if (const auto pre = approach_point(pallet, goal, goal_heading)) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -17,6 +18,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/sim/scripted_pusher.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/run_route.hpp"
@@ -343,6 +345,38 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   for (const TrialRecord& r : free.records) {
     EXPECT_LE(r.legs_done, static_cast<int>(past)) << r.index;
   }
+}
+
+// Round the 1.3 m L the pallet's turn is made on the way into the corner (the corner is too
+// narrow to turn it in): the scripted pusher, told the sub-goal after the one in force, aims at
+// it early and turns the pallet with pushes on its trailing corner. Without being told it
+// pushes the pallet into the corner and wedges it there.
+TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/l_corridor.wkt");
+  planning::PlannerConfig config;  // as tsdtransport --method footprint
+  config.method = planning::Method::kFootprint;
+  config.turn_room_m = 0.5;
+  const RunRoute route = plan_run_route(map, config, {}, false);
+  ASSERT_TRUE(route.plan.ok()) << route.plan.message;
+  const TransportTask task = task_along(map, route, sim::SimConfig{}, false);
+  TransportConfig c;
+  const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
+  // The same pusher not told the next sub-goal.
+  const sim::PolicyFactory untold = [](std::size_t, std::uint64_t) -> sim::Policy {
+    auto pusher = std::make_shared<std::optional<sim::ScriptedPusher>>();
+    return [pusher](const sim::PushEnv& env, const std::vector<float>&) {
+      if (!*pusher) {
+        pusher->emplace(env.config().sim);
+        (*pusher)->set_walls(env.walls());
+      }
+      return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
+                            env.goal_heading());
+    };
+  };
+  const TransportSummary blind = run_trials(task, untold, c, 20, 1, 1, {}, {});
+  // (Measured: 11 of 20 told, 0 not.)
+  EXPECT_GE(told.successes, 8u);
+  EXPECT_LE(blind.successes, 2u);
 }
 
 // Sub-goals with no heading get their leg's direction; the route's own headings stay.

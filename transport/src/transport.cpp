@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 
 #include "tsd/core/error.hpp"
@@ -126,12 +127,15 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   // line through it is what the scripted pusher follows).
   const bool pursuing = config.pursuit.on() && task.subgoal_headings.empty();
   auto shown = [&](Vec2 pallet) {
-    return pursuing ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit)
-                    : rec.subgoals[k];
+    return pursuing ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit) : rec.subgoals[k];
   };
   // The heading wanted at sub-goal k (none: NaN), for the policies that read it.
   auto heading_in_force = [&] {
-    env.set_goal_heading(rec.subgoal_headings.empty() ? NAN : rec.subgoal_headings[k]);
+    const bool headed = !rec.subgoal_headings.empty();
+    env.set_goal_heading(headed ? rec.subgoal_headings[k] : NAN);
+    env.set_next_goal(headed && k + 1 < rec.subgoals.size()
+                          ? std::optional<Pose>{{rec.subgoals[k + 1], rec.subgoal_headings[k + 1]}}
+                          : std::nullopt);
   };
   env.set_goal(rec.subgoals[k]);
   heading_in_force();

@@ -111,6 +111,11 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// observation does not hold it); kept until set again (set_goal and reset leave it).
   void set_goal_heading(double heading_rad) { goal_heading_ = heading_rad; }
   double goal_heading() const { return goal_heading_; }
+  /// Ours, with goal headings: the sub-goal after this one and its heading (rad, NaN for none),
+  /// for a policy that prepares a turn it cannot make at the goal; none at the last. Kept until
+  /// set again.
+  void set_next_goal(std::optional<Pose> next) { next_goal_ = next; }
+  std::optional<Pose> next_goal() const { return next_goal_; }
 
   Vec2 goal() const { return goal_; }
   const PushWorld& world() const { return *world_; }
@@ -153,11 +158,12 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::shared_ptr<const Course> course_;
   std::size_t course_goal_ = 0;  ///< the index in its route of the goal in force
   Vec2 goal_;
-  double goal_heading_ = NAN;  ///< rad, none when NaN
-  Vec2 first_goal_;            ///< the goal every episode starts with
-  int goals_left_ = 1;         ///< of the chain, this one included
-  Vec2 leg_from_;              ///< where the pallet was when this leg began
-  std::mt19937_64 chain_rng_;  ///< the chain's goals, seeded by the episode
+  double goal_heading_ = NAN;      ///< rad, none when NaN
+  std::optional<Pose> next_goal_;  ///< the sub-goal after goal_, with its heading
+  Vec2 first_goal_;                ///< the goal every episode starts with
+  int goals_left_ = 1;             ///< of the chain, this one included
+  Vec2 leg_from_;                  ///< where the pallet was when this leg began
+  std::mt19937_64 chain_rng_;      ///< the chain's goals, seeded by the episode
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;

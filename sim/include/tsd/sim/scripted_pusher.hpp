@@ -6,7 +6,9 @@
 // rectangle, through doors), it first turns the pallet to that heading where it has room, then
 // pushes it end first and steers the push onto the goal's line: the floor's friction (a moment
 // limit of its own, PushWorld) keeps a pallet pushed near its axis from turning, so a push a
-// little off the axis moves it sideways instead.
+// little off the axis moves it sideways instead. Where there is no room to turn it from the side
+// (a corridor about as wide as the pallet) it turns it by pushing the trailing face at its corner,
+// and at a corner of such a corridor it makes that turn on the way in, aiming at the goal after.
 
 #include <cmath>
 #include <cstddef>
@@ -41,6 +43,15 @@ struct ScriptedPusherConfig {
   double align_start_rad = 0.06;
   double align_done_rad = 0.02;  ///< rad
   double align_end_frac = 0.75;  ///< of the half length: where on a long face it pushes to turn
+  /// rad: where it has no room to turn the pallet from the side and its axis is more than this
+  /// off, it pushes the trailing face align_pivot_offset_m off the axis (the walls hold it)
+  double align_pivot_rad = 0.1;
+  double align_pivot_done_rad = 0.03;  ///< rad, until within this
+  double align_pivot_offset_m = 0.45;  ///< m, or as far as there is room, down to
+  double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
+  /// m: within this of a goal where the pallet cannot turn to the next goal's heading, it pushes
+  /// the pallet towards the next goal already
+  double align_ahead_m = 3.0;
   /// m: a pallet more than align_line_m off the goal's line is first pushed (as with no
   /// heading) to the point align_approach_m before the goal on it
   double align_line_m = 0.2;
@@ -67,7 +78,8 @@ class ScriptedPusher {
     leg_from_ = {};
     last_goal_ = {NAN, NAN};
     lead_forward_ = true;
-    rotating_ = approached_ = false;
+    rotating_ = approached_ = pivoting_ = false;
+    ahead_of_ = {NAN, NAN};
     last_check_ = {};
   }
   /// The walls, when it may know them (copied): it then turns the pallet only where it has
@@ -77,7 +89,12 @@ class ScriptedPusher {
   /// (rad, the pallet's long axis at the goal, modulo π), it pushes the pallet end first, on the
   /// face square to its long axis, and steers it onto the line through the goal along that
   /// heading, so that it arrives lined up (through a door it fits only lengthwise).
-  std::size_t act(Pose robot, Pose pallet, Vec2 goal, double goal_heading = NAN);
+  /// Given also the sub-goal after this one (`next`, its heading as theta), a goal where the pallet
+  /// has no room to turn to the next heading is handed over early: within align_ahead_m of it
+  /// the pallet is already pushed towards the next, so that it turns while it still moves (in a
+  /// corner as narrow as the pallet, a pallet stopped at the goal is wedged).
+  std::size_t act(Pose robot, Pose pallet, Vec2 goal, double goal_heading = NAN,
+                  std::optional<Pose> next = std::nullopt);
 
  private:
   std::size_t drive_towards(Pose robot, Vec2 target) const;
@@ -96,6 +113,8 @@ class ScriptedPusher {
   Aligned aligned(Pose robot, Pose pallet, Vec2 goal, double goal_heading);
   /// The goal's heading as a unit vector the way the leg goes (from where it began).
   Vec2 goal_axis(Vec2 goal, double goal_heading) const;
+  /// Whether the pallet, at `goal` with `goal_heading`, has room there to turn to `next_heading`.
+  bool turns_at(Vec2 goal, double goal_heading, double next_heading) const;
   /// Starts a leg at a new goal; while the pallet is more than align_line_m off the goal's
   /// line, the point align_approach_m before the goal on it, where there is room (once on the
   /// line, none for the rest of the leg).
@@ -122,6 +141,8 @@ class ScriptedPusher {
   bool lead_forward_ = true;  ///< the pallet's +x end leads
   bool rotating_ = false;     ///< turning the pallet to the goal's heading
   bool approached_ = false;   ///< on the goal's line (or no room to get there) this leg
+  Vec2 ahead_of_{NAN, NAN};   ///< the goal last handed over early (to the next one)
+  bool pivoting_ = false;     ///< turning it by pushes off its axis
 };
 
 }  // namespace tsd::sim
