@@ -83,6 +83,13 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   rotating_ = std::abs(turn) > (rotating_ ? config_.align_done_rad : config_.align_start_rad);
   const Vec2 ax = heading(pallet.theta);
   const Vec2 side = heading(pallet.theta + 1.5707963267948966);
+  // The end that leads: the one nearer the way, the other once clearly nearer (in a corner the
+  // way can be square to the pallet).
+  Vec2 lead = lead_forward_ ? ax : -1.0 * ax;
+  if (dot(-1.0 * lead, want) > dot(lead, want) + 0.3) {
+    lead_forward_ = !lead_forward_;
+    lead = -1.0 * lead;
+  }
   if (rotating_) {
     // Turn it: push a long face square to it near an end, so the push's moment beats the floor's
     // (ends and faces that turn it the right way: +end from −side or −end from +side for
@@ -124,7 +131,6 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // wall). Only a push with the robot's face on the pallet's corner turns it as it slides (the
   // floor's moment limit, PushWorld); one nearer the axis moves it without turning it.
   if (!walls_.empty()) {
-    const Vec2 lead = dot(ax, want) >= 0 ? ax : -1.0 * ax;
     const double swing = wrap_angle(angle_of(axis) - angle_of(lead));
     pivoting_ =
         std::abs(swing) > (pivoting_ ? config_.align_pivot_done_rad : config_.align_pivot_rad);
@@ -137,7 +143,10 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
            o -= 0.05) {
         const Vec2 origin = pallet.p + o * n;
         if (detail::clear_inside(walls_, origin - back * lead, sim_.robot_width_m / 2 + 0.02)) {
-          return {lead, origin, sim_.pallet_length_m / 2, origin + config_.aim_ahead_m * lead};
+          // (Turned a little towards that side, so that its face meets the pallet's corner.)
+          const double tilt = (swing > 0 ? -1.0 : 1.0) * config_.align_pivot_aim_rad;
+          return {lead, origin, sim_.pallet_length_m / 2,
+                  origin + config_.aim_ahead_m * heading(angle_of(lead) + tilt)};
         }
       }
       // No room on that side: push it end first away from it, to make some.
@@ -148,12 +157,7 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
     }
   }
   // Lined up: push the end away from the goal, steering the push (not the pallet, which the
-  // floor holds) towards the line; the end nearer the way leads, the other once clearly nearer.
-  Vec2 lead = lead_forward_ ? ax : -1.0 * ax;
-  if (dot(-1.0 * lead, want) > dot(lead, want) + 0.3) {
-    lead_forward_ = !lead_forward_;
-    lead = -1.0 * lead;
-  }
+  // floor holds) towards the line.
   const double e = wrap_angle(angle_of(want) - angle_of(lead));
   const double steer = std::clamp(e, -config_.align_steer_rad, config_.align_steer_rad);
   return {lead, pallet.p, sim_.pallet_length_m / 2,

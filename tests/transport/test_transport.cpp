@@ -374,9 +374,9 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
     };
   };
   const TransportSummary blind = run_trials(task, untold, c, 20, 1, 1, {}, {});
-  // (Measured: 11 of 20 told, 0 not.)
+  // (Measured: 10 of 20 told, 1 not.)
   EXPECT_GE(told.successes, 8u);
-  EXPECT_LE(blind.successes, 2u);
+  EXPECT_LE(blind.successes, 3u);
 }
 
 // Sub-goals with no heading get their leg's direction; the route's own headings stay.

@@ -48,7 +48,9 @@ struct ScriptedPusherConfig {
   double align_pivot_rad = 0.1;
   double align_pivot_done_rad = 0.03;  ///< rad, until within this
   double align_pivot_offset_m = 0.45;  ///< m, or as far as there is room, down to
-  double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
+  double align_pivot_min_m = 0.3;
+  double align_pivot_aim_rad = 0.1;  ///< rad, the push turned that way (its face on the corner)
+                                     ///< ///< m (less: it first moves the pallet away from there)
   /// m: within this of a goal where the pallet cannot turn to the next goal's heading, it pushes
   /// the pallet towards the next goal already
   double align_ahead_m = 3.0;
