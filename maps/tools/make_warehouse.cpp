@@ -2,7 +2,8 @@
 // run would leave it in ROS map_server format: 0.05 m cells, the building turned 2° against
 // the grid (so every wall is a pixel staircase), walls, back-to-back rack rows seen only from
 // their aisles (occupied faces, unknown inside), pillars, a loading bay, an office with a door
-// too narrow for the pallet, sensor specks, and unknown space outside the walls.
+// too narrow for the pallet and one it passes only lengthwise, sensor specks, and unknown space
+// outside the walls.
 // Usage: make_warehouse OUT.yaml   (deterministic: the same bytes every run)
 
 #include <cmath>
@@ -68,11 +69,13 @@ int main(int argc, char** argv) {
                  Vec2{22.5, 44.0}, Vec2{28.0, 24.5}}) {
     fill_polygon(g, box(p.x - 0.2, p.y - 0.2, p.x + 0.2, p.y + 0.2), kCellOccupied);
   }
-  // An office in the north-east corner, 5 × 6 m, its door 0.9 m wide: the robot fits, the
-  // pallet does not.
+  // An office in the north-east corner, 5 × 6 m. Its west door is 0.9 m wide: the robot fits,
+  // the pallet does not. Its south door is 1.1 m wide: the pallet goes through it lengthwise
+  // (--method footprint), not as a disc.
   fill_polygon(g, box(25.0, 42.0, 30.0, 42.15), kCellOccupied);
   fill_polygon(g, box(25.0, 42.0, 25.15, 48.0), kCellOccupied);
   fill_polygon(g, box(25.0, 44.0, 25.15, 44.9), kCellFree);
+  fill_polygon(g, box(27.2, 42.0, 28.3, 42.15), kCellFree);
   // Sensor specks: single cells and 2 × 2 blobs scattered over the free floor.
   std::mt19937 rng(2023);
   std::uniform_int_distribution<int> cx(0, g.width - 2);

@@ -73,14 +73,23 @@ std::vector<Vec2> piece_of(const std::vector<Vec2>& line, const Samples& at, std
   return out;
 }
 
-/// The stretches of the guide where the disc does not fit, each widened by `margin_m` along it
-/// (overlapping ones joined): [first, last] sample indices. The samples outside all of them are
-/// where the disc fits.
+/// The stretches of the guide where the disc does not fit within `reach_m` of it (the guide, a
+/// thinner disc's shortest path, runs closer to the walls at every corner), each widened by
+/// `margin_m` along it (overlapping ones joined): [first, last] sample indices. The samples
+/// outside all of them are where the disc fits.
 std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
-    const geometry::ClearanceMap& disc, const Samples& at, double margin_m) {
+    const geometry::ClearanceMap& disc, const Samples& at, double reach_m, double margin_m) {
   const std::size_t n = at.points.size();
+  auto fits_near = [&](Vec2 p) {
+    if (disc.component_of(p) >= 0) return true;
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2 * M_PI * k / 16;
+      if (disc.component_of(p + reach_m * Vec2{std::cos(a), std::sin(a)}) >= 0) return true;
+    }
+    return false;
+  };
   std::vector<char> narrow(n, 0);
-  for (std::size_t i = 0; i < n; ++i) narrow[i] = disc.component_of(at.points[i]) < 0 ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i) narrow[i] = fits_near(at.points[i]) ? 0 : 1;
   std::vector<char> near(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!narrow[i]) continue;
@@ -213,7 +222,8 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   // Where that cannot be joined up, the whole route in SE(2).
   const geometry::ClearanceMap disc_space(route.workspace, config.clearance_m);
   const Samples at = sample_polyline(guide, kFootprintPathStep);
-  const auto stretches = narrow_stretches(disc_space, at, config.object_length_m);
+  const auto stretches = narrow_stretches(disc_space, at, config.clearance_m - thin.clearance_m,
+                                          config.object_length_m);
   const std::size_t last = at.points.size() - 1;
   auto along_at = [&](std::size_t i) {
     return i < last ? direction(at.points[i], at.points[i + 1])

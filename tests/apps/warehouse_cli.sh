@@ -18,6 +18,8 @@ check "the exported WKT plans too" is_rc 0
 run "$PLAN" "$MAPS/warehouse.yaml" --goal 27,45
 check "goal in the office (its door is too narrow for the pallet): exit 1" is_rc 1
 check "goal in the office: one line naming the passage" one_line "no feasible route: passage of"
+run "$PLAN" "$MAPS/warehouse.yaml" --goal 27,45 --method footprint --json
+check "goal in the office, --method footprint: through its 1.1 m door lengthwise, exit 0" is_rc 0
 run "$PLAN" "$MAPS/warehouse.yaml" --goal 4.7,15
 check "goal inside a rack (unknown cells): exit 64" is_rc 64
 check "goal inside a rack: one line" one_line "--goal: goal (4.70 15.00) is on an unknown cell"

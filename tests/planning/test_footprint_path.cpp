@@ -201,6 +201,28 @@ TEST(FootprintRoute, APassageNarrowerThanThePalletIsRefusedByName) {
       << r.message;
 }
 
+// The generated warehouse's office has a 1.1 m door: the disc (1.64 m) is refused there; the
+// footprint route searches SE(2) only at that door. The guide (a thinner disc's shortest path)
+// passes every rack corner at 0.5 m, where the disc does not fit on the guide itself but does
+// a little off it: those corners are not narrow.
+TEST(FootprintRoute, InTheWarehouseOnlyTheOfficeDoorIsSearchedInSe2) {
+  const geometry::Map m = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
+  const Endpoints to_office{std::nullopt, Vec2{27, 45}};
+  const PlanResult disc = plan_route(m, PlannerConfig{}, to_office);
+  ASSERT_FALSE(disc.ok());
+  EXPECT_NE(disc.message.find("passage of 1.10 m near (26.25 43.05)"), std::string::npos)
+      << disc.message;
+  const PlanResult r = plan_route(m, footprint_config(), to_office);
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::size_t headed = 0;
+  for (std::size_t i = 0; i < r.route.subgoals.size(); ++i) {
+    if (!std::isfinite(r.route.subgoal_headings[i])) continue;
+    ++headed;
+    EXPECT_LT(distance(r.route.subgoals[i], Vec2{26.25, 43.05}), 4.0) << "sub-goal " << i;
+  }
+  EXPECT_GE(headed, 2u);
+}
+
 TEST(FootprintRoute, ThirtySeedsEachPlanBothMapsWithinTheirChecks) {
   // The route's own check (an internal error if it fails) runs on every plan: no seed trips it.
   for (const char* name : {"doors", "l_corridor"}) {
