@@ -74,9 +74,10 @@ std::vector<Vec2> piece_of(const std::vector<Vec2>& line, const Samples& at, std
 }
 
 /// The stretches of the guide where the disc does not fit within `reach_m` of it (the guide, a
-/// thinner disc's shortest path, runs closer to the walls at every corner), each widened by
-/// `margin_m` along it (overlapping ones joined): [first, last] sample indices. The samples
-/// outside all of them are where the disc fits.
+/// thinner disc's shortest path, runs closer to the walls at every corner; `reach_m` is less
+/// than its clearance, so a point that near is never beyond a wall), each widened by `margin_m`
+/// along it and on to the first sample where the disc itself fits (overlapping ones joined):
+/// [first, last] sample indices. The samples just outside them are where the disc fits.
 std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
     const geometry::ClearanceMap& disc, const Samples& at, double reach_m, double margin_m) {
   const std::size_t n = at.points.size();
@@ -95,6 +96,13 @@ std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
     if (!narrow[i]) continue;
     for (std::size_t j = i; j < n && at.s[j] - at.s[i] <= margin_m; ++j) near[j] = 1;
     for (std::size_t j = i + 1; j-- > 0 && at.s[i] - at.s[j] <= margin_m;) near[j] = 1;
+  }
+  // On to where the disc fits, so that auto's route can start and end there.
+  for (std::size_t i = 1; i < n; ++i) {
+    if (near[i - 1] && !near[i] && disc.component_of(at.points[i]) < 0) near[i] = 1;
+  }
+  for (std::size_t i = n - 1; i-- > 0;) {
+    if (near[i + 1] && !near[i] && disc.component_of(at.points[i]) < 0) near[i] = 1;
   }
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (std::size_t i = 0; i < n; ++i) {

@@ -103,16 +103,16 @@ PolicyFactory with_random_actions(PolicyFactory base, double epsilon) {
   };
 }
 
-PolicyFactory scripted_policy() {
-  return [](std::size_t, std::uint64_t) -> Policy {
+PolicyFactory scripted_policy(bool told_goal_after) {
+  return [told_goal_after](std::size_t, std::uint64_t) -> Policy {
     auto pusher = std::make_shared<std::optional<ScriptedPusher>>();
-    return [pusher](const PushEnv& env, const std::vector<float>&) {
+    return [pusher, told_goal_after](const PushEnv& env, const std::vector<float>&) {
       if (!*pusher) {
         pusher->emplace(env.config().sim);
         (*pusher)->set_walls(env.walls());
       }
       return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
-                            env.goal_heading(), env.next_goal());
+                            env.goal_heading(), told_goal_after ? env.goal_after() : std::nullopt);
     };
   };
 }

@@ -52,7 +52,7 @@ std::optional<Vec2> ScriptedPusher::approach_point(Pose pallet, Vec2 goal, doubl
   if (!(goal.x == last_goal_.x && goal.y == last_goal_.y)) {
     last_goal_ = goal;
     leg_from_ = pallet.p;
-    approached_ = false;
+    approached_ = rotating_ = pivoting_ = false;
   }
   if (approached_) return std::nullopt;
   const Vec2 axis = goal_axis(goal, goal_heading);
@@ -130,19 +130,24 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
   // wall). Only a push with the robot's face on the pallet's corner turns it as it slides (the
   // floor's moment limit, PushWorld); one nearer the axis moves it without turning it.
-  if (!walls_.empty()) {
+  if (rotating_ && !walls_.empty()) {
     const double swing = wrap_angle(angle_of(axis) - angle_of(lead));
+    // (Never a half turn: a leading end against the way is the pallet pushed back, lined up.)
     pivoting_ =
-        std::abs(swing) > (pivoting_ ? config_.align_pivot_done_rad : config_.align_pivot_rad);
+        std::abs(swing) > (pivoting_ ? config_.align_pivot_done_rad : config_.align_pivot_rad) &&
+        std::abs(swing) < kMaxPivotRad;
     if (pivoting_) {
-      // A push along `lead` at o·n off the centre turns it by −o: as far off as the robot has
-      // room for (its face then on the pallet's corner).
+      // The robot stands o off the axis on side n, to the right of the leading end for a turn
+      // counter-clockwise (swing > 0), to its left for one clockwise: as far off as it has room
+      // for (its face then on the pallet's corner), and in its sight.
       const Vec2 n = (swing > 0 ? -1.0 : 1.0) * heading(angle_of(lead) + 1.5707963267948966);
       const double back = sim_.pallet_length_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
       for (double o = config_.align_pivot_offset_m; o >= config_.align_pivot_min_m - 1e-9;
            o -= 0.05) {
         const Vec2 origin = pallet.p + o * n;
-        if (detail::clear_inside(walls_, origin - back * lead, sim_.robot_width_m / 2 + 0.02)) {
+        const Vec2 stand = origin - back * lead;
+        if (detail::clear_inside(walls_, stand, sim_.robot_width_m / 2 + 0.02) &&
+            detail::sees(walls_, robot.p, stand)) {
           // (Turned a little towards that side, so that its face meets the pallet's corner.)
           const double tilt = (swing > 0 ? -1.0 : 1.0) * config_.align_pivot_aim_rad;
           return {lead, origin, sim_.pallet_length_m / 2,
@@ -164,13 +169,21 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
           pallet.p + config_.aim_ahead_m * heading(angle_of(lead) + steer)};
 }
 
-bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_heading) const {
-  const double turn = wrap_angle(2 * (next_heading - goal_heading)) / 2;
-  for (int k = 0; k <= 8 && !walls_.empty(); ++k) {
-    const Pose p{goal, goal_heading + turn * k / 8};
-    if (!detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02)) return false;
+bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_heading) {
+  // (Asked every step near a goal: the answer for the last goal is kept.)
+  if (goal.x == turns_for_.p.x && goal.y == turns_for_.p.y && goal_heading == turns_for_.theta &&
+      next_heading == turns_next_) {
+    return turns_;
   }
-  return true;
+  turns_for_ = {goal, goal_heading};
+  turns_next_ = next_heading;
+  const double turn = wrap_angle(2 * (next_heading - goal_heading)) / 2;
+  turns_ = true;
+  for (int k = 0; k <= 8 && turns_ && !walls_.empty(); ++k) {
+    const Pose p{goal, goal_heading + turn * k / 8};
+    turns_ = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
+  }
+  return turns_;
 }
 
 std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading,

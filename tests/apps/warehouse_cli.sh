@@ -16,7 +16,7 @@ check "--export-wkt: a GEOMETRYCOLLECTION with start and goal" grep -q '^GEOMETR
 run "$PLAN" "$T/seen.wkt" --json
 check "the exported WKT plans too" is_rc 0
 run "$PLAN" "$MAPS/warehouse.yaml" --goal 27,45
-check "goal in the office (its door is too narrow for the pallet): exit 1" is_rc 1
+check "goal in the office (its doors are too narrow for the disc): exit 1" is_rc 1
 check "goal in the office: one line naming the passage" one_line "no feasible route: passage of"
 run "$PLAN" "$MAPS/warehouse.yaml" --goal 27,45 --method footprint --json
 check "goal in the office, --method footprint: through its 1.1 m door lengthwise, exit 0" is_rc 0

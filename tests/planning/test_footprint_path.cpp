@@ -203,7 +203,7 @@ TEST(FootprintRoute, APassageNarrowerThanThePalletIsRefusedByName) {
 
 // The generated warehouse's office has a 1.1 m door: the disc (1.64 m) is refused there; the
 // footprint route searches SE(2) only at that door. The guide (a thinner disc's shortest path)
-// passes every rack corner at 0.5 m, where the disc does not fit on the guide itself but does
+// passes every rack corner at 0.46 m, where the disc does not fit on the guide itself but does
 // a little off it: those corners are not narrow.
 TEST(FootprintRoute, InTheWarehouseOnlyTheOfficeDoorIsSearchedInSe2) {
   const geometry::Map m = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");

@@ -37,3 +37,11 @@ TEST(Footprint, AnEdgeThroughTheInnerCornerDoesNotFit) {
   // Moved back off the corner it fits.
   EXPECT_TRUE(detail::fits(kL, Pose{{1.2, 1.2}, -M_PI / 4}, 1.2, 0.1, 0.0));
 }
+
+// A pillar smaller than the pallet, wholly under it, crosses none of its edges.
+TEST(Footprint, APillarUnderThePalletDoesNotFit) {
+  const std::vector<Ring> room{{{0, 0}, {6, 0}, {6, 6}, {0, 6}},
+                               {{2.9, 2.9}, {2.9, 3.1}, {3.1, 3.1}, {3.1, 2.9}}};
+  EXPECT_FALSE(detail::fits(room, Pose{{3, 3}, 0.3}, 1.2, 0.8, 0.0));
+  EXPECT_TRUE(detail::fits(room, Pose{{4.5, 3}, 0.3}, 1.2, 0.8, 0.0));
+}

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -18,7 +17,6 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
-#include "tsd/sim/scripted_pusher.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/run_route.hpp"
@@ -362,19 +360,8 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   TransportConfig c;
   const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
   // The same pusher not told the next sub-goal.
-  const sim::PolicyFactory untold = [](std::size_t, std::uint64_t) -> sim::Policy {
-    auto pusher = std::make_shared<std::optional<sim::ScriptedPusher>>();
-    return [pusher](const sim::PushEnv& env, const std::vector<float>&) {
-      if (!*pusher) {
-        pusher->emplace(env.config().sim);
-        (*pusher)->set_walls(env.walls());
-      }
-      return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
-                            env.goal_heading());
-    };
-  };
-  const TransportSummary blind = run_trials(task, untold, c, 20, 1, 1, {}, {});
-  // (Measured: 10 of 20 told, 1 not.)
+  const TransportSummary blind = run_trials(task, sim::scripted_policy(false), c, 20, 1, 1, {}, {});
+  // (Measured: 10 of 20 told, 0 not.)
   EXPECT_GE(told.successes, 8u);
   EXPECT_LE(blind.successes, 3u);
 }

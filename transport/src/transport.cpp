@@ -133,9 +133,9 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   auto heading_in_force = [&] {
     const bool headed = !rec.subgoal_headings.empty();
     env.set_goal_heading(headed ? rec.subgoal_headings[k] : NAN);
-    env.set_next_goal(headed && k + 1 < rec.subgoals.size()
-                          ? std::optional<Pose>{{rec.subgoals[k + 1], rec.subgoal_headings[k + 1]}}
-                          : std::nullopt);
+    env.set_goal_after(headed && k + 1 < rec.subgoals.size()
+                           ? std::optional<Pose>{{rec.subgoals[k + 1], rec.subgoal_headings[k + 1]}}
+                           : std::nullopt);
   };
   env.set_goal(rec.subgoals[k]);
   heading_in_force();

@@ -114,8 +114,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// Ours, with goal headings: the sub-goal after this one and its heading (rad, NaN for none),
   /// for a policy that prepares a turn it cannot make at the goal; none at the last. Kept until
   /// set again.
-  void set_next_goal(std::optional<Pose> next) { next_goal_ = next; }
-  std::optional<Pose> next_goal() const { return next_goal_; }
+  void set_goal_after(std::optional<Pose> next) { goal_after_ = next; }
+  std::optional<Pose> goal_after() const { return goal_after_; }
 
   Vec2 goal() const { return goal_; }
   const PushWorld& world() const { return *world_; }
@@ -158,12 +158,12 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::shared_ptr<const Course> course_;
   std::size_t course_goal_ = 0;  ///< the index in its route of the goal in force
   Vec2 goal_;
-  double goal_heading_ = NAN;      ///< rad, none when NaN
-  std::optional<Pose> next_goal_;  ///< the sub-goal after goal_, with its heading
-  Vec2 first_goal_;                ///< the goal every episode starts with
-  int goals_left_ = 1;             ///< of the chain, this one included
-  Vec2 leg_from_;                  ///< where the pallet was when this leg began
-  std::mt19937_64 chain_rng_;      ///< the chain's goals, seeded by the episode
+  double goal_heading_ = NAN;       ///< rad, none when NaN
+  std::optional<Pose> goal_after_;  ///< the sub-goal after goal_, with its heading
+  Vec2 first_goal_;                 ///< the goal every episode starts with
+  int goals_left_ = 1;              ///< of the chain, this one included
+  Vec2 leg_from_;                   ///< where the pallet was when this leg began
+  std::mt19937_64 chain_rng_;       ///< the chain's goals, seeded by the episode
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;

@@ -44,13 +44,13 @@ struct ScriptedPusherConfig {
   double align_done_rad = 0.02;  ///< rad
   double align_end_frac = 0.75;  ///< of the half length: where on a long face it pushes to turn
   /// rad: where it has no room to turn the pallet from the side and its axis is more than this
-  /// off, it pushes the trailing face align_pivot_offset_m off the axis (the walls hold it)
+  /// off, it pushes the trailing face align_pivot_offset_m off the axis (the walls hold it); a
+  /// turn in place of more than this is made only where the pallet's rectangle fits all through
   double align_pivot_rad = 0.1;
   double align_pivot_done_rad = 0.03;  ///< rad, until within this
   double align_pivot_offset_m = 0.45;  ///< m, or as far as there is room, down to
-  double align_pivot_min_m = 0.3;
-  double align_pivot_aim_rad = 0.1;  ///< rad, the push turned that way (its face on the corner)
-                                     ///< ///< m (less: it first moves the pallet away from there)
+  double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
+  double align_pivot_aim_rad = 0.1;    ///< rad, the push turned that way (its face on the corner)
   /// m: within this of a goal where the pallet cannot turn to the next goal's heading, it pushes
   /// the pallet towards the next goal already
   double align_ahead_m = 3.0;
@@ -82,6 +82,7 @@ class ScriptedPusher {
     lead_forward_ = true;
     rotating_ = approached_ = pivoting_ = false;
     ahead_of_ = {NAN, NAN};
+    turns_for_ = {{NAN, NAN}, NAN};
     last_check_ = {};
   }
   /// The walls, when it may know them (copied): it then turns the pallet only where it has
@@ -105,7 +106,8 @@ class ScriptedPusher {
   bool clear_of(Pose pallet, Vec2 from, Vec2 to) const;
   /// With a goal heading: the pallet's end that should lead (unit, along its long axis) and the
   /// point a push steers at: first turning it on the spot until its axis is within
-  /// align_done_rad of the heading, then pushing it end first.
+  /// align_done_rad of the heading (where it has no room for that, by pushes on its trailing
+  /// corner), then pushing it end first.
   struct Aligned {
     Vec2 u;         ///< the way it pushes (unit)
     Vec2 origin;    ///< the push line runs through here along u...
@@ -116,7 +118,7 @@ class ScriptedPusher {
   /// The goal's heading as a unit vector the way the leg goes (from where it began).
   Vec2 goal_axis(Vec2 goal, double goal_heading) const;
   /// Whether the pallet, at `goal` with `goal_heading`, has room there to turn to `next_heading`.
-  bool turns_at(Vec2 goal, double goal_heading, double next_heading) const;
+  bool turns_at(Vec2 goal, double goal_heading, double next_heading);
   /// Starts a leg at a new goal; while the pallet is more than align_line_m off the goal's
   /// line, the point align_approach_m before the goal on it, where there is room (once on the
   /// line, none for the rest of the leg).
@@ -126,6 +128,9 @@ class ScriptedPusher {
   std::vector<Ring> walls_;  ///< none: it assumes room everywhere
   /// Steps between checks that the robot is still getting somewhere.
   static constexpr long kStuckCheck = 10;
+  /// rad: the most a push off the axis turns the leading end by (a pallet facing the other way
+  /// is pushed back lined up, not turned round).
+  static constexpr double kMaxPivotRad = 2.2;
   bool pushing_ = false;
   bool escaping_ = false;
   bool reversed_ = false;  ///< going round the pallet the other way
@@ -138,13 +143,16 @@ class ScriptedPusher {
   double push_from_m_ = 0.0;  ///< m, the pallet's distance to the goal then
   Pose push_from_;            ///< with a goal heading: the pallet's pose then
   // With a goal heading.
-  Vec2 last_goal_{NAN, NAN};  ///< the goal of the last call (a new one starts a leg)
-  Vec2 leg_from_;             ///< where the pallet was when the leg began
-  bool lead_forward_ = true;  ///< the pallet's +x end leads
-  bool rotating_ = false;     ///< turning the pallet to the goal's heading
-  bool approached_ = false;   ///< on the goal's line (or no room to get there) this leg
-  Vec2 ahead_of_{NAN, NAN};   ///< the goal last handed over early (to the next one)
-  bool pivoting_ = false;     ///< turning it by pushes off its axis
+  Vec2 last_goal_{NAN, NAN};         ///< the goal of the last call (a new one starts a leg)
+  Vec2 leg_from_;                    ///< where the pallet was when the leg began
+  bool lead_forward_ = true;         ///< the pallet's +x end leads
+  bool rotating_ = false;            ///< turning the pallet to the goal's heading
+  bool approached_ = false;          ///< on the goal's line (or no room to get there) this leg
+  Vec2 ahead_of_{NAN, NAN};          ///< the goal last handed over early (to the next one)
+  Pose turns_for_{{NAN, NAN}, NAN};  ///< turns_at's last goal and heading...
+  double turns_next_ = NAN;          ///< ...and next heading...
+  bool turns_ = true;                ///< ...and its answer
+  bool pivoting_ = false;            ///< turning it by pushes off its axis
 };
 
 }  // namespace tsd::sim
