@@ -223,6 +223,27 @@ TEST(FootprintRoute, InTheWarehouseOnlyTheOfficeDoorIsSearchedInSe2) {
   EXPECT_GE(headed, 2u);
 }
 
+// A door beside the rooms' corners (0.5 m from the floor): only its stretch is searched in
+// SE(2); the rooms keep auto's route (no headings there), the whole route does not fall back.
+TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
+  // Two 6 × 6 m rooms, a 0.2 m wall between them with a 1.0 m door 0.5–1.5 m from the floor;
+  // the start in the first room's far corner, the goal in the second room's.
+  const geometry::Map m = geometry::parse_map_wkt(
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 0.5, 6.2 0.5, 6.2 0, 12.2 0, 12.2 6, 6.2 6, "
+      "6.2 1.5, 6 1.5, 6 6, 0 6, 0 0)), POINT(1.5 4.5), POINT(10.7 4.5))",
+      "beside_a_corner");
+  const PlanResult r = plan_route(m, footprint_config());
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::size_t headed = 0;
+  for (std::size_t i = 0; i < r.route.subgoals.size(); ++i) {
+    if (!std::isfinite(r.route.subgoal_headings[i])) continue;
+    ++headed;
+    EXPECT_LT(distance(r.route.subgoals[i], Vec2{6.1, 1.0}), 3.0) << "sub-goal " << i;
+  }
+  EXPECT_GE(headed, 1u);
+  EXPECT_LT(headed, r.route.subgoals.size());
+}
+
 TEST(FootprintRoute, ThirtySeedsEachPlanBothMapsWithinTheirChecks) {
   // The route's own check (an internal error if it fails) runs on every plan: no seed trips it.
   for (const char* name : {"doors", "l_corridor"}) {
