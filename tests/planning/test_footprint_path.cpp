@@ -114,6 +114,17 @@ PlannerConfig footprint_config() {
   return c;
 }
 
+/// The route's sub-goals with a heading, each checked to lie within `radius_m` of `door`.
+std::size_t headed_within(const Route& route, Vec2 door, double radius_m) {
+  std::size_t headed = 0;
+  for (std::size_t i = 0; i < route.subgoals.size(); ++i) {
+    if (!std::isfinite(route.subgoal_headings[i])) continue;
+    ++headed;
+    EXPECT_LT(distance(route.subgoals[i], door), radius_m) << "sub-goal " << i;
+  }
+  return headed;
+}
+
 }  // namespace
 
 TEST(FootprintRoute, ThroughTheDoorsEveryPoseKeepsTheRectangleInside) {
@@ -214,13 +225,7 @@ TEST(FootprintRoute, InTheWarehouseOnlyTheOfficeDoorIsSearchedInSe2) {
       << disc.message;
   const PlanResult r = plan_route(m, footprint_config(), to_office);
   ASSERT_TRUE(r.ok()) << r.message;
-  std::size_t headed = 0;
-  for (std::size_t i = 0; i < r.route.subgoals.size(); ++i) {
-    if (!std::isfinite(r.route.subgoal_headings[i])) continue;
-    ++headed;
-    EXPECT_LT(distance(r.route.subgoals[i], Vec2{26.25, 43.05}), 4.0) << "sub-goal " << i;
-  }
-  EXPECT_GE(headed, 2u);
+  EXPECT_GE(headed_within(r.route, Vec2{26.25, 43.05}, 4.0), 2u);
 }
 
 // A door beside the rooms' corners (0.5 m from the floor): only its stretch is searched in
@@ -234,12 +239,7 @@ TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
       "beside_a_corner");
   const PlanResult r = plan_route(m, footprint_config());
   ASSERT_TRUE(r.ok()) << r.message;
-  std::size_t headed = 0;
-  for (std::size_t i = 0; i < r.route.subgoals.size(); ++i) {
-    if (!std::isfinite(r.route.subgoal_headings[i])) continue;
-    ++headed;
-    EXPECT_LT(distance(r.route.subgoals[i], Vec2{6.1, 1.0}), 3.0) << "sub-goal " << i;
-  }
+  const std::size_t headed = headed_within(r.route, Vec2{6.1, 1.0}, 3.0);
   EXPECT_GE(headed, 1u);
   EXPECT_LT(headed, r.route.subgoals.size());
 }
