@@ -112,7 +112,8 @@ PolicyFactory scripted_policy(bool told_goal_after) {
         (*pusher)->set_walls(env.walls());
       }
       return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),
-                            env.goal_heading(), told_goal_after ? env.goal_after() : std::nullopt);
+                            env.goal_heading(), told_goal_after ? env.goal_after() : std::nullopt,
+                            told_goal_after ? env.turn_ahead() : std::nullopt);
     };
   };
 }

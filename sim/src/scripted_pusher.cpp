@@ -70,7 +70,7 @@ std::optional<Vec2> ScriptedPusher::approach_point(Pose pallet, Vec2 goal, doubl
 }
 
 ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 goal,
-                                                double goal_heading) {
+                                                double goal_heading, double inner) {
   // The line through the goal along its heading, directed the way the leg goes.
   const Vec2 axis = goal_axis(goal, goal_heading);
   // (Never beyond the goal: a pallet that passes it to one side comes back to it.)
@@ -129,9 +129,17 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // pushing the trailing face off its centre, on the side that brings the leading end round to
   // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
   // wall). Only a push with the robot's face on the pallet's corner turns it as it slides (the
-  // floor's moment limit, PushWorld); one nearer the axis moves it without turning it.
-  if (rotating_ && !walls_.empty()) {
-    const double swing = wrap_angle(angle_of(axis) - angle_of(lead));
+  // floor's moment limit, PushWorld); one nearer the axis moves it without turning it. The same
+  // pushes keep it `inner` off the goal's line (before a narrow turn): turned towards there.
+  const double aside = cross(axis, pallet.p - goal) - inner;  // m, left of the line kept: +
+  const double beyond = std::max(std::abs(aside) - config_.align_track_dead_m, 0.0);
+  const double track =
+      inner == 0.0
+          ? 0.0
+          : std::copysign(std::min(config_.align_track_gain * beyond, config_.align_track_rad),
+                          aside);
+  if ((rotating_ || track != 0.0) && !walls_.empty()) {
+    const double swing = wrap_angle(angle_of(axis) - track - angle_of(lead));
     // (Never a half turn: a leading end against the way is the pallet pushed back, lined up.)
     pivoting_ =
         std::abs(swing) > (pivoting_ ? config_.align_pivot_done_rad : config_.align_pivot_rad) &&
@@ -187,7 +195,7 @@ bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_headin
 }
 
 std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading,
-                                std::optional<Pose> next) {
+                                std::optional<Pose> next, std::optional<TurnAhead> turn) {
   // Stuck against something it does not see (a wall across its way round): back off, then go
   // round the other way for a while.
   ++steps_;
@@ -209,6 +217,16 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
       goal_heading = next->theta;
     }
   }
+  // Before a turn it cannot make in place: the pallet kept towards its inside.
+  double inner = 0.0;
+  if (turn && std::isfinite(goal_heading) && std::isfinite(turn->at.theta) &&
+      std::isfinite(turn->to_rad) && !turns_at(turn->at.p, turn->at.theta, turn->to_rad)) {
+    const Vec2 in = turn->at.p - pallet.p;
+    const Vec2 out = turn->towards - turn->at.p;
+    if (norm(in) > 1e-9 && norm(out) > 1e-9) {
+      inner = (cross(in, out) > 0 ? 1.0 : -1.0) * config_.align_inner_m;
+    }
+  }
   // Off the goal's line: first (as with no heading) to a point on it before the goal.
   if (std::isfinite(goal_heading)) {
     if (const auto pre = approach_point(pallet, goal, goal_heading)) {
@@ -224,7 +242,7 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
   Vec2 origin = pallet.p;  // the push line runs through here along u
   std::optional<double> face_m;
   if (with_heading) {
-    const Aligned a = aligned(robot, pallet, goal, goal_heading);
+    const Aligned a = aligned(robot, pallet, goal, goal_heading, inner);
     u = a.u;
     origin = a.origin;
     face_m = a.face_m;

@@ -346,8 +346,9 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
 }
 
 // Round the 1.3 m L the pallet's turn is made on the way into the corner (the corner is too
-// narrow to turn it in): the scripted pusher, told the sub-goal after the one in force, aims at
-// it early and turns the pallet with pushes on its trailing corner. Without being told it
+// narrow to turn it in): the scripted pusher, told the route ahead (the sub-goal after the one
+// in force, and the next turn), keeps the pallet along the inner wall, aims at the next
+// sub-goal early and turns the pallet with pushes on its trailing corner. Without being told it
 // pushes the pallet into the corner and wedges it there.
 TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/l_corridor.wkt");
@@ -361,8 +362,8 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
   // The same pusher not told the next sub-goal.
   const TransportSummary blind = run_trials(task, sim::scripted_policy(false), c, 20, 1, 1, {}, {});
-  // (Measured: 10 of 20 told, 0 not.)
-  EXPECT_GE(told.successes, 8u);
+  // (Measured: 14 of 20 told, 0 not.)
+  EXPECT_GE(told.successes, 11u);
   EXPECT_LE(blind.successes, 3u);
 }
 

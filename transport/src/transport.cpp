@@ -65,6 +65,8 @@ namespace {
 
 /// m, a recovery step that moves the robot less than this did not get it out.
 constexpr double kStuckStep = 0.01;
+/// rad: a route with headings turns where two sub-goals' headings differ by more (modulo π).
+constexpr double kTurnAheadRad = 0.3;
 
 /// Where the pallet is in the current leg, and whether it is stalled.
 struct LegWatch {
@@ -136,6 +138,15 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     env.set_goal_after(headed && k + 1 < rec.subgoals.size()
                            ? std::optional<Pose>{{rec.subgoals[k + 1], rec.subgoal_headings[k + 1]}}
                            : std::nullopt);
+    std::optional<sim::TurnAhead> turn;
+    for (std::size_t j = k + 1; headed && j < rec.subgoals.size() && !turn; ++j) {
+      const double h0 = rec.subgoal_headings[j - 1];
+      const double h1 = rec.subgoal_headings[j];
+      if (std::abs(wrap_angle(2 * (h1 - h0)) / 2) > kTurnAheadRad) {
+        turn = sim::TurnAhead{{rec.subgoals[j - 1], h0}, h1, rec.subgoals[j]};
+      }
+    }
+    env.set_turn_ahead(turn);
   };
   env.set_goal(rec.subgoals[k]);
   heading_in_force();

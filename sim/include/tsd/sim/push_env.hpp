@@ -11,6 +11,7 @@
 #include "tsd/geometry/map.hpp"
 #include "tsd/sim/mdp.hpp"
 #include "tsd/sim/push_world.hpp"
+#include "tsd/sim/turn_ahead.hpp"
 
 namespace tsd::sim {
 
@@ -116,6 +117,9 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// set again.
   void set_goal_after(std::optional<Pose> next) { goal_after_ = next; }
   std::optional<Pose> goal_after() const { return goal_after_; }
+  /// Ours, with goal headings: the route's next turn from here on; none on a straight way.
+  void set_turn_ahead(std::optional<TurnAhead> turn) { turn_ahead_ = turn; }
+  std::optional<TurnAhead> turn_ahead() const { return turn_ahead_; }
 
   Vec2 goal() const { return goal_; }
   const PushWorld& world() const { return *world_; }
@@ -158,12 +162,13 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::shared_ptr<const Course> course_;
   std::size_t course_goal_ = 0;  ///< the index in its route of the goal in force
   Vec2 goal_;
-  double goal_heading_ = NAN;       ///< rad, none when NaN
-  std::optional<Pose> goal_after_;  ///< the sub-goal after goal_, with its heading
-  Vec2 first_goal_;                 ///< the goal every episode starts with
-  int goals_left_ = 1;              ///< of the chain, this one included
-  Vec2 leg_from_;                   ///< where the pallet was when this leg began
-  std::mt19937_64 chain_rng_;       ///< the chain's goals, seeded by the episode
+  double goal_heading_ = NAN;            ///< rad, none when NaN
+  std::optional<Pose> goal_after_;       ///< the sub-goal after goal_, with its heading
+  std::optional<TurnAhead> turn_ahead_;  ///< the route's next turn
+  Vec2 first_goal_;                      ///< the goal every episode starts with
+  int goals_left_ = 1;                   ///< of the chain, this one included
+  Vec2 leg_from_;                        ///< where the pallet was when this leg began
+  std::mt19937_64 chain_rng_;            ///< the chain's goals, seeded by the episode
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;

@@ -61,8 +61,9 @@ PolicyFactory with_random_actions(PolicyFactory base, double epsilon);
 
 /// A policy that picks uniformly among the eight actions, seeded.
 PolicyFactory random_policy();
-/// The scripted pusher (it reads the full poses from the environment, and the sub-goal after
-/// the one in force unless `told_goal_after` is false: an ablation).
+/// The scripted pusher (it reads the full poses from the environment, and the route ahead —
+/// the sub-goal after the one in force and the next turn — unless `told_goal_after` is false:
+/// an ablation).
 PolicyFactory scripted_policy(bool told_goal_after = true);
 
 /// The summary as one JSON object (CONTRACTS.md) plus "control_steps" and "steps_per_s".

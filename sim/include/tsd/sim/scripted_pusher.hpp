@@ -18,6 +18,7 @@
 
 #include "tsd/core/pose.hpp"
 #include "tsd/sim/sim_config.hpp"
+#include "tsd/sim/turn_ahead.hpp"
 
 namespace tsd::sim {
 
@@ -54,6 +55,13 @@ struct ScriptedPusherConfig {
   /// m: within this of a goal where the pallet cannot turn to the next goal's heading, it pushes
   /// the pallet towards the next goal already
   double align_ahead_m = 3.0;
+  /// m: before a turn it cannot make in place, it keeps the pallet this far off the goal's line
+  /// towards the inside of the turn, turning it towards there by align_track_gain per metre off
+  /// (at most align_track_rad; within align_track_dead_m it is on the line)
+  double align_inner_m = 0.2;
+  double align_track_gain = 1.0;     ///< rad per m
+  double align_track_rad = 0.15;     ///< rad
+  double align_track_dead_m = 0.02;  ///< m
   /// m: a pallet more than align_line_m off the goal's line is first pushed (as with no
   /// heading) to the point align_approach_m before the goal on it
   double align_line_m = 0.2;
@@ -96,8 +104,13 @@ class ScriptedPusher {
   /// has no room to turn to the next heading is handed over early: within align_ahead_m of it
   /// the pallet is already pushed towards the next, so that it turns while it still moves (in a
   /// corner as narrow as the pallet, a pallet stopped at the goal is wedged).
+  /// Given the route's next turn (`turn`: where, the headings before and after it, the
+  /// sub-goal after it) where the pallet cannot be turned in place, it keeps the pallet
+  /// align_inner_m towards the inside of that turn on its way there, by pushes on its corner: a
+  /// pallet that comes into such a corner along the outer wall is wedged in it.
   std::size_t act(Pose robot, Pose pallet, Vec2 goal, double goal_heading = NAN,
-                  std::optional<Pose> next = std::nullopt);
+                  std::optional<Pose> next = std::nullopt,
+                  std::optional<TurnAhead> turn = std::nullopt);
 
  private:
   std::size_t drive_towards(Pose robot, Vec2 target) const;
@@ -114,7 +127,8 @@ class ScriptedPusher {
     double face_m;  ///< ...and meets the pallet's face this far behind it
     Vec2 aim;       ///< where a push steers
   };
-  Aligned aligned(Pose robot, Pose pallet, Vec2 goal, double goal_heading);
+  /// `inner`: m, the line it keeps the pallet on, off the goal's to its left (+) or right (−).
+  Aligned aligned(Pose robot, Pose pallet, Vec2 goal, double goal_heading, double inner);
   /// The goal's heading as a unit vector the way the leg goes (from where it began).
   Vec2 goal_axis(Vec2 goal, double goal_heading) const;
   /// Whether the pallet, at `goal` with `goal_heading`, has room there to turn to `next_heading`.
