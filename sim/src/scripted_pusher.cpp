@@ -178,20 +178,22 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
 }
 
 bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_heading) {
-  // (Asked every step near a goal: the answer for the last goal is kept.)
-  if (goal.x == turns_for_.p.x && goal.y == turns_for_.p.y && goal_heading == turns_for_.theta &&
-      next_heading == turns_next_) {
-    return turns_;
+  // (Asked every step, about the goal and the turn ahead: the last answers are kept.)
+  for (const TurnsAt& c : turns_cache_) {
+    if (goal.x == c.at.p.x && goal.y == c.at.p.y && goal_heading == c.at.theta &&
+        next_heading == c.next_rad) {
+      return c.turns;
+    }
   }
-  turns_for_ = {goal, goal_heading};
-  turns_next_ = next_heading;
   const double turn = wrap_angle(2 * (next_heading - goal_heading)) / 2;
-  turns_ = true;
-  for (int k = 0; k <= 8 && turns_ && !walls_.empty(); ++k) {
+  bool turns = true;
+  for (int k = 0; k <= 8 && turns && !walls_.empty(); ++k) {
     const Pose p{goal, goal_heading + turn * k / 8};
-    turns_ = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
+    turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
   }
-  return turns_;
+  turns_cache_[turns_next_slot_] = {{goal, goal_heading}, next_heading, turns};
+  turns_next_slot_ = (turns_next_slot_ + 1) % turns_cache_.size();
+  return turns;
 }
 
 std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_heading,
@@ -217,22 +219,23 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
       goal_heading = next->theta;
     }
   }
-  // Before a turn it cannot make in place: the pallet kept towards its inside.
-  double inner = 0.0;
-  if (turn && std::isfinite(goal_heading) && std::isfinite(turn->at.theta) &&
-      std::isfinite(turn->to_rad) && !turns_at(turn->at.p, turn->at.theta, turn->to_rad)) {
-    const Vec2 in = turn->at.p - pallet.p;
-    const Vec2 out = turn->towards - turn->at.p;
-    if (norm(in) > 1e-9 && norm(out) > 1e-9) {
-      inner = (cross(in, out) > 0 ? 1.0 : -1.0) * config_.align_inner_m;
-    }
-  }
   // Off the goal's line: first (as with no heading) to a point on it before the goal.
   if (std::isfinite(goal_heading)) {
     if (const auto pre = approach_point(pallet, goal, goal_heading)) {
       goal = *pre;
       goal_heading = NAN;
     }
+  }
+  // Before a turn it cannot make in place: the pallet kept towards its inside (the side the
+  // route turns to from the way it comes in, the turn's heading directed from where this leg
+  // began, so that it holds past the turn's point too).
+  double inner = 0.0;
+  if (turn && std::isfinite(goal_heading) && std::isfinite(turn->at.theta) &&
+      std::isfinite(turn->to_rad) && !turns_at(turn->at.p, turn->at.theta, turn->to_rad)) {
+    Vec2 in = heading(turn->at.theta);
+    if (dot(in, turn->at.p - leg_from_) < 0) in = -1.0 * in;
+    const Vec2 out = turn->towards - turn->at.p;
+    if (norm(out) > 1e-9) inner = (cross(in, out) > 0 ? 1.0 : -1.0) * config_.align_inner_m;
   }
   const Vec2 to_goal = goal - pallet.p;
   const double d_goal = norm(to_goal);

@@ -10,6 +10,7 @@
 // (a corridor about as wide as the pallet) it turns it by pushing the trailing face at its corner,
 // and at a corner of such a corridor it makes that turn on the way in, aiming at the goal after.
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -90,7 +91,8 @@ class ScriptedPusher {
     lead_forward_ = true;
     rotating_ = approached_ = pivoting_ = false;
     ahead_of_ = {NAN, NAN};
-    turns_for_ = {{NAN, NAN}, NAN};
+    turns_cache_ = {};
+    turns_next_slot_ = 0;
     last_check_ = {};
   }
   /// The walls, when it may know them (copied): it then turns the pallet only where it has
@@ -157,16 +159,21 @@ class ScriptedPusher {
   double push_from_m_ = 0.0;  ///< m, the pallet's distance to the goal then
   Pose push_from_;            ///< with a goal heading: the pallet's pose then
   // With a goal heading.
-  Vec2 last_goal_{NAN, NAN};         ///< the goal of the last call (a new one starts a leg)
-  Vec2 leg_from_;                    ///< where the pallet was when the leg began
-  bool lead_forward_ = true;         ///< the pallet's +x end leads
-  bool rotating_ = false;            ///< turning the pallet to the goal's heading
-  bool approached_ = false;          ///< on the goal's line (or no room to get there) this leg
-  Vec2 ahead_of_{NAN, NAN};          ///< the goal last handed over early (to the next one)
-  Pose turns_for_{{NAN, NAN}, NAN};  ///< turns_at's last goal and heading...
-  double turns_next_ = NAN;          ///< ...and next heading...
-  bool turns_ = true;                ///< ...and its answer
-  bool pivoting_ = false;            ///< turning it by pushes off its axis
+  Vec2 last_goal_{NAN, NAN};  ///< the goal of the last call (a new one starts a leg)
+  Vec2 leg_from_;             ///< where the pallet was when the leg began
+  bool lead_forward_ = true;  ///< the pallet's +x end leads
+  bool rotating_ = false;     ///< turning the pallet to the goal's heading
+  bool approached_ = false;   ///< on the goal's line (or no room to get there) this leg
+  Vec2 ahead_of_{NAN, NAN};   ///< the goal last handed over early (to the next one)
+  /// turns_at's last answers: where, the headings, whether the pallet turns there.
+  struct TurnsAt {
+    Pose at{{NAN, NAN}, NAN};
+    double next_rad = NAN;
+    bool turns = true;
+  };
+  std::array<TurnsAt, 2> turns_cache_{};
+  std::size_t turns_next_slot_ = 0;
+  bool pivoting_ = false;  ///< turning it by pushes off its axis
 };
 
 }  // namespace tsd::sim
