@@ -86,7 +86,7 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // The end that leads: the one nearer the way, the other once clearly nearer (in a corner the
   // way can be square to the pallet).
   Vec2 lead = lead_forward_ ? ax : -1.0 * ax;
-  if (dot(-1.0 * lead, want) > dot(lead, want) + 0.3) {
+  if (dot(-1.0 * lead, want) > dot(lead, want) + config_.lead_switch) {
     lead_forward_ = !lead_forward_;
     lead = -1.0 * lead;
   }
@@ -114,7 +114,8 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
     const bool far = std::abs(turn) > config_.align_pivot_rad;
     for (int k = 1; k <= 8 && turns && far && !walls_.empty(); ++k) {
       const Pose p{pallet.p, pallet.theta + turn * k / 8};
-      turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
+      turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m,
+                           config_.align_fit_gap_m);
     }
     const bool room_a = turns && room(at_a, push_a);
     const bool room_b = turns && room(at_b, push_b);
@@ -151,10 +152,10 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
       const Vec2 n = (swing > 0 ? -1.0 : 1.0) * heading(angle_of(lead) + 1.5707963267948966);
       const double back = sim_.pallet_length_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
       for (double o = config_.align_pivot_offset_m; o >= config_.align_pivot_min_m - 1e-9;
-           o -= 0.05) {
+           o -= config_.align_pivot_step_m) {
         const Vec2 origin = pallet.p + o * n;
         const Vec2 stand = origin - back * lead;
-        if (detail::clear_inside(walls_, stand, sim_.robot_width_m / 2 + 0.02) &&
+        if (detail::clear_inside(walls_, stand, sim_.robot_width_m / 2 + config_.align_fit_gap_m) &&
             detail::sees(walls_, robot.p, stand)) {
           // (Turned a little towards that side, so that its face meets the pallet's corner.)
           const double tilt = (swing > 0 ? -1.0 : 1.0) * config_.align_pivot_aim_rad;
@@ -189,7 +190,8 @@ bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_headin
   bool turns = true;
   for (int k = 0; k <= 8 && turns && !walls_.empty(); ++k) {
     const Pose p{goal, goal_heading + turn * k / 8};
-    turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, 0.02);
+    turns =
+        detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, config_.align_fit_gap_m);
   }
   turns_cache_[turns_next_slot_] = {{goal, goal_heading}, next_heading, turns};
   turns_next_slot_ = (turns_next_slot_ + 1) % turns_cache_.size();

@@ -53,6 +53,13 @@ struct ScriptedPusherConfig {
   double align_pivot_offset_m = 0.45;  ///< m, or as far as there is room, down to
   double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
   double align_pivot_aim_rad = 0.1;    ///< rad, the push turned that way (its face on the corner)
+  double align_pivot_step_m = 0.05;    ///< m, the offsets tried between the two
+  /// m: the pallet (and the robot's place for a push on its corner) kept this clear of the walls
+  /// when it checks where the pallet can turn
+  double align_fit_gap_m = 0.02;
+  /// The other end leads once it points the way the pallet should go by this much more (a
+  /// difference of cosines): so that the leading end does not flip back and forth.
+  double lead_switch = 0.3;
   /// m: within this of a goal where the pallet cannot turn to the next goal's heading, it pushes
   /// the pallet towards the next goal already
   double align_ahead_m = 3.0;
