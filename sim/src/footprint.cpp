@@ -99,22 +99,4 @@ bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap) {
   return true;
 }
 
-bool fits(const std::vector<Ring>& rings, Pose pose, double length, double width, double gap) {
-  const auto c = corners(pose, length + 2 * gap, width + 2 * gap);
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!inside(rings, c[i]) || !sees(rings, c[i], c[(i + 1) % c.size()])) return false;
-  }
-  // A wall wholly inside it (a pillar smaller than the pallet) crosses no edge of it.
-  const Vec2 ax = heading(pose.theta);
-  for (const Ring& r : rings) {
-    for (const Vec2& v : r) {
-      const Vec2 q = v - pose.p;
-      if (std::abs(dot(q, ax)) < length / 2 + gap && std::abs(cross(ax, q)) < width / 2 + gap) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 }  // namespace tsd::sim::detail

@@ -31,8 +31,4 @@ bool sees(const std::vector<Ring>& rings, Vec2 a, Vec2 b);
 /// Whether `p` is inside the rings (as `inside`) and at least `gap` from every edge of them.
 bool clear_inside(const std::vector<Ring>& rings, Vec2 p, double gap);
 
-/// Whether a length × width rectangle at `pose`, grown by `gap` on every side, lies inside the
-/// rings: its corners inside, its edges crossing none of theirs, none of their vertices in it.
-bool fits(const std::vector<Ring>& rings, Pose pose, double length, double width, double gap);
-
 }  // namespace tsd::sim::detail

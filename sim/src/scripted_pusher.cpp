@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "footprint.hpp"
+#include "tsd/geometry/footprint_space.hpp"
 #include "tsd/sim/mdp.hpp"
 
 namespace tsd::sim {
@@ -31,6 +32,29 @@ bool ScriptedPusher::clear_of(Pose pallet, Vec2 from, Vec2 to) const {
 
 ScriptedPusher::ScriptedPusher(const SimConfig& sim, const ScriptedPusherConfig& config)
     : sim_(sim), config_(config) {}
+
+void ScriptedPusher::set_walls(std::vector<Ring> walls) {
+  walls_ = std::move(walls);
+  pallet_space_.reset();
+  if (walls_.empty()) return;
+  geometry::PolygonData polygon{walls_.front(), {walls_.begin() + 1, walls_.end()}};
+  pallet_space_ = std::make_shared<const geometry::FootprintSpace>(polygon, sim_.pallet_length_m,
+                                                                   sim_.pallet_width_m, 0.0);
+}
+
+bool ScriptedPusher::turns_through(Pose from, double turn, int first) const {
+  for (int k = first; k <= 8 && pallet_space_; ++k) {
+    if (!pallet_space_->pose_free({from.p, from.theta + turn * k / 8}, config_.align_fit_gap_m)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ScriptedPusher::can_stand(Vec2 robot, Vec2 stand, double keep) const {
+  return walls_.empty() ||
+         (detail::clear_inside(walls_, stand, keep) && detail::sees(walls_, robot, stand));
+}
 
 std::size_t ScriptedPusher::drive_towards(Pose robot, Vec2 target) const {
   const double err = wrap_angle(angle_of(target - robot.p) - robot.theta);
@@ -101,22 +125,11 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
     // Where the robot stands to push there, and whether it has room (it knows no walls: yes).
     const double back = sim_.pallet_width_m / 2 + sim_.robot_length_m / 2 + config_.stage_gap_m;
     const double keep = sim_.robot_width_m / 2;
-    // (And in sight of the robot: not beyond a wall, in the next room through a door.)
-    auto room = [&](Vec2 origin, Vec2 u) {
-      const Vec2 stand = origin - back * u;
-      return walls_.empty() ||
-             (detail::clear_inside(walls_, stand, keep) && detail::sees(walls_, robot.p, stand));
-    };
+    auto room = [&](Vec2 origin, Vec2 u) { return can_stand(robot.p, origin - back * u, keep); };
     const Vec2 at_a = pallet.p + end * ax;
     const Vec2 at_b = pallet.p - end * ax;
     // (And only where the pallet itself can turn there: a corner as narrow as the L's jams it.)
-    bool turns = true;
-    const bool far = std::abs(turn) > config_.align_pivot_rad;
-    for (int k = 1; k <= 8 && turns && far && !walls_.empty(); ++k) {
-      const Pose p{pallet.p, pallet.theta + turn * k / 8};
-      turns = detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m,
-                           config_.align_fit_gap_m);
-    }
+    const bool turns = std::abs(turn) <= config_.align_pivot_rad || turns_through(pallet, turn, 1);
     const bool room_a = turns && room(at_a, push_a);
     const bool room_b = turns && room(at_b, push_b);
     if (room_a || room_b) {
@@ -155,8 +168,7 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
            o -= config_.align_pivot_step_m) {
         const Vec2 origin = pallet.p + o * n;
         const Vec2 stand = origin - back * lead;
-        if (detail::clear_inside(walls_, stand, sim_.robot_width_m / 2 + config_.align_fit_gap_m) &&
-            detail::sees(walls_, robot.p, stand)) {
+        if (can_stand(robot.p, stand, sim_.robot_width_m / 2 + config_.align_fit_gap_m)) {
           // (Turned a little towards that side, so that its face meets the pallet's corner.)
           const double tilt = (swing > 0 ? -1.0 : 1.0) * config_.align_pivot_aim_rad;
           return {lead, origin, sim_.pallet_length_m / 2,
@@ -186,13 +198,8 @@ bool ScriptedPusher::turns_at(Vec2 goal, double goal_heading, double next_headin
       return c.turns;
     }
   }
-  const double turn = wrap_angle(2 * (next_heading - goal_heading)) / 2;
-  bool turns = true;
-  for (int k = 0; k <= 8 && turns && !walls_.empty(); ++k) {
-    const Pose p{goal, goal_heading + turn * k / 8};
-    turns =
-        detail::fits(walls_, p, sim_.pallet_length_m, sim_.pallet_width_m, config_.align_fit_gap_m);
-  }
+  const bool turns =
+      turns_through({goal, goal_heading}, wrap_angle(2 * (next_heading - goal_heading)) / 2, 0);
   turns_cache_[turns_next_slot_] = {{goal, goal_heading}, next_heading, turns};
   turns_next_slot_ = (turns_next_slot_ + 1) % turns_cache_.size();
   return turns;

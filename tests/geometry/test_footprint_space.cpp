@@ -53,3 +53,32 @@ TEST(FootprintSpace, MotionsThroughTheDoor) {
   EXPECT_THROW(space.motion_free({{12, 4}, 0}, {{13, 4}, 0}, 0.0), Error);
   EXPECT_THROW(FootprintSpace(doors(), 0.0, 0.8, 0.05), Error);
 }
+
+// The scripted pusher's question before it turns the pallet where it stands (maps/l_corridor:
+// two 1.3 m arms meeting at the corner square [0, 1.3]²).
+TEST(FootprintSpace, APalletFitsLengthwiseInTheArmNotTurnedOrGrown) {
+  const PolygonData l{{{0, 0}, {12, 0}, {12, 1.3}, {1.3, 1.3}, {1.3, 12}, {0, 12}}, {}};
+  const FootprintSpace space(l, 1.2, 0.8, 0.0);
+  EXPECT_TRUE(space.pose_free({{6, 0.65}, 0}, 0.02));
+  EXPECT_TRUE(space.pose_free({{6, 0.65}, std::numbers::pi}, 0.02));
+  // Turned by 45° it needs 1.41 m across.
+  EXPECT_FALSE(space.pose_free({{6, 0.65}, std::numbers::pi / 4}, 0.02));
+  // Grown by 0.3 m on every side it is 1.4 m wide.
+  EXPECT_FALSE(space.pose_free({{6, 0.65}, 0}, 0.3));
+  // Out of the map altogether.
+  EXPECT_FALSE(space.pose_free({{6, 5}, 0}));
+  // Every corner in free space is not enough: a bar across the inner corner has the wall's
+  // corner poking through its long side; moved back off the corner it fits.
+  const FootprintSpace bar(l, 1.2, 0.1, 0.0);
+  EXPECT_FALSE(bar.pose_free({{1.28, 1.28}, -std::numbers::pi / 4}));
+  EXPECT_TRUE(bar.pose_free({{1.2, 1.2}, -std::numbers::pi / 4}));
+}
+
+// A pillar smaller than the pallet, wholly under it, crosses none of its edges.
+TEST(FootprintSpace, APillarUnderThePalletDoesNotFit) {
+  const PolygonData room{{{0, 0}, {6, 0}, {6, 6}, {0, 6}},
+                         {{{2.9, 2.9}, {2.9, 3.1}, {3.1, 3.1}, {3.1, 2.9}}}};
+  const FootprintSpace space(room, 1.2, 0.8, 0.0);
+  EXPECT_FALSE(space.pose_free({{3, 3}, 0.3}));
+  EXPECT_TRUE(space.pose_free({{4.5, 3}, 0.3}));
+}

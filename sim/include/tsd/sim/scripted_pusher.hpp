@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -20,6 +21,10 @@
 #include "tsd/core/pose.hpp"
 #include "tsd/sim/sim_config.hpp"
 #include "tsd/sim/turn_ahead.hpp"
+
+namespace tsd::geometry {
+class FootprintSpace;
+}
 
 namespace tsd::sim {
 
@@ -104,7 +109,7 @@ class ScriptedPusher {
   }
   /// The walls, when it may know them (copied): it then turns the pallet only where it has
   /// room beside it (in a corridor about as wide as the pallet, the walls line it up).
-  void set_walls(std::vector<Ring> walls) { walls_ = std::move(walls); }
+  void set_walls(std::vector<Ring> walls);
   /// The action (eq. 4 index) for the current poses and goal. With a finite `goal_heading`
   /// (rad, the pallet's long axis at the goal, modulo π), it pushes the pallet end first, on the
   /// face square to its long axis, and steers it onto the line through the goal along that
@@ -142,6 +147,12 @@ class ScriptedPusher {
   Vec2 goal_axis(Vec2 goal, double goal_heading) const;
   /// Whether the pallet, at `goal` with `goal_heading`, has room there to turn to `next_heading`.
   bool turns_at(Vec2 goal, double goal_heading, double next_heading);
+  /// Whether the pallet's rectangle, align_fit_gap_m clear of the walls, fits at every eighth of
+  /// a turn by `turn` rad from `from` (from the `first` eighth on; yes with no walls).
+  bool turns_through(Pose from, double turn, int first) const;
+  /// Whether the robot can stand at `stand` (`keep` m clear of the walls) and sees it from
+  /// `robot` (not beyond a wall, in the next room through a door); yes with no walls.
+  bool can_stand(Vec2 robot, Vec2 stand, double keep) const;
   /// Starts a leg at a new goal; while the pallet is more than align_line_m off the goal's
   /// line, the point align_approach_m before the goal on it, where there is room (once on the
   /// line, none for the rest of the leg).
@@ -149,6 +160,8 @@ class ScriptedPusher {
   SimConfig sim_;
   ScriptedPusherConfig config_;
   std::vector<Ring> walls_;  ///< none: it assumes room everywhere
+  /// The pallet's rectangle against walls_ (none without walls).
+  std::shared_ptr<const geometry::FootprintSpace> pallet_space_;
   /// Steps between checks that the robot is still getting somewhere.
   static constexpr long kStuckCheck = 10;
   /// rad: the most a push off the axis turns the leading end by (a pallet facing the other way
