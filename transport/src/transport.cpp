@@ -68,6 +68,25 @@ constexpr double kStuckStep = 0.01;
 /// rad: a route with headings turns where two sub-goals' headings differ by more (modulo π).
 constexpr double kTurnAheadRad = 0.3;
 
+/// Tells the policies that read it (the scripted pusher) the heading wanted at sub-goal k, the
+/// sub-goal after it, and the route's next turn (the first sub-goal whose heading differs from the
+/// one before it by more than kTurnAheadRad); with no headings, none of them.
+void show_route_ahead(sim::PushEnv& env, const std::vector<Vec2>& subgoals,
+                      const std::vector<double>& headings, std::size_t k) {
+  const bool headed = !headings.empty();
+  env.set_goal_heading(headed ? headings[k] : NAN);
+  env.set_goal_after(headed && k + 1 < subgoals.size()
+                         ? std::optional<Pose>{{subgoals[k + 1], headings[k + 1]}}
+                         : std::nullopt);
+  std::optional<sim::TurnAhead> turn;
+  for (std::size_t j = k + 1; headed && j < subgoals.size() && !turn; ++j) {
+    if (std::abs(wrap_angle(2 * (headings[j] - headings[j - 1])) / 2) > kTurnAheadRad) {
+      turn = sim::TurnAhead{{subgoals[j - 1], headings[j - 1]}, headings[j], subgoals[j]};
+    }
+  }
+  env.set_turn_ahead(turn);
+}
+
 /// Where the pallet is in the current leg, and whether it is stalled.
 struct LegWatch {
   int steps = 0;
@@ -131,25 +150,9 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   auto shown = [&](Vec2 pallet) {
     return pursuing ? pursuit_goal(rec.subgoals, k, from, pallet, config.pursuit) : rec.subgoals[k];
   };
-  // The heading wanted at sub-goal k (none: NaN), for the policies that read it.
-  auto heading_in_force = [&] {
-    const bool headed = !rec.subgoal_headings.empty();
-    env.set_goal_heading(headed ? rec.subgoal_headings[k] : NAN);
-    env.set_goal_after(headed && k + 1 < rec.subgoals.size()
-                           ? std::optional<Pose>{{rec.subgoals[k + 1], rec.subgoal_headings[k + 1]}}
-                           : std::nullopt);
-    std::optional<sim::TurnAhead> turn;
-    for (std::size_t j = k + 1; headed && j < rec.subgoals.size() && !turn; ++j) {
-      const double h0 = rec.subgoal_headings[j - 1];
-      const double h1 = rec.subgoal_headings[j];
-      if (std::abs(wrap_angle(2 * (h1 - h0)) / 2) > kTurnAheadRad) {
-        turn = sim::TurnAhead{{rec.subgoals[j - 1], h0}, h1, rec.subgoals[j]};
-      }
-    }
-    env.set_turn_ahead(turn);
-  };
+  auto show_ahead = [&] { show_route_ahead(env, rec.subgoals, rec.subgoal_headings, k); };
   env.set_goal(rec.subgoals[k]);
-  heading_in_force();
+  show_ahead();
   std::vector<float> obs = env.reset(seed);
   if (pursuing) obs = env.set_goal(shown(env.world().pallet().p));
   sim::Policy policy = make_policy(index, seed);
@@ -196,7 +199,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
         break;
       }
       from = rec.subgoals[k - 1];
-      heading_in_force();
+      show_ahead();
       obs = env.set_goal(shown(pallet));
       leg.start(distance(pallet, rec.subgoals[k]));
       leg_recoveries = 0;
@@ -252,7 +255,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
         from = env.world().pallet().p;  // the new route starts at the pallet
       }
     }
-    heading_in_force();
+    show_ahead();
     obs = env.set_goal(shown(env.world().pallet().p));
     // A fresh policy (the scripted pusher keeps state), seeded apart from the first.
     policy =
