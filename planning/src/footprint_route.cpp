@@ -39,6 +39,16 @@ Pose between(const Pose& a, const Pose& b, double t) {
   return {a.p + t * (b.p - a.p), a.theta + t * wrap_angle(b.theta - a.theta)};
 }
 
+/// Calls `f` with the poses that cut the move from `p` to `q` into the fewest equal steps of at
+/// most `step` m (x, y linear, θ the shorter way), `q` itself last and exactly.
+template <class F>
+void in_steps(const Pose& p, const Pose& q, double step, F&& f) {
+  const auto n = std::max<long>(1, static_cast<long>(std::ceil(distance(p.p, q.p) / step)));
+  for (long k = 1; k <= n; ++k) {
+    f(k == n ? q : between(p, q, static_cast<double>(k) / static_cast<double>(n)));
+  }
+}
+
 /// A polyline's points every `step` m at most along it (its vertices included), with the arc
 /// length at each.
 struct Samples {
@@ -185,20 +195,11 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
     for (std::size_t i = 1; i < poses->size(); ++i) {
       const Pose& p = (*poses)[i - 1];
       const Pose& q = (*poses)[i];
-      const double len = distance(p.p, q.p);
-      const auto legs = std::max<long>(1, static_cast<long>(std::ceil(len / config.lmax_m)));
-      for (long k = 1; k <= legs; ++k) {
-        // The last one exactly at q (p + (q − p) may miss it by a rounding).
-        const Pose g =
-            k == legs ? q : between(p, q, static_cast<double>(k) / static_cast<double>(legs));
+      in_steps(p, q, config.lmax_m, [&](const Pose& g) {
         route.subgoals.push_back(g.p);
         route.subgoal_headings.push_back(wrap_angle(g.theta));
-      }
-      const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
-      for (long k = 1; k <= steps; ++k) {
-        route.footprint_path.push_back(
-            k == steps ? q : between(p, q, static_cast<double>(k) / static_cast<double>(steps)));
-      }
+      });
+      in_steps(p, q, kFootprintPathStep, [&](const Pose& g) { route.footprint_path.push_back(g); });
     }
     return true;
   };
@@ -210,13 +211,9 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
     Vec2 at = a;
     for (const Vec2 g : piece.route.subgoals) {
       const double h = direction(at, g);
-      const double len = distance(at, g);
-      const auto steps = std::max<long>(1, static_cast<long>(std::ceil(len / kFootprintPathStep)));
       route.footprint_path.push_back({at, h});
-      for (long k = 1; k <= steps; ++k) {
-        const double t = static_cast<double>(k) / static_cast<double>(steps);
-        route.footprint_path.push_back({k == steps ? g : at + t * (g - at), h});
-      }
+      in_steps({at, h}, {g, h}, kFootprintPathStep,
+               [&](const Pose& q) { route.footprint_path.push_back(q); });
       route.subgoals.push_back(g);
       route.subgoal_headings.push_back(NAN);
       at = g;
