@@ -103,12 +103,12 @@ PolicyFactory with_random_actions(PolicyFactory base, double epsilon) {
   };
 }
 
-PolicyFactory scripted_policy(bool told_goal_after) {
-  return [told_goal_after](std::size_t, std::uint64_t) -> Policy {
+PolicyFactory scripted_policy(bool told_goal_after, const ScriptedPusherConfig& config) {
+  return [told_goal_after, config](std::size_t, std::uint64_t) -> Policy {
     auto pusher = std::make_shared<std::optional<ScriptedPusher>>();
-    return [pusher, told_goal_after](const PushEnv& env, const std::vector<float>&) {
+    return [pusher, told_goal_after, config](const PushEnv& env, const std::vector<float>&) {
       if (!*pusher) {
-        pusher->emplace(env.config().sim);
+        pusher->emplace(env.config().sim, config);
         (*pusher)->set_walls(env.walls());
       }
       return (*pusher)->act(env.world().robot(), env.world().pallet(), env.goal(),

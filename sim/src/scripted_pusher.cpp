@@ -304,6 +304,23 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
     push_from_m_ = d_goal;
     push_from_ = pallet;
   }
+  // A push on the pallet's corner that does not turn it: broken off and started again.
+  if (pushing_ && pivoting_) {
+    if (steps_ - pivot_push_since_ >
+        config_.align_restart_steps + config_.align_restart_back_steps) {
+      const bool turned =
+          std::abs(wrap_angle(pallet.theta - pivot_push_from_rad_)) >= config_.align_restart_rad;
+      const bool first = pivot_push_since_ == 0;
+      pivot_push_since_ = steps_;
+      pivot_push_from_rad_ = pallet.theta;
+      if (!first && !turned) {
+        backoff_until_ = steps_ + config_.align_restart_back_steps;
+        return kB;
+      }
+    }
+  } else {
+    pivot_push_since_ = 0;
+  }
   if (pushing_) return drive_towards(robot, aim);
 
   // Otherwise get to the staging point behind the pallet: round the pallet on a circle that

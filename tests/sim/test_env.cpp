@@ -171,6 +171,45 @@ TEST(ScriptedPusher, BringsThePalletInAtTheGoalsHeading) {
   EXPECT_LE(aligned_free, 8u);
 }
 
+// In a corridor about as wide as the pallet there is no room beside it, so the scripted pusher
+// turns it by pushes on its trailing corner; those turn a sliding pallet only as they set it
+// moving (Physics.APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving), so it breaks off
+// one that does not turn the pallet and pushes again. Held on, a pallet that starts pointing at
+// a wall slides on at a slant, its corner along the wall (as in the 1.3 m L, where it then
+// wedges in the corner).
+TEST(ScriptedPusher, StraightensAPalletSlantedInANarrowCorridor) {
+  geometry::PolygonData corridor;
+  corridor.outer = {{0, 0}, {12, 0}, {12, 1.3}, {0, 1.3}};
+  auto env = PushEnv::on_map(corridor, Vec2{10.5, 0.65}, Vec2{3.0, 0.65}, EnvConfig{});
+  env->set_goal_heading(0.0);
+  // How far the pallet is off the corridor's axis 4 m on, on average over starts with its
+  // leading end turned by `tilt` rad (towards the wall at y = 0 for tilt > 0).
+  auto mean_slant = [&](const ScriptedPusherConfig& config) {
+    const std::vector<double> tilts{-0.35, -0.32, -0.3, -0.25, -0.2, -0.1,
+                                    0.1,   0.2,   0.25, 0.3,   0.32, 0.35};
+    double sum = 0.0;
+    for (const double tilt : tilts) {
+      ScriptedPusher pusher(env->config().sim, config);
+      pusher.set_walls(env->walls());
+      env->reset_to({Pose{{11.48, 0.55}, -0.42}, Pose{{10.5, 0.65}, 3.1416 + tilt}});
+      for (int step = 0; step < 500 && env->world().pallet().p.x > 6.5; ++step) {
+        env->step(pusher.act(env->world().robot(), env->world().pallet(), env->goal(),
+                             env->goal_heading()));
+      }
+      EXPECT_LT(env->world().pallet().p.x, 6.5) << tilt;
+      sum += std::abs(wrap_angle(2 * env->world().pallet().theta) / 2);
+    }
+    return sum / static_cast<double>(tilts.size());
+  };
+  ScriptedPusherConfig held;
+  held.align_restart_steps = 1'000'000;
+  const double restarted = mean_slant({});
+  const double slid = mean_slant(held);
+  // (Measured: 0.034 rad; held on, 0.069, over 0.1 rad in five of the twelve starts.)
+  EXPECT_LT(restarted, 0.045);
+  EXPECT_GT(slid, 0.055);
+}
+
 TEST(Rollout, RandomActionsAtTheGivenRateSeededByTheEpisode) {
   auto env = PushEnv::sle(6, EnvConfig{});
   const PolicyFactory always_forward = [](std::size_t, std::uint64_t) -> Policy {

@@ -99,3 +99,25 @@ TEST(Physics, GoldenTrajectoryDigest) {
   EXPECT_EQ(sha256_hex(trace), "408799cff92dbef4b98587fea284c572e93542cbf8a0bed9b3377f74be6b1e49")
       << trace.substr(trace.size() - 200);
 }
+
+// The floor limits the pallet's sliding and its turning each on its own (a friction joint): a
+// push on its face 0.35 m off its centre (less than the footprint's mean radius, 0.39 m) turns
+// it while it sets the pallet moving, harder than the floor holds it back, and not while it
+// slides. So the scripted pusher breaks off such a push that does not turn it and pushes again.
+TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
+  PushWorld w(SimConfig{}, kRoom, Pose{{-0.75, 0.35}, 0}, Pose{{0, 0}, 0});
+  auto push = [&](int steps) {
+    const double from = w.pallet().theta;
+    for (int i = 0; i < steps; ++i) w.step(0.3, 0);
+    return wrap_angle(w.pallet().theta - from);
+  };
+  const double setting_off = push(4);
+  const double sliding = push(4);
+  for (int i = 0; i < 2; ++i) w.step(-0.3, 0);  // back off: the pallet stops
+  const double again = push(8);
+  // (Measured: −0.040, −0.001, −0.040 rad: clockwise, pushed left of its centre; 0.63 m on.)
+  EXPECT_LT(setting_off, -0.03);
+  EXPECT_GT(sliding, -0.003);
+  EXPECT_LT(again, -0.03);
+  EXPECT_GT(w.pallet().p.x, 0.3);  // it slid on all the while
+}

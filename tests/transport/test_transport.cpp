@@ -348,8 +348,9 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
 // Round the 1.3 m L the pallet's turn is made on the way into the corner (the corner is too
 // narrow to turn it in): the scripted pusher, told the route ahead (the sub-goal after the one
 // in force, and the next turn), keeps the pallet along the inner wall, aims at the next
-// sub-goal early and turns the pallet with pushes on its trailing corner. Without being told it
-// pushes the pallet into the corner and wedges it there.
+// sub-goal early and turns the pallet with pushes on its trailing corner (each started afresh
+// while the pallet does not turn). Without being told it pushes the pallet into the corner and
+// wedges it there.
 TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/l_corridor.wkt");
   planning::PlannerConfig config;  // as tsdtransport --method footprint
@@ -362,8 +363,9 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
   // The same pusher not told the next sub-goal.
   const TransportSummary blind = run_trials(task, sim::scripted_policy(false), c, 20, 1, 1, {}, {});
-  // (Measured: 14 of 20 told, 0 not.)
-  EXPECT_GE(told.successes, 11u);
+  // (Measured: 19 of 20 told, 0 not; told, 14 before a push on the pallet's corner that does not
+  // turn it was broken off and started again.)
+  EXPECT_GE(told.successes, 15u);
   EXPECT_LE(blind.successes, 3u);
 }
 

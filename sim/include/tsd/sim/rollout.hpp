@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tsd/sim/push_env.hpp"
+#include "tsd/sim/scripted_pusher.hpp"
 #include "tsd/sim/tally.hpp"
 
 namespace tsd::sim {
@@ -63,8 +64,8 @@ PolicyFactory with_random_actions(PolicyFactory base, double epsilon);
 PolicyFactory random_policy();
 /// The scripted pusher (it reads the full poses from the environment, and the route ahead —
 /// the sub-goal after the one in force and the next turn — unless `told_goal_after` is false:
-/// an ablation).
-PolicyFactory scripted_policy(bool told_goal_after = true);
+/// an ablation), tuned by `config`.
+PolicyFactory scripted_policy(bool told_goal_after = true, const ScriptedPusherConfig& config = {});
 
 /// The summary as one JSON object (CONTRACTS.md) plus "control_steps" and "steps_per_s".
 std::string summary_json(const RolloutSummary& summary);

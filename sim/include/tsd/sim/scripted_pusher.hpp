@@ -59,6 +59,15 @@ struct ScriptedPusherConfig {
   double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
   double align_pivot_aim_rad = 0.1;    ///< rad, the push turned that way (its face on the corner)
   double align_pivot_step_m = 0.05;    ///< m, the offsets tried between the two
+  /// A push on the corner that turns the pallet less than align_restart_rad in
+  /// align_restart_steps is broken off, the robot backs off align_restart_back_steps and pushes
+  /// again: the floor holds a pallet's turning apart from its sliding (PushWorld's friction joint
+  /// limits force and moment each on its own), so that a push on the face less than the mean
+  /// radius of the footprint off its centre (0.39 m of the 1.2 × 0.8 m pallet's 0.4) turns it only
+  /// while it sets the pallet moving, when it pushes harder than the floor holds it back.
+  long align_restart_steps = 8;
+  double align_restart_rad = 0.03;  ///< rad
+  long align_restart_back_steps = 2;
   /// m: the pallet (and the robot's place for a push on its corner) kept this clear of the walls
   /// when it checks where the pallet can turn
   double align_fit_gap_m = 0.02;
@@ -102,6 +111,8 @@ class ScriptedPusher {
     last_goal_ = {NAN, NAN};
     lead_forward_ = true;
     rotating_ = approached_ = pivoting_ = false;
+    pivot_push_since_ = 0;
+    pivot_push_from_rad_ = 0.0;
     ahead_of_ = {NAN, NAN};
     turns_cache_ = {};
     turns_next_slot_ = 0;
@@ -193,7 +204,9 @@ class ScriptedPusher {
   };
   std::array<TurnsAt, 2> turns_cache_{};
   std::size_t turns_next_slot_ = 0;
-  bool pivoting_ = false;  ///< turning it by pushes off its axis
+  bool pivoting_ = false;             ///< turning it by pushes off its axis
+  long pivot_push_since_ = 0;         ///< step at which the current window of such a push began
+  double pivot_push_from_rad_ = 0.0;  ///< rad, the pallet's heading then
 };
 
 }  // namespace tsd::sim
