@@ -142,9 +142,11 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // No room to turn it from the side (a corridor about as wide as the pallet): turn it by
   // pushing the trailing face off its centre, on the side that brings the leading end round to
   // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
-  // wall). Only a push with the robot's face on the pallet's corner turns it as it slides (the
-  // floor's moment limit, PushWorld); one nearer the axis moves it without turning it. The same
-  // pushes keep it `inner` off the goal's line (before a narrow turn): turned towards there.
+  // wall). Only a push with the robot's face on the pallet's corner turns it (the floor's moment
+  // limit, PushWorld), and as it slides only that of the last centimetres: otherwise only as the
+  // push sets it moving (act() starts such a push again, align_restart_*); one nearer the axis
+  // moves it without turning it. The same pushes keep it `inner` off the goal's line (before a
+  // narrow turn): turned towards there.
   const double aside = cross(axis, pallet.p - goal) - inner;  // m, left of the line kept: +
   const double beyond = std::max(std::abs(aside) - config_.align_track_dead_m, 0.0);
   const double track =
@@ -172,7 +174,7 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
           // (Turned a little towards that side, so that its face meets the pallet's corner.)
           const double tilt = (swing > 0 ? -1.0 : 1.0) * config_.align_pivot_aim_rad;
           return {lead, origin, sim_.pallet_length_m / 2,
-                  origin + config_.aim_ahead_m * heading(angle_of(lead) + tilt)};
+                  origin + config_.aim_ahead_m * heading(angle_of(lead) + tilt), true};
         }
       }
       // No room on that side: push it end first away from it, to make some.
@@ -253,12 +255,14 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
   Vec2 aim = pallet.p + config_.aim_ahead_m * u;
   Vec2 origin = pallet.p;  // the push line runs through here along u
   std::optional<double> face_m;
+  bool corner_push = false;
   if (with_heading) {
     const Aligned a = aligned(robot, pallet, goal, goal_heading, inner);
     u = a.u;
     origin = a.origin;
     face_m = a.face_m;
     aim = a.aim;
+    corner_push = a.corner;
   }
   // Where the push line meets the pallet's face (not its widest corner).
   const double face =
@@ -284,6 +288,7 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
     push_since_ = steps_;
     push_from_m_ = d_goal;
     push_from_ = pallet;
+    corner_window_.reset();
   }
   if (pushing_ && steps_ - push_since_ >= config_.push_window_steps) {
     // Along a heading a push may lead away from the goal for a while, or turn the pallet: it
@@ -304,22 +309,23 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
     push_from_m_ = d_goal;
     push_from_ = pallet;
   }
-  // A push on the pallet's corner that does not turn it: broken off and started again.
-  if (pushing_ && pivoting_) {
-    if (steps_ - pivot_push_since_ >
-        config_.align_restart_steps + config_.align_restart_back_steps) {
-      const bool turned =
-          std::abs(wrap_angle(pallet.theta - pivot_push_from_rad_)) >= config_.align_restart_rad;
-      const bool first = pivot_push_since_ == 0;
-      pivot_push_since_ = steps_;
-      pivot_push_from_rad_ = pallet.theta;
-      if (!first && !turned) {
+  // A push on the pallet's corner that has not turned it in align_restart_steps: broken off and
+  // started again (a fresh window from the step it pushes again).
+  if (pushing_ && corner_push) {
+    if (!corner_window_) {
+      corner_window_ = CornerWindow{steps_, pallet.theta};
+    } else if (steps_ - corner_window_->since >= config_.align_restart_steps) {
+      const bool turned = std::abs(wrap_angle(pallet.theta - corner_window_->from_rad)) >=
+                          config_.align_restart_rad;
+      corner_window_ = CornerWindow{steps_, pallet.theta};
+      if (!turned) {
+        corner_window_.reset();
         backoff_until_ = steps_ + config_.align_restart_back_steps;
         return kB;
       }
     }
   } else {
-    pivot_push_since_ = 0;
+    corner_window_.reset();
   }
   if (pushing_) return drive_towards(robot, aim);
 

@@ -191,6 +191,7 @@ TEST(ScriptedPusher, StraightensAPalletSlantedInANarrowCorridor) {
     for (const double tilt : tilts) {
       ScriptedPusher pusher(env->config().sim, config);
       pusher.set_walls(env->walls());
+      // (The robot as in a trial of the L that failed: behind the pallet, facing away.)
       env->reset_to({Pose{{11.48, 0.55}, -0.42}, Pose{{10.5, 0.65}, 3.1416 + tilt}});
       for (int step = 0; step < 500 && env->world().pallet().p.x > 6.5; ++step) {
         env->step(pusher.act(env->world().robot(), env->world().pallet(), env->goal(),
@@ -205,7 +206,7 @@ TEST(ScriptedPusher, StraightensAPalletSlantedInANarrowCorridor) {
   held.align_restart_steps = 1'000'000;
   const double restarted = mean_slant({});
   const double slid = mean_slant(held);
-  // (Measured: 0.034 rad; held on, 0.069, over 0.1 rad in five of the twelve starts.)
+  // (Measured: 0.033 rad; held on, 0.070, over 0.1 rad in five of the twelve starts.)
   EXPECT_LT(restarted, 0.045);
   EXPECT_GT(slid, 0.055);
 }

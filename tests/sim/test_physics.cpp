@@ -100,10 +100,11 @@ TEST(Physics, GoldenTrajectoryDigest) {
       << trace.substr(trace.size() - 200);
 }
 
-// The floor limits the pallet's sliding and its turning each on its own (a friction joint): a
-// push on its face 0.35 m off its centre (less than the footprint's mean radius, 0.39 m) turns
-// it while it sets the pallet moving, harder than the floor holds it back, and not while it
-// slides. So the scripted pusher breaks off such a push that does not turn it and pushes again.
+// The floor limits the pallet's sliding and its turning each on its own (a friction joint): the
+// robot 0.35 m off the pallet's axis, its face on the outer 0.2 m of the pallet's (nearer the
+// axis than the footprint's mean radius, 0.39 m), turns it while it sets the pallet moving,
+// pushing harder than the floor holds it back, and not while it slides. So the scripted pusher
+// breaks off such a push that does not turn the pallet and pushes again.
 TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
   PushWorld w(SimConfig{}, kRoom, Pose{{-0.75, 0.35}, 0}, Pose{{0, 0}, 0});
   auto push = [&](int steps) {
@@ -114,6 +115,7 @@ TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
   const double setting_off = push(4);
   const double sliding = push(4);
   for (int i = 0; i < 2; ++i) w.step(-0.3, 0);  // back off: the pallet stops
+  ASSERT_LT(w.pallet_speed(), 1e-3);
   const double again = push(8);
   // (Measured: −0.040, −0.001, −0.040 rad: clockwise, pushed left of its centre; 0.63 m on.)
   EXPECT_LT(setting_off, -0.03);

@@ -363,7 +363,7 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
   // The same pusher not told the next sub-goal.
   const TransportSummary blind = run_trials(task, sim::scripted_policy(false), c, 20, 1, 1, {}, {});
-  // (Measured: 19 of 20 told, 0 not; told, 14 before a push on the pallet's corner that does not
+  // (Measured: 18 of 20 told, 0 not; told, 14 before a push on the pallet's corner that does not
   // turn it was broken off and started again.)
   EXPECT_GE(told.successes, 15u);
   EXPECT_LE(blind.successes, 3u);

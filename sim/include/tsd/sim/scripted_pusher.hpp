@@ -7,8 +7,9 @@
 // pushes it end first and steers the push onto the goal's line: the floor's friction (a moment
 // limit of its own, PushWorld) keeps a pallet pushed near its axis from turning, so a push a
 // little off the axis moves it sideways instead. Where there is no room to turn it from the side
-// (a corridor about as wide as the pallet) it turns it by pushing the trailing face at its corner,
-// and at a corner of such a corridor it makes that turn on the way in, aiming at the goal after.
+// (a corridor about as wide as the pallet) it turns it by pushing the trailing face at its corner
+// (started afresh while the pallet does not turn: such a push turns it as it sets it moving), and
+// at a corner of such a corridor it makes that turn on the way in, aiming at the goal after.
 
 #include <array>
 #include <cmath>
@@ -59,15 +60,17 @@ struct ScriptedPusherConfig {
   double align_pivot_min_m = 0.3;      ///< m (less: it first moves the pallet away from there)
   double align_pivot_aim_rad = 0.1;    ///< rad, the push turned that way (its face on the corner)
   double align_pivot_step_m = 0.05;    ///< m, the offsets tried between the two
-  /// A push on the corner that turns the pallet less than align_restart_rad in
-  /// align_restart_steps is broken off, the robot backs off align_restart_back_steps and pushes
-  /// again: the floor holds a pallet's turning apart from its sliding (PushWorld's friction joint
-  /// limits force and moment each on its own), so that a push on the face less than the mean
-  /// radius of the footprint off its centre (0.39 m of the 1.2 × 0.8 m pallet's 0.4) turns it only
-  /// while it sets the pallet moving, when it pushes harder than the floor holds it back.
-  long align_restart_steps = 8;
-  double align_restart_rad = 0.03;  ///< rad
-  long align_restart_back_steps = 2;
+  /// A push on the corner that has turned the pallet less than align_restart_rad (either way)
+  /// after align_restart_steps control steps (from the step it began, the robot's last few
+  /// centimetres to the pallet included) is broken off: the robot backs off
+  /// align_restart_back_steps and pushes again. The floor holds a pallet's turning apart from its
+  /// sliding (PushWorld's friction joint limits force and moment each on its own), so a push
+  /// whose contact is nearer the axis than the footprint's mean radius (0.39 m for the
+  /// 1.2 × 0.8 m pallet, whose face reaches 0.4 m off its axis) turns a sliding pallet only while
+  /// it sets it moving, pushing harder than the floor holds it back.
+  long align_restart_steps = 10;      ///< control steps (0.2 s)
+  double align_restart_rad = 0.03;    ///< rad
+  long align_restart_back_steps = 2;  ///< control steps reversing
   /// m: the pallet (and the robot's place for a push on its corner) kept this clear of the walls
   /// when it checks where the pallet can turn
   double align_fit_gap_m = 0.02;
@@ -111,8 +114,7 @@ class ScriptedPusher {
     last_goal_ = {NAN, NAN};
     lead_forward_ = true;
     rotating_ = approached_ = pivoting_ = false;
-    pivot_push_since_ = 0;
-    pivot_push_from_rad_ = 0.0;
+    corner_window_.reset();
     ahead_of_ = {NAN, NAN};
     turns_cache_ = {};
     turns_next_slot_ = 0;
@@ -147,10 +149,11 @@ class ScriptedPusher {
   /// align_done_rad of the heading (where it has no room for that, by pushes on its trailing
   /// corner), then pushing it end first.
   struct Aligned {
-    Vec2 u;         ///< the way it pushes (unit)
-    Vec2 origin;    ///< the push line runs through here along u...
-    double face_m;  ///< ...and meets the pallet's face this far behind it
-    Vec2 aim;       ///< where a push steers
+    Vec2 u;               ///< the way it pushes (unit)
+    Vec2 origin;          ///< the push line runs through here along u...
+    double face_m;        ///< ...and meets the pallet's face this far behind it
+    Vec2 aim;             ///< where a push steers
+    bool corner = false;  ///< a push on the trailing face's corner, to turn the pallet
   };
   /// `inner`: m, the line it keeps the pallet on, off the goal's to its left (+) or right (−).
   Aligned aligned(Pose robot, Pose pallet, Vec2 goal, double goal_heading, double inner);
@@ -204,9 +207,14 @@ class ScriptedPusher {
   };
   std::array<TurnsAt, 2> turns_cache_{};
   std::size_t turns_next_slot_ = 0;
-  bool pivoting_ = false;             ///< turning it by pushes off its axis
-  long pivot_push_since_ = 0;         ///< step at which the current window of such a push began
-  double pivot_push_from_rad_ = 0.0;  ///< rad, the pallet's heading then
+  bool pivoting_ = false;  ///< turning it by pushes off its axis
+  /// A push on the pallet's corner under way: the step its window began, the pallet's heading
+  /// then (rad).
+  struct CornerWindow {
+    long since = 0;
+    double from_rad = 0.0;
+  };
+  std::optional<CornerWindow> corner_window_;
 };
 
 }  // namespace tsd::sim
