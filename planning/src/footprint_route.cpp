@@ -16,6 +16,11 @@
 namespace tsd::planning {
 namespace {
 
+/// m: a narrow stretch no longer than this is a door; the pallet is pushed through it straight
+/// from this far before it to as far after it.
+constexpr double kDoorStretch = 4.5;
+constexpr double kDoorApproach = 1.0;
+
 double direction(Vec2 a, Vec2 b) {
   return std::atan2(b.y - a.y, b.x - a.x);
 }
@@ -126,6 +131,60 @@ std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
   return out;
 }
 
+/// The most the rectangle at `pose` can be grown and still be free, m (to 5 mm), at most `cap_m`;
+/// negative when it is not free at all.
+double fit_gap(const geometry::FootprintSpace& space, const Pose& pose, double cap_m) {
+  if (!space.pose_free(pose)) return -1.0;
+  double lo = 0.0;
+  double hi = cap_m;
+  while (hi - lo > 0.005) {
+    const double mid = 0.5 * (lo + hi);
+    (space.pose_free(pose, mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+/// A door on the guide between samples a and b: where the guide passes nearest the walls, the
+/// pose there at which the rectangle keeps the most clear (its heading in 256ths of a half turn,
+/// then moved across to the middle in 2 cm steps up to 0.3 m, and both again), headed the way
+/// the guide goes; with the sample it is at. None where the pallet does not fit there.
+struct Door {
+  Pose pose;
+  std::size_t at = 0;
+};
+std::optional<Door> door_between(const geometry::FootprintSpace& space,
+                                 const geometry::ClearanceMap& walls, const Samples& at,
+                                 std::size_t a, std::size_t b) {
+  std::size_t k = a;
+  for (std::size_t i = a; i <= b; ++i) {
+    if (walls.wall_distance(at.points[i]) < walls.wall_distance(at.points[k])) k = i;
+  }
+  const double cap = 0.5;
+  Pose best{at.points[k], 0.0};
+  double gap = -1.0;
+  auto try_pose = [&](const Pose& pose) {
+    const double g = fit_gap(space, pose, cap);
+    if (g > gap) {
+      gap = g;
+      best = pose;
+    }
+  };
+  // Turned, then moved across; twice (off the middle the best heading leans).
+  constexpr int kTurns = 256;
+  for (int round = 0; round < 2; ++round) {
+    const Vec2 here = best.p;
+    for (int t = 0; t < kTurns; ++t) try_pose({here, std::numbers::pi * t / kTurns});
+    if (gap < 0.0) return std::nullopt;
+    const Pose square = best;
+    const Vec2 across = heading(square.theta + 0.5 * std::numbers::pi);
+    for (double o = -0.3; o <= 0.3 + 1e-9; o += 0.02)
+      try_pose({square.p + o * across, square.theta});
+  }
+  const Vec2 way = at.points[std::min(k + 1, b)] - at.points[k > a ? k - 1 : a];
+  if (dot(heading(best.theta), way) < 0) best.theta = wrap_angle(best.theta + std::numbers::pi);
+  return Door{best, k};
+}
+
 }  // namespace
 
 PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& config,
@@ -185,22 +244,26 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
 
   // Appends the rectangle's SE(2) path from a to b along `along`: sub-goals at its turns with
   // their headings, legs longer than L_max split evenly, poses every kFootprintPathStep at most.
-  auto append_se2 = [&](const Pose& a, const Pose& b, const std::vector<Vec2>& along) {
-    const auto poses = footprint_path(space, bounds, a, b, along, search);
-    if (!poses) return false;
+  auto append_poses = [&](const std::vector<Pose>& poses) {
+    const Pose& a = poses.front();
     if (distance(route.footprint_path.back().p, a.p) > 1e-9 ||
         std::abs(wrap_angle(route.footprint_path.back().theta - a.theta)) > 1e-9) {
       route.footprint_path.push_back(a);  // turning where the disc fits: any heading does
     }
-    for (std::size_t i = 1; i < poses->size(); ++i) {
-      const Pose& p = (*poses)[i - 1];
-      const Pose& q = (*poses)[i];
+    for (std::size_t i = 1; i < poses.size(); ++i) {
+      const Pose& p = poses[i - 1];
+      const Pose& q = poses[i];
       in_steps(p, q, config.lmax_m, [&](const Pose& g) {
         route.subgoals.push_back(g.p);
         route.subgoal_headings.push_back(wrap_angle(g.theta));
       });
       in_steps(p, q, kFootprintPathStep, [&](const Pose& g) { route.footprint_path.push_back(g); });
     }
+  };
+  auto append_se2 = [&](const Pose& a, const Pose& b, const std::vector<Vec2>& along) {
+    const auto poses = footprint_path(space, bounds, a, b, along, search);
+    if (!poses) return false;
+    append_poses(*poses);
     return true;
   };
   // Appends auto's route for the disc from a to b (sub-goals without headings but the last,
@@ -234,6 +297,35 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
     return i < last ? direction(at.points[i], at.points[i + 1])
                     : direction(at.points[i - 1], at.points[i]);
   };
+  // Appends the SE(2) path of a stretch from a to b (samples). Through a door (a stretch no
+  // longer than kDoorStretch) it is pushed straight, square to the door, from kDoorApproach
+  // before it to as far after it, so that it comes in lined up: the SE(2) path to there and on
+  // from there (where those do not join up, one path for the stretch).
+  auto append_through = [&](const Pose& pa, const Pose& pb, std::size_t a, std::size_t b) {
+    if (at.s[b] - at.s[a] <= kDoorStretch) {
+      if (const auto door = door_between(space, disc_space, at, a, b)) {
+        const Vec2 u = heading(door->pose.theta);
+        const Pose in{door->pose.p - kDoorApproach * u, door->pose.theta};
+        const Pose out{door->pose.p + kDoorApproach * u, door->pose.theta};
+        std::size_t i = door->at;
+        while (i > a && at.s[door->at] - at.s[i] < kDoorApproach) --i;
+        std::size_t j = door->at;
+        while (j < b && at.s[j] - at.s[door->at] < kDoorApproach) ++j;
+        const std::size_t mark_s = route.subgoals.size();
+        const std::size_t mark_p = route.footprint_path.size();
+        if (i > a && j < b && space.motion_free(in, out, defaults.step_m, defaults.step_m) &&
+            append_se2(pa, in, piece_of(guide, at, a, i))) {
+          append_poses({in, out});
+          if (append_se2(out, pb, piece_of(guide, at, j, b))) return true;
+        }
+        route.subgoals.resize(mark_s);
+        route.subgoal_headings.resize(mark_s);
+        route.footprint_path.resize(mark_p);
+      }
+    }
+    return append_se2(pa, pb, piece_of(guide, at, a, b));
+  };
+
   bool pieced =
       !stretches.empty() && (stretches.front().first > 0 || stretches.back().second < last);
   if (pieced) {
@@ -249,7 +341,7 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
       const auto pb = to_room ? free_pose(space, at.points[b], along_at(b), defaults.step_m) : goal;
       pieced = pa && pb &&
                (!from_room || append_disc(cursor, at.points[a], wrap_angle(pa->theta))) &&
-               append_se2(*pa, *pb, piece_of(guide, at, a, b));
+               append_through(*pa, *pb, a, b);
       if (!pieced) break;
       cursor = pb->p;
     }

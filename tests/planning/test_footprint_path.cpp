@@ -244,6 +244,26 @@ TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
   EXPECT_LT(headed, r.route.subgoals.size());
 }
 
+// Through a door the pallet is pushed straight, square to the door and in its middle, for 1 m
+// either side of where the guide passes nearest its walls (here its near jamb: the wall is 0.2 m
+// deep), so that a straight push lines it up, though the route comes from a corner of the room.
+TEST(FootprintRoute, ThePalletCrossesADoorSquareAndInItsMiddle) {
+  const geometry::Map m = geometry::parse_map_wkt(
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 0.5, 6.2 0.5, 6.2 0, 12.2 0, 12.2 6, 6.2 6, "
+      "6.2 1.5, 6 1.5, 6 6, 0 6, 0 0)), POINT(1.5 4.5), POINT(10.7 4.5))",
+      "beside_a_corner");
+  const PlanResult r = plan_route(m, footprint_config());
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::size_t near = 0;
+  for (const Pose& p : r.route.footprint_path) {
+    if (std::abs(p.p.x - 6.1) > 0.8) continue;
+    ++near;
+    EXPECT_NEAR(p.p.y, 1.0, 0.02) << p.p.x;
+    EXPECT_LT(std::abs(wrap_angle(2 * p.theta) / 2), 0.015) << p.p.x;
+  }
+  EXPECT_GE(near, 15u);  // poses 0.1 m apart
+}
+
 TEST(FootprintRoute, ThirtySeedsEachPlanBothMapsWithinTheirChecks) {
   // The route's own check (an internal error if it fails) runs on every plan: no seed trips it.
   for (const char* name : {"doors", "l_corridor"}) {
