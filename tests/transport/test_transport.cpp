@@ -369,14 +369,45 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   EXPECT_LE(blind.successes, 3u);
 }
 
-// Sub-goals with no heading get their leg's direction; the route's own headings stay.
-TEST(RunRoute, LengthwiseFillsTheHeadingsARouteLeavesOpen) {
-  const std::vector<Vec2> subgoals{{2, 0}, {2, 3}, {5, 3}};
-  const std::vector<double> filled = lengthwise(subgoals, {NAN, 0.25, NAN}, Vec2{0, 0});
-  ASSERT_EQ(filled.size(), 3u);
-  EXPECT_DOUBLE_EQ(filled[0], 0.0);
+// To the generated warehouse's office (through its 1.1 m door) the scripted pusher is shown the
+// legs' directions only on the last 8 m to the door: along the racks it pushes as on a route
+// without headings. Shown them all the way it turns the pallet in place at every turn of the
+// aisles and wedges it on rack corners.
+TEST(Transport, TheScriptedPusherIsShownHeadingsOnlyNearTheOfficeDoor) {
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
+  planning::PlannerConfig config;  // as tsdtransport --method footprint --goal 27,45
+  config.method = planning::Method::kFootprint;
+  config.turn_room_m = 0.5;
+  const RunRoute route =
+      plan_run_route(map, config, planning::Endpoints{std::nullopt, Vec2{27, 45}}, false);
+  ASSERT_TRUE(route.plan.ok()) << route.plan.message;
+  TransportTask task = task_along(map, route, sim::SimConfig{}, false);
+  TransportConfig c;
+  const TransportSummary near = run_trials(task, sim::scripted_policy(), c, 40, 1, 1, {}, {});
+  const planning::Route& r = route.plan.route;
+  task.subgoal_headings = lengthwise(r.subgoals, r.subgoal_headings, r.start, INFINITY);
+  const TransportSummary all = run_trials(task, sim::scripted_policy(), c, 40, 1, 1, {}, {});
+  // (Measured: 34 of 40 against 25; tsdtransport's 100 trials: 80 against 48.)
+  EXPECT_GE(near.successes, 30u);
+  EXPECT_LE(all.successes, 29u);
+}
+
+// Sub-goals with no heading get their leg's direction within 8 m of route before one the route
+// plans a heading for, none further from one or after the last; the route's own headings stay.
+TEST(RunRoute, LengthwiseFillsTheHeadingsARouteLeavesOpenBeforeADoor) {
+  const std::vector<Vec2> subgoals{{2, 0}, {2, 3}, {5, 3}, {15, 3}, {25, 3}, {25, 4}, {25, 6}};
+  const std::vector<double> filled =
+      lengthwise(subgoals, {NAN, 0.25, NAN, NAN, NAN, 1.0, NAN}, Vec2{0, 0});
+  ASSERT_EQ(filled.size(), 7u);
+  EXPECT_DOUBLE_EQ(filled[0], 0.0);  // 3 m before the heading at (2, 3)
   EXPECT_DOUBLE_EQ(filled[1], 0.25);
-  EXPECT_DOUBLE_EQ(filled[2], 0.0);
+  EXPECT_TRUE(std::isnan(filled[2]));  // 21 m before the next
+  EXPECT_TRUE(std::isnan(filled[3]));  // 11 m
+  EXPECT_DOUBLE_EQ(filled[4], 0.0);    // 1 m
+  EXPECT_DOUBLE_EQ(filled[5], 1.0);
+  EXPECT_TRUE(std::isnan(filled[6]));  // after the last
+  EXPECT_DOUBLE_EQ(lengthwise(subgoals, {NAN, 0.25, NAN, NAN, NAN, 1.0, NAN}, Vec2{0, 0}, 30)[2],
+                   0.0);
   EXPECT_TRUE(lengthwise(subgoals, {}, Vec2{0, 0}).empty());
 }
 

@@ -59,10 +59,18 @@ void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, boo
 }
 
 std::vector<double> lengthwise(const std::vector<Vec2>& subgoals,
-                               const std::vector<double>& headings, Vec2 start) {
+                               const std::vector<double>& headings, Vec2 start, double reach_m) {
   std::vector<double> out = headings;
-  for (std::size_t k = 0; k < out.size() && k < subgoals.size(); ++k) {
-    if (std::isfinite(out[k])) continue;
+  const std::size_t n = std::min(out.size(), subgoals.size());
+  // Backwards: the route's length from each sub-goal to the next one with a planned heading.
+  double to_headed = INFINITY;
+  for (std::size_t k = n; k-- > 0;) {
+    if (std::isfinite(headings[k])) {
+      to_headed = 0.0;
+      continue;
+    }
+    if (k + 1 < n) to_headed += distance(subgoals[k], subgoals[k + 1]);
+    if (to_headed > reach_m) continue;
     const Vec2 from = k == 0 ? start : subgoals[k - 1];
     out[k] = std::atan2(subgoals[k].y - from.y, subgoals[k].x - from.x);
   }

@@ -41,12 +41,16 @@ void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, boo
                      int end_to_end_steps);
 
 /// The headings a run shows the policy for a route's sub-goals: the route's, and where it plans
-/// none (the disc's stretches of a footprint route) the leg's direction, so that the pallet goes
-/// lengthwise all the way (measured with the scripted pusher: 287/300 through maps/doors.wkt
-/// against 244/300 when those sub-goals had none). `start` is where the first leg begins. Empty
-/// stays empty.
+/// none (the disc's stretches of a footprint route) within `reach_m` of route before the next
+/// sub-goal it plans one for, the leg's direction, so that the pallet comes to a door lengthwise
+/// (measured with the scripted pusher: 287/300 through maps/doors.wkt against 244/300 when those
+/// sub-goals had none); further from one, none, so that it is pushed as on a route without
+/// headings (to the warehouse's office, 80/100 against 48/100 with the leg's direction all the
+/// way). `start` is where the first leg begins. Empty stays empty.
+inline constexpr double kLengthwiseReachM = 8.0;
 std::vector<double> lengthwise(const std::vector<Vec2>& subgoals,
-                               const std::vector<double>& headings, Vec2 start);
+                               const std::vector<double>& headings, Vec2 start,
+                               double reach_m = kLengthwiseReachM);
 
 /// The task a run pushes along `route`: its walls, start and sub-goals (only the goal when
 /// `end_to_end`), the world, and recovery's re-planner (none end to end).
