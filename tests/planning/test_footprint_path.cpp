@@ -228,15 +228,19 @@ TEST(FootprintRoute, InTheWarehouseOnlyTheOfficeDoorIsSearchedInSe2) {
   EXPECT_GE(headed_within(r.route, Vec2{26.25, 43.05}, 4.0), 2u);
 }
 
-// A door beside the rooms' corners (0.5 m from the floor): only its stretch is searched in
-// SE(2); the rooms keep auto's route (no headings there), the whole route does not fall back.
-TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
-  // Two 6 × 6 m rooms, a 0.2 m wall between them with a 1.0 m door 0.5–1.5 m from the floor;
-  // the start in the first room's far corner, the goal in the second room's.
-  const geometry::Map m = geometry::parse_map_wkt(
+// Two 6 × 6 m rooms, a 0.2 m wall between them with a 1.0 m door 0.5–1.5 m from the floor; the
+// start in the first room's far corner, the goal in the second room's.
+static geometry::Map beside_a_corner() {
+  return geometry::parse_map_wkt(
       "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 0.5, 6.2 0.5, 6.2 0, 12.2 0, 12.2 6, 6.2 6, "
       "6.2 1.5, 6 1.5, 6 6, 0 6, 0 0)), POINT(1.5 4.5), POINT(10.7 4.5))",
       "beside_a_corner");
+}
+
+// A door beside the rooms' corners (0.5 m from the floor): only its stretch is searched in
+// SE(2); the rooms keep auto's route (no headings there), the whole route does not fall back.
+TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
+  const geometry::Map m = beside_a_corner();
   const PlanResult r = plan_route(m, footprint_config());
   ASSERT_TRUE(r.ok()) << r.message;
   const std::size_t headed = headed_within(r.route, Vec2{6.1, 1.0}, 3.0);
@@ -248,10 +252,7 @@ TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
 // either side of where the guide passes nearest its walls (here its near jamb: the wall is 0.2 m
 // deep), so that a straight push lines it up, though the route comes from a corner of the room.
 TEST(FootprintRoute, ThePalletCrossesADoorSquareAndInItsMiddle) {
-  const geometry::Map m = geometry::parse_map_wkt(
-      "GEOMETRYCOLLECTION(POLYGON((0 0, 6 0, 6 0.5, 6.2 0.5, 6.2 0, 12.2 0, 12.2 6, 6.2 6, "
-      "6.2 1.5, 6 1.5, 6 6, 0 6, 0 0)), POINT(1.5 4.5), POINT(10.7 4.5))",
-      "beside_a_corner");
+  const geometry::Map m = beside_a_corner();
   const PlanResult r = plan_route(m, footprint_config());
   ASSERT_TRUE(r.ok()) << r.message;
   std::size_t near = 0;
