@@ -16,9 +16,10 @@
 namespace tsd::planning {
 namespace {
 
-/// m: a narrow stretch no longer than this is a door; the pallet is pushed through it straight
-/// from this far before it to as far after it.
+/// m: a narrow stretch no longer than this is a door, which the pallet is pushed through
+/// straight...
 constexpr double kDoorStretch = 4.5;
+/// m: ...from this far before the door's pose (door_between) to as far after it.
 constexpr double kDoorApproach = 1.0;
 
 double direction(Vec2 a, Vec2 b) {
@@ -180,7 +181,8 @@ std::optional<Door> door_between(const geometry::FootprintSpace& space,
     for (double o = -0.3; o <= 0.3 + 1e-9; o += 0.02)
       try_pose({square.p + o * across, square.theta});
   }
-  const Vec2 way = at.points[std::min(k + 1, b)] - at.points[k > a ? k - 1 : a];
+  // (Headed the way the stretch goes: near a jamb the guide may run almost across the door.)
+  const Vec2 way = at.points[b] - at.points[a];
   if (dot(heading(best.theta), way) < 0) best.theta = wrap_angle(best.theta + std::numbers::pi);
   return Door{best, k};
 }
@@ -298,9 +300,10 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
                     : direction(at.points[i - 1], at.points[i]);
   };
   // Appends the SE(2) path of a stretch from a to b (samples). Through a door (a stretch no
-  // longer than kDoorStretch) it is pushed straight, square to the door, from kDoorApproach
-  // before it to as far after it, so that it comes in lined up: the SE(2) path to there and on
-  // from there (where those do not join up, one path for the stretch).
+  // longer than kDoorStretch) it is pushed straight, at the heading at which it keeps the most
+  // clear there, from kDoorApproach before it to as far after it, so that it comes in lined up:
+  // the SE(2) path to there and on from there (where those do not join up, one path for the
+  // stretch).
   auto append_through = [&](const Pose& pa, const Pose& pb, std::size_t a, std::size_t b) {
     if (at.s[b] - at.s[a] <= kDoorStretch) {
       if (const auto door = door_between(space, disc_space, at, a, b)) {

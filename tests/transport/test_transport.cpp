@@ -370,9 +370,9 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
 }
 
 // To the generated warehouse's office (through its 1.1 m door) the scripted pusher is shown the
-// legs' directions only on the last 8 m to the door: along the racks it pushes as on a route
-// without headings. Shown them all the way it turns the pallet in place at every turn of the
-// aisles and wedges it on rack corners.
+// legs' directions only for sub-goals within 8 m of the door: along the racks it is shown no
+// heading and pushes as it does without. Shown them all the way it turns the pallet in place at
+// every turn of the aisles and wedges it on rack corners.
 TEST(Transport, TheScriptedPusherIsShownHeadingsOnlyNearTheOfficeDoor) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
   planning::PlannerConfig config;  // as tsdtransport --method footprint --goal 27,45

@@ -70,7 +70,8 @@ constexpr double kTurnAheadRad = 0.3;
 
 /// Tells the policies that read it (the scripted pusher) the heading wanted at sub-goal k, the
 /// sub-goal after it, and the route's next turn (the first sub-goal whose heading differs from the
-/// one before it by more than kTurnAheadRad); with no headings, none of them.
+/// one before it by more than kTurnAheadRad, along sub-goals with headings); with no headings,
+/// none of them.
 void show_route_ahead(sim::PushEnv& env, const std::vector<Vec2>& subgoals,
                       const std::vector<double>& headings, std::size_t k) {
   const bool headed = !headings.empty();
@@ -79,7 +80,9 @@ void show_route_ahead(sim::PushEnv& env, const std::vector<Vec2>& subgoals,
                          ? std::optional<Pose>{{subgoals[k + 1], headings[k + 1]}}
                          : std::nullopt);
   std::optional<sim::TurnAhead> turn;
+  // (Only along sub-goals with headings: a turn beyond one shown none is not this one's.)
   for (std::size_t j = k + 1; headed && j < subgoals.size() && !turn; ++j) {
+    if (!std::isfinite(headings[j]) || !std::isfinite(headings[j - 1])) break;
     if (std::abs(wrap_angle(2 * (headings[j] - headings[j - 1])) / 2) > kTurnAheadRad) {
       turn = sim::TurnAhead{{subgoals[j - 1], headings[j - 1]}, headings[j], subgoals[j]};
     }

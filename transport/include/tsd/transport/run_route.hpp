@@ -41,12 +41,13 @@ void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, boo
                      int end_to_end_steps);
 
 /// The headings a run shows the policy for a route's sub-goals: the route's, and where it plans
-/// none (the disc's stretches of a footprint route) within `reach_m` of route before the next
-/// sub-goal it plans one for, the leg's direction, so that the pallet comes to a door lengthwise
-/// (measured with the scripted pusher: 287/300 through maps/doors.wkt against 244/300 when those
-/// sub-goals had none); further from one, none, so that it is pushed as on a route without
-/// headings (to the warehouse's office, 80/100 against 48/100 with the leg's direction all the
-/// way). `start` is where the first leg begins. Empty stays empty.
+/// none (the disc's stretches of a footprint route) for a sub-goal within `reach_m` of route
+/// before the next one it plans one for, the leg's direction, so that the pallet comes to a door
+/// lengthwise (an earlier ablation with the scripted pusher: 287/300 through maps/doors.wkt
+/// against 244/300 when those sub-goals had none); for the others none (the sub-goal itself, as
+/// the scripted pusher pushes on a route without headings; to the warehouse's office, 80/100
+/// against 48/100 with the leg's direction everywhere). `start` is where the first leg begins.
+/// Empty stays empty.
 inline constexpr double kLengthwiseReachM = 8.0;
 std::vector<double> lengthwise(const std::vector<Vec2>& subgoals,
                                const std::vector<double>& headings, Vec2 start,
