@@ -17,10 +17,8 @@ namespace tsd::planning {
 namespace {
 
 /// m: a narrow stretch no longer than this is a door, which the pallet is pushed through
-/// straight...
+/// straight, from its length before the door's pose (door_between) to its length after it.
 constexpr double kDoorStretch = 4.5;
-/// m: ...from this far before the door's pose (door_between) to as far after it.
-constexpr double kDoorApproach = 1.0;
 
 double direction(Vec2 a, Vec2 b) {
   return std::atan2(b.y - a.y, b.x - a.x);
@@ -301,19 +299,21 @@ PlanResult plan_footprint_route(const geometry::Map& map, const PlannerConfig& c
   };
   // Appends the SE(2) path of a stretch from a to b (samples). Through a door (a stretch no
   // longer than kDoorStretch) it is pushed straight, at the heading at which it keeps the most
-  // clear there, from kDoorApproach before it to as far after it, so that it comes in lined up:
-  // the SE(2) path to there and on from there (where those do not join up, one path for the
-  // stretch).
+  // clear there, from the pallet's length before it to as far after it (its near end then half
+  // its length clear of the door's middle: on a shorter way out it turns with its trailing end
+  // still in the frame), so that it comes in lined up: the SE(2) path to there and on from there
+  // (where those do not join up, one path for the stretch).
   auto append_through = [&](const Pose& pa, const Pose& pb, std::size_t a, std::size_t b) {
+    const double approach = config.object_length_m;
     if (at.s[b] - at.s[a] <= kDoorStretch) {
       if (const auto door = door_between(space, disc_space, at, a, b)) {
         const Vec2 u = heading(door->pose.theta);
-        const Pose in{door->pose.p - kDoorApproach * u, door->pose.theta};
-        const Pose out{door->pose.p + kDoorApproach * u, door->pose.theta};
+        const Pose in{door->pose.p - approach * u, door->pose.theta};
+        const Pose out{door->pose.p + approach * u, door->pose.theta};
         std::size_t i = door->at;
-        while (i > a && at.s[door->at] - at.s[i] < kDoorApproach) --i;
+        while (i > a && at.s[door->at] - at.s[i] < approach) --i;
         std::size_t j = door->at;
-        while (j < b && at.s[j] - at.s[door->at] < kDoorApproach) ++j;
+        while (j < b && at.s[j] - at.s[door->at] < approach) ++j;
         const std::size_t mark_s = route.subgoals.size();
         const std::size_t mark_p = route.footprint_path.size();
         if (i > a && j < b && space.motion_free(in, out, defaults.step_m, defaults.step_m) &&

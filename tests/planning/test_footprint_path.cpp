@@ -248,9 +248,10 @@ TEST(FootprintRoute, ADoorBesideACornerIsSearchedInSe2Alone) {
   EXPECT_LT(headed, r.route.subgoals.size());
 }
 
-// Through a door the pallet is pushed straight, square to the door and in its middle, for 1 m
-// either side of where the guide passes nearest its walls (here its near jamb: the wall is 0.2 m
-// deep), so that a straight push lines it up, though the route comes from a corner of the room.
+// Through a door the pallet is pushed straight, square to the door and in its middle, for its
+// length either side of where the guide passes nearest the door's walls (here its near jamb: the
+// wall is 0.2 m deep), so that a straight push lines it up, though the route comes from a corner
+// of the room.
 TEST(FootprintRoute, ThePalletCrossesADoorSquareAndInItsMiddle) {
   const geometry::Map m = beside_a_corner();
   const PlanResult r = plan_route(m, footprint_config());
