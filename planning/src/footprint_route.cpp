@@ -98,7 +98,7 @@ std::vector<std::pair<std::size_t, std::size_t>> narrow_stretches(
   auto fits_near = [&](Vec2 p) {
     if (disc.component_of(p) >= 0) return true;
     for (int k = 0; k < 16; ++k) {
-      const double a = 2 * M_PI * k / 16;
+      const double a = 2 * std::numbers::pi * k / 16;
       if (disc.component_of(p + reach_m * Vec2{std::cos(a), std::sin(a)}) >= 0) return true;
     }
     return false;
@@ -155,8 +155,13 @@ std::optional<Door> door_between(const geometry::FootprintSpace& space,
                                  const geometry::ClearanceMap& walls, const Samples& at,
                                  std::size_t a, std::size_t b) {
   std::size_t k = a;
+  double nearest = INFINITY;
   for (std::size_t i = a; i <= b; ++i) {
-    if (walls.wall_distance(at.points[i]) < walls.wall_distance(at.points[k])) k = i;
+    const double d = walls.wall_distance(at.points[i]);
+    if (d < nearest) {
+      nearest = d;
+      k = i;
+    }
   }
   const double cap = 0.5;
   Pose best{at.points[k], 0.0};
