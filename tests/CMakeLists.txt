@@ -49,7 +49,8 @@ add_test(NAME browser.html_pages
 set_tests_properties(browser.html_pages PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} SKIP_RETURN_CODE 77
                      LABELS browser)
 
-add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_world_file.cpp)
+add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_goal_heading.cpp
+                         sim/test_world_file.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim fmt::fmt GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds")
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})

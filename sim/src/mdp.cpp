@@ -20,6 +20,12 @@ void MdpConfig::validate() const {
   if (frames < 1 || frames > 16) {
     throw Error(ErrorKind::kUsage, "frames", fmt::format("must be in [1, 16], got {}", frames));
   }
+  if (observe_heading) {
+    require_positive("eps_heading_rad", eps_heading_rad);
+    if (!std::isfinite(w_heading) || w_heading < 0) {
+      throw Error(ErrorKind::kUsage, "w_heading", fmt::format("must be ≥ 0, got {}", w_heading));
+    }
+  }
   if (wall_test != WallTest::kFootprint && !(sle_side_m > 0)) {
     throw Error(ErrorKind::kUsage, "wall_test",
                 "the paper's wall tests need the SLE side (sle_side_m)");
@@ -41,16 +47,43 @@ Command command_of(std::size_t a, const MdpConfig& mdp) {
 }
 
 StepReward step_reward(Vec2 robot0, Vec2 object0, Vec2 robot1, Vec2 object1, Vec2 goal,
-                       bool object_near_wall, bool robot_near_wall, const MdpConfig& m) {
+                       bool object_near_wall, bool robot_near_wall, const MdpConfig& m,
+                       double axis_error0, double axis_error1) {
   // In eq. (5)'s order: success, object at a wall, robot at a wall, else progress.
   const double d_og = distance(object1, goal);
-  if (d_og < m.eps_success_m) return {m.r_success, true};
+  const bool headed = std::isfinite(axis_error1);
+  if (d_og < m.eps_success_m && (!headed || axis_error1 < m.eps_heading_rad)) {
+    return {m.r_success, true};
+  }
   if (object_near_wall) return {2 * m.r_collision, false};
   if (robot_near_wall) return {m.r_collision, false};
   // Δd: how much closer this step brought the object to the goal and the robot to the object.
   const double dd_og = distance(object0, goal) - d_og;
   const double dd_ro = distance(robot0, object0) - distance(robot1, object1);
-  return {m.w1 * dd_og + m.w2 * dd_ro, false};
+  const double dd_axis = headed && std::isfinite(axis_error0) ? axis_error0 - axis_error1 : 0.0;
+  return {m.w1 * dd_og + m.w2 * dd_ro + m.w_heading * dd_axis, false};
+}
+
+double axis_error(double pallet_theta, double heading) {
+  if (!std::isfinite(heading)) return NAN;
+  return std::abs(wrap_angle(2 * (pallet_theta - heading))) / 2;
+}
+
+std::size_t frame_size(const MdpConfig& mdp) {
+  return mdp.observe_heading ? 11 : 6;
+}
+
+std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading) {
+  const double phi = 2 * (pallet_theta - robot.theta);
+  std::array<float, 5> out{static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)),
+                           0.0F, 0.0F, 0.0F};
+  if (std::isfinite(goal_heading)) {
+    const double psi = 2 * (goal_heading - pallet_theta);
+    out[2] = 1.0F;
+    out[3] = static_cast<float>(std::cos(psi));
+    out[4] = static_cast<float>(std::sin(psi));
+  }
+  return out;
 }
 
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal) {

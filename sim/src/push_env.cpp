@@ -48,6 +48,15 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
       pallet_start_(pallet_start) {
   config_.sim.validate();
   config_.mdp.validate();
+  if (!(config_.goal_heading_fraction >= 0 && config_.goal_heading_fraction <= 1)) {
+    throw Error(ErrorKind::kUsage, "goal_heading_fraction",
+                fmt::format("must be in [0, 1], got {}", config_.goal_heading_fraction));
+  }
+  if (!(config_.goal_heading_spread_rad >= 0 &&
+        config_.goal_heading_spread_rad <= kPi / 2 + 1e-3)) {
+    throw Error(ErrorKind::kUsage, "goal_heading_spread_rad",
+                fmt::format("must be in [0, π/2], got {}", config_.goal_heading_spread_rad));
+  }
   if (config_.goal_chain < 1) {
     throw Error(ErrorKind::kUsage, "goal_chain",
                 fmt::format("must be ≥ 1, got {}", config_.goal_chain));
@@ -138,7 +147,7 @@ void PushEnv::set_courses(std::shared_ptr<const std::vector<Course>> courses) {
 }
 
 std::size_t PushEnv::observation_size() const {
-  return 6 * static_cast<std::size_t>(config_.mdp.frames);
+  return frame_size(config_.mdp) * static_cast<std::size_t>(config_.mdp.frames);
 }
 
 std::optional<EpisodeStart> PushEnv::sample_start(std::mt19937_64& rng, int tries,
@@ -231,6 +240,11 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   if (!start) {
     throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
   }
+  if (config_.goal_heading_fraction > 0) {
+    // A generator of its own: the placement is the same with or without headings.
+    std::mt19937_64 heading_rng(seed ^ 0x4EAD'1E6ULL);
+    goal_heading_ = draw_heading(heading_rng, start->pallet.p, goal_);
+  }
   std::vector<float> obs = reset_to(*start);
   chain_rng_.seed(seed ^ 0xC4A1'4C4A'1ULL);
   return obs;
@@ -259,10 +273,43 @@ Vec2 PushEnv::next_goal(Vec2 from) {
     g = goal_ + r * heading(a);
     if (g.x > bounds_.min.x + inset && g.x < bounds_.max.x - inset && g.y > bounds_.min.y + inset &&
         g.y < bounds_.max.y - inset && detail::inside(walls_, g)) {
+      if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(chain_rng_, goal_, g);
       return g;
     }
   }
   return first_goal_;  // an arena too small for any leg: back to the start's goal
+}
+
+double PushEnv::draw_heading(std::mt19937_64& rng, Vec2 from, Vec2 goal) const {
+  const double coin = uniform(rng, 0.0, 1.0);
+  const double spread = config_.goal_heading_spread_rad;
+  const double turn = uniform(rng, -spread, spread);
+  if (!(coin < config_.goal_heading_fraction)) return NAN;
+  const Vec2 d = goal - from;
+  const double along = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : 0.0;
+  return wrap_angle(2 * (along + turn)) / 2;  // modulo π, in [−π/2, π/2]
+}
+
+void PushEnv::push_frame(Pose robot, Pose pallet) {
+  const auto f = frame_observation(robot, pallet.p, goal_);
+  std::vector<float> frame(f.begin(), f.end());
+  if (config_.mdp.observe_heading) {
+    const auto h = heading_features(robot, pallet.theta, goal_heading_);
+    frame.insert(frame.end(), h.begin(), h.end());
+  }
+  frames_.push_back(std::move(frame));
+}
+
+void PushEnv::refresh_frames() {
+  frames_.clear();
+  for (const auto& [robot, pallet] : history_) push_frame(robot, pallet);
+}
+
+std::vector<float> PushEnv::set_goal_heading(double heading_rad) {
+  goal_heading_ = heading_rad;
+  if (world_ == nullptr) return {};
+  if (config_.mdp.observe_heading) refresh_frames();
+  return stacked();
 }
 
 std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
@@ -286,21 +333,15 @@ std::vector<float> PushEnv::begin(const EpisodeStart& start) {
   robot_travel_ = 0.0;
   // Eq. (3): identical frames at reset.
   history_.assign(static_cast<std::size_t>(config_.mdp.frames),
-                  {world_->robot(), world_->pallet().p});
-  frames_.clear();
-  for (const auto& [robot, pallet] : history_) {
-    frames_.push_back(frame_observation(robot, pallet, goal_));
-  }
+                  {world_->robot(), world_->pallet()});
+  refresh_frames();
   return stacked();
 }
 
 std::vector<float> PushEnv::set_goal(Vec2 goal) {
   goal_ = goal;
   // Every stacked frame refers to the new goal (the poses are remembered, not just the frames).
-  frames_.clear();
-  for (const auto& [robot, pallet] : history_) {
-    frames_.push_back(frame_observation(robot, pallet, goal_));
-  }
+  refresh_frames();
   return stacked();
 }
 
@@ -339,9 +380,9 @@ StepOutcome PushEnv::step(std::size_t action) {
   robot_travel_ += distance(r0.p, r1.p);
 
   frames_.pop_front();
-  frames_.push_back(frame_observation(r1, o1.p, goal_));
+  push_frame(r1, o1);
   history_.pop_front();
-  history_.emplace_back(r1, o1.p);
+  history_.emplace_back(r1, o1);
 
   StepOutcome out;
   const bool object_near = near_wall(
@@ -350,7 +391,10 @@ StepOutcome PushEnv::step(std::size_t action) {
       m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
   object_near_ = object_near;
   robot_near_ = robot_near;
-  const StepReward r = step_reward(r0.p, o0.p, r1.p, o1.p, goal_, object_near, robot_near, m);
+  const bool headed = m.observe_heading && std::isfinite(goal_heading_);
+  const StepReward r = step_reward(r0.p, o0.p, r1.p, o1.p, goal_, object_near, robot_near, m,
+                                   headed ? axis_error(o0.theta, goal_heading_) : NAN,
+                                   headed ? axis_error(o1.theta, goal_heading_) : NAN);
   out.reward = r.reward;
   bool next_leg = false;
   if (r.reached) {
@@ -382,8 +426,17 @@ StepOutcome PushEnv::step(std::size_t action) {
 
 std::vector<double> PushEnv::state() const {
   const Pose r = world_->robot();
-  const Vec2 o = world_->pallet().p;
-  return {r.p.x, r.p.y, r.theta, o.x, o.y, object_near_ ? 1.0 : 0.0, robot_near_ ? 1.0 : 0.0};
+  const Pose o = world_->pallet();
+  const bool headed = config_.mdp.observe_heading && std::isfinite(goal_heading_);
+  return {r.p.x,
+          r.p.y,
+          r.theta,
+          o.p.x,
+          o.p.y,
+          object_near_ ? 1.0 : 0.0,
+          robot_near_ ? 1.0 : 0.0,
+          o.theta,
+          headed ? goal_heading_ : NAN};
 }
 
 namespace {
@@ -397,33 +450,44 @@ Vec2 pallet_of(const std::vector<double>& s) {
 Vec2 goal_of(std::span<const double> g) {
   return {g[0], g[1]};
 }
+/// A goal's heading, NaN for none.
+double heading_of(std::span<const double> g) {
+  return g.size() > 2 ? g[2] : NAN;
+}
 
 }  // namespace
 
 std::vector<double> PushEnv::achieved_goal(std::span<const double> state) const {
-  return {state[3], state[4]};
+  return {state[3], state[4], std::isfinite(state[8]) ? state[7] : NAN};
 }
 
 bool PushEnv::reached(std::span<const double> state, std::span<const double> goal) const {
-  return distance(Vec2{state[3], state[4]}, goal_of(goal)) < config_.mdp.eps_success_m;
+  const double e = axis_error(state[7], heading_of(goal));
+  return distance(Vec2{state[3], state[4]}, goal_of(goal)) < config_.mdp.eps_success_m &&
+         !(e >= config_.mdp.eps_heading_rad);
 }
 
 std::vector<float> PushEnv::observe(std::span<const std::vector<double>> states, std::size_t t,
-                                    Vec2 goal) const {
+                                    std::span<const double> goal) const {
   const auto frames = static_cast<std::size_t>(config_.mdp.frames);
   std::vector<float> out;
   out.reserve(observation_size());
   for (std::size_t k = 0; k < frames; ++k) {
     const std::size_t i = t + k + 1 >= frames ? t + k + 1 - frames : 0;
-    const auto f = frame_observation(robot_of(states[i]), pallet_of(states[i]), goal);
+    const Pose robot = robot_of(states[i]);
+    const auto f = frame_observation(robot, pallet_of(states[i]), goal_of(goal));
     out.insert(out.end(), f.begin(), f.end());
+    if (config_.mdp.observe_heading) {
+      const auto h = heading_features(robot, states[i][7], heading_of(goal));
+      out.insert(out.end(), h.begin(), h.end());
+    }
   }
   return out;
 }
 
 std::vector<float> PushEnv::observe_start(std::span<const std::vector<double>> states,
                                           std::span<const double> goal) const {
-  return observe(states, 0, goal_of(goal));
+  return observe(states, 0, goal);
 }
 
 Relabelled PushEnv::relabel(std::span<const std::vector<double>> states, std::size_t t,
@@ -435,9 +499,11 @@ Relabelled PushEnv::relabel(std::span<const std::vector<double>> states, std::si
   const bool object_near = after[5] != 0.0;
   const bool robot_near = after[6] != 0.0;
   Relabelled out;
-  out.observation = observe(states, t, g);
-  const StepReward r = step_reward(robot_of(before).p, pallet_of(before), robot_of(after).p,
-                                   pallet_of(after), g, object_near, robot_near, m);
+  out.observation = observe(states, t, goal);
+  const double h = m.observe_heading ? heading_of(goal) : NAN;
+  const StepReward r =
+      step_reward(robot_of(before).p, pallet_of(before), robot_of(after).p, pallet_of(after), g,
+                  object_near, robot_near, m, axis_error(before[7], h), axis_error(after[7], h));
   out.reward = r.reward;
   out.terminated = r.reached;
   if (m.terminate_on_collision && (object_near || robot_near)) out.terminated = true;

@@ -35,6 +35,14 @@ struct MdpConfig {
   WallTest wall_test = WallTest::kFootprint;
   bool terminate_on_collision = false;  ///< end the episode when a collision term fires
   double sle_side_m = NAN;              ///< m, L of the literal wall tests (SLE only)
+  /// Ours, beside the paper's observation (a separate model: docs/paper-mapping.md, "goal
+  /// headings"): each frame also holds the pallet's long axis in the robot's frame and, for a
+  /// goal with a heading, that heading relative to the axis (heading_features); such a goal is
+  /// reached only with the axis within eps_heading_rad of it, and eq. (5)'s progress term gains
+  /// w_heading times how much a step brought the axis nearer it. False: the paper's MDP.
+  bool observe_heading = false;
+  double eps_heading_rad = 0.15;  ///< rad, modulo π
+  double w_heading = 0.3;         ///< per rad of the axis' error
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -62,11 +70,26 @@ struct StepReward {
   double reward = 0.0;
   bool reached = false;
 };
+/// With a goal heading (observe_heading): the pallet axis' error before and after the step,
+/// rad (axis_error), NaN for a goal without one (the paper's reward).
 StepReward step_reward(Vec2 robot0, Vec2 object0, Vec2 robot1, Vec2 object1, Vec2 goal,
-                       bool object_near_wall, bool robot_near_wall, const MdpConfig& mdp);
+                       bool object_near_wall, bool robot_near_wall, const MdpConfig& mdp,
+                       double axis_error0 = NAN, double axis_error1 = NAN);
+
+/// rad in [0, π/2]: how far the pallet's long axis (heading `pallet_theta`) is from `heading`,
+/// modulo π (the pallet is the same turned half round); NaN when `heading` is NaN.
+double axis_error(double pallet_theta, double heading);
 
 /// Eq. (2): [d(r,o), d(r,g), cos θ(r,o), sin θ(r,o), cos θ(r,g), sin θ(r,g)], distances in m,
 /// bearings in the robot's frame (0 = straight ahead, positive to the left).
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal);
+
+/// Values per frame: 6 of eq. (2), and heading_features' 5 with observe_heading.
+std::size_t frame_size(const MdpConfig& mdp);
+
+/// Ours, appended to eq. (2) with observe_heading: [cos 2φ, sin 2φ, h, h·cos 2ψ, h·sin 2ψ], φ the
+/// pallet's long axis in the robot's frame, ψ the goal heading less the axis (both modulo π,
+/// hence the doubled angles), h 1 for a goal with a heading and 0 (and ψ's terms 0) without.
+std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading);
 
 }  // namespace tsd::sim

@@ -37,6 +37,13 @@ struct EnvConfig {
   double chain_leg_min_m = 1.0;    ///< m
   double chain_leg_max_m = 2.0;    ///< m, transport's legs when chains were made
   double chain_turn_rad = 1.5708;  ///< rad, 90°
+  /// Ours, with MdpConfig::observe_heading: the share of goals (each SLE episode's first, and
+  /// each of a chain's) given a heading; the others have none. 0: the goals keep the heading
+  /// set_goal_heading gave (transport's).
+  double goal_heading_fraction = 0.0;
+  /// rad: a goal's heading is its leg's direction (from where the pallet began the leg) turned
+  /// by up to this either way, uniformly; π/2: any heading.
+  double goal_heading_spread_rad = 1.5708;
   /// With courses (PushEnv::set_courses; ours): the share of episodes run on a course rather
   /// than in the arena.
   double course_fraction = 0.5;
@@ -91,9 +98,10 @@ class PushEnv : public Environment, public GoalEnvironment {
   std::vector<float> reset(std::uint64_t seed) override;
   StepOutcome step(std::size_t action) override;
 
-  // GoalEnvironment: a state is [robot x, y, θ, pallet x, y, pallet at a wall, robot at a wall]
-  // (m, rad, 0/1), a goal the pallet's position. The wall flags are those the step found: the
-  // walls do not move with the goal.
+  // GoalEnvironment: a state is [robot x, y, θ, pallet x, y, pallet at a wall, robot at a wall,
+  // pallet θ, the goal's heading] (m, rad, 0/1, rad, rad or NaN), a goal the pallet's position
+  // and, when the state's goal had a heading, its long axis' heading (else NaN). The wall flags
+  // are those the step found: the walls do not move with the goal.
   std::vector<double> state() const override;
   std::vector<double> achieved_goal(std::span<const double> state) const override;
   bool reached(std::span<const double> state, std::span<const double> goal) const override;
@@ -108,9 +116,11 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// stacked frame is recomputed from the remembered poses. The step count carries on.
   std::vector<float> set_goal(Vec2 goal);
   /// Ours (routes planned for the pallet's rectangle): the heading its long axis should have at
-  /// the goal, rad, modulo π; NaN for none. Only a policy that reads it uses it (the paper's
-  /// observation does not hold it); kept until set again (set_goal and reset leave it).
-  void set_goal_heading(double heading_rad) { goal_heading_ = heading_rad; }
+  /// the goal, rad, modulo π; NaN for none. Only a policy that reads it uses it (the scripted
+  /// pusher, or a model with MdpConfig::observe_heading: the observation holds it); kept until
+  /// set again (set_goal and reset leave it, unless goal_heading_fraction draws headings).
+  /// Returns the observation with it.
+  std::vector<float> set_goal_heading(double heading_rad);
   double goal_heading() const { return goal_heading_; }
   /// Ours, with goal headings: the sub-goal after this one and its heading (rad, NaN for none),
   /// for a policy that prepares a turn it cannot make at the goal; none at the last. Kept until
@@ -147,10 +157,18 @@ class PushEnv : public Environment, public GoalEnvironment {
   bool near_wall(double gap, Vec2 centre) const;
   /// The chain's next goal after goal_ (the last leg ran from `from`).
   Vec2 next_goal(Vec2 from);
+  /// A heading for a training goal at `goal` on a leg from `from` (goal_heading_fraction of
+  /// them), or NaN.
+  double draw_heading(std::mt19937_64& rng, Vec2 from, Vec2 goal) const;
+  /// One frame of the observation (eq. 2, and heading_features with observe_heading).
+  void push_frame(Pose robot, Pose pallet);
+  /// Recomputes every stacked frame from the remembered poses (after the goal changed).
+  void refresh_frames();
   std::vector<float> stacked() const;
-  /// Eqs. (2)–(3) at step t of `states` with `goal` (frames before the reset repeat it).
+  /// Eqs. (2)–(3) at step t of `states` with `goal` (a GoalEnvironment goal; frames before the
+  /// reset repeat it).
   std::vector<float> observe(std::span<const std::vector<double>> states, std::size_t t,
-                             Vec2 goal) const;
+                             std::span<const double> goal) const;
 
   EnvConfig config_;
   std::vector<Ring> walls_;  ///< this episode's walls
@@ -172,8 +190,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;
-  std::deque<std::array<float, 6>> frames_;
-  std::deque<std::pair<Pose, Vec2>> history_;  ///< robot pose and pallet position of each frame
+  std::deque<std::vector<float>> frames_;
+  std::deque<std::pair<Pose, Pose>> history_;  ///< robot and pallet pose of each frame
   int steps_ = 0;
   bool object_near_ = false;  ///< the last step's wall terms
   bool robot_near_ = false;
