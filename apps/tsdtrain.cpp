@@ -55,6 +55,17 @@ int main(int argc, char** argv) {
       env_config.goal_chain = a.goal_chain;
       env_config.course_fraction = a.course_fraction;
       env_config.pallet_wall_gap_m = a.start_gap;
+      // A model of goal headings observes them, on the share of goals it was trained with
+      // unless --goal-heading says otherwise.
+      const training::GoalHeadings headed = training::model_goal_headings(a.eval_dir);
+      if (headed.fraction == 0 && a.goal_heading > 0) {
+        throw Error(ErrorKind::kUsage, "--goal-heading",
+                    a.eval_dir + " observes no goal heading (trained without --goal-heading)");
+      }
+      env_config.mdp.observe_heading = headed.fraction > 0;
+      env_config.goal_heading_fraction =
+          headed.fraction > 0 && a.goal_heading == 0 ? headed.fraction : a.goal_heading;
+      env_config.goal_heading_spread_rad = headed.spread_rad;
       auto env = sim::PushEnv::sle(a.sle, env_config);
       env->set_courses(training::default_courses(a.courses, a.seed));
       if (auto w = training::world_warning(a.eval_dir, world))
@@ -81,6 +92,8 @@ int main(int argc, char** argv) {
     req.max_units = a.max_units;
     req.overrides = a.overrides;
     req.goal_chain = a.goal_chain;
+    req.goal_heading = a.goal_heading;
+    req.goal_heading_spread_rad = a.heading_spread;
     req.start_gap_m = a.start_gap;
     req.courses.count = a.courses;
     req.course_fraction = a.course_fraction;

@@ -19,6 +19,17 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
                  "turned by up to 90 degrees, as sub-goals follow in transport (1: the paper)")
       ->check(CLI::Range(1, 100));
+  app.add_option("--goal-heading", a.goal_heading,
+                 "ours: the share of goals given a heading the pallet's long axis must reach; "
+                 "the model also observes the pallet's axis and the goal's heading (a model "
+                 "beside the paper's, for routes through doors; 0: the paper's observation). "
+                 "With --eval: the share of episodes with a heading (default: the model's)")
+      ->check(CLI::Range(0.0, 1.0));
+  a.spread_opt = app.add_option("--heading-spread", a.heading_spread,
+                                "ours, with --goal-heading: a goal's heading is its leg's "
+                                "direction turned by up to this either way, rad (1.5708: any)")
+                     ->check(CLI::Range(0.0, 1.5708))
+                     ->capture_default_str();
   a.start_gap_opt =
       app.add_option("--start-gap", a.start_gap,
                      "least gap between the pallet and the walls at an episode's start, m "
@@ -61,11 +72,13 @@ void check_train_flags(const TrainArgs& a) {
   if (!a.resume.empty() &&
       (a.sle > 0 || !a.out_dir.empty() || !a.map_path.empty() || a.end_to_end ||
        !a.eval_dir.empty() || !a.world_path.empty() || !a.overrides.empty() || a.goal_chain != 1 ||
-       a.courses != 0 || a.fraction_opt->count() > 0 || a.start_gap_opt->count() > 0 ||
-       !a.init_model.empty() || a.preset_opt->count() > 0 || a.max_units > 0)) {
+       a.goal_heading != 0 || a.courses != 0 || a.fraction_opt->count() > 0 ||
+       a.start_gap_opt->count() > 0 || !a.init_model.empty() || a.preset_opt->count() > 0 ||
+       a.max_units > 0)) {
     throw Error(ErrorKind::kUsage, "--resume",
                 "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
-                "--map, --world, --preset, --max-units, --set, --goal-chain, --start-gap, "
+                "--map, --world, --preset, --max-units, --set, --goal-chain, --goal-heading, "
+                "--start-gap, "
                 "--courses, --init or --eval with it");
   }
   if (a.resume.empty() && a.end_to_end != !a.map_path.empty()) {
@@ -73,6 +86,12 @@ void check_train_flags(const TrainArgs& a) {
   }
   if (a.end_to_end && a.goal_chain != 1) {
     throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
+  }
+  if (a.spread_opt->count() > 0 && (a.goal_heading == 0 || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage, "--heading-spread", "goes with --goal-heading, in training");
+  }
+  if (a.end_to_end && a.goal_heading != 0) {
+    throw Error(ErrorKind::kUsage, "--goal-heading", "is for the SLE, not --end-to-end");
   }
   if (a.end_to_end && a.start_gap_opt->count() > 0) {
     throw Error(ErrorKind::kUsage, "--start-gap", "is for the SLE, not --end-to-end");

@@ -27,6 +27,9 @@ struct TrainArgs {
   bool end_to_end = false;
   int max_units = 0;
   int goal_chain = 1;
+  double goal_heading = 0.0;
+  double heading_spread = sim::EnvConfig{}.goal_heading_spread_rad;
+  CLI::Option* spread_opt = nullptr;
   double start_gap = sim::EnvConfig{}.pallet_wall_gap_m;
   int courses = 0;
   double course_fraction = sim::EnvConfig{}.course_fraction;

@@ -82,8 +82,10 @@ void save_model(const std::string& dir, const learning::Mlp& net, const ModelInf
                  {"activation", "relu"},
                  {"tensors", "layers.<l>.weight [out, in], layers.<l>.bias [out]; y = W x + b"}};
   j["observation"] =
-      "eq. (3): 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
-      "bearing(r,g)], distances m, bearings in the robot frame";
+      !info.observation.empty()
+          ? info.observation
+          : "eq. (3): 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
+            "bearing(r,g)], distances m, bearings in the robot frame";
   j["actions"] = {"B", "F", "LT", "RT", "FL", "FR", "BL", "BR"};
   j["sle_m"] = info.sle_m;
   j["command"] = info.command;

@@ -89,6 +89,10 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   j["max_units"] = r.max_units;
   j["overrides"] = r.overrides;
   j["goal_chain"] = r.goal_chain;
+  if (r.goal_heading > 0) {
+    j["goal_heading"] = r.goal_heading;
+    j["goal_heading_spread_rad"] = r.goal_heading_spread_rad;
+  }
   // Only when changed, so the models made before it keep their records.
   if (r.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) j["start_gap_m"] = r.start_gap_m;
   if (r.courses.count > 0) j["courses"] = courses_json(r);
@@ -107,6 +111,11 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
 learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
+  if (request.goal_heading > 0) {
+    sim::MdpConfig mdp;
+    mdp.observe_heading = true;
+    config.dqn.network.inputs = static_cast<int>(sim::frame_size(mdp)) * mdp.frames;
+  }
   for (const std::string& o : request.overrides) learning::set_field(config, o);
   config.validate();
   return config;
@@ -229,6 +238,12 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   info.seed = request.seed;
   info.commit = git_commit();
   info.act_epsilon = act_epsilon;
+  if (env->config().mdp.observe_heading) {
+    info.observation =
+        "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
+        "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), h, h cos/sin 2(goal "
+        "heading - pallet axis)], h 1 for a goal with a heading, 0 (and its terms 0) without";
+  }
   info.extra_json = fmt::format(
       R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
       request.preset, config_json(config), sim::world_json(request.world), extra_json + init_json,
@@ -254,7 +269,16 @@ SleTrainingOutcome train_in_sle(
   env.goal_chain = request.goal_chain;
   env.course_fraction = request.course_fraction;
   env.pallet_wall_gap_m = request.start_gap_m;
+  env.goal_heading_fraction = request.goal_heading;
+  env.goal_heading_spread_rad = request.goal_heading_spread_rad;
+  env.mdp.observe_heading = request.goal_heading > 0;
   std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
+  if (request.goal_heading > 0) {
+    extra += fmt::format(
+        R"("goal_heading":{},"goal_heading_spread_rad":{},"eps_heading_rad":{},"w_heading":{},)",
+        request.goal_heading, request.goal_heading_spread_rad, env.mdp.eps_heading_rad,
+        env.mdp.w_heading);
+  }
   if (request.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) {
     extra += fmt::format(R"("start_gap_m":{},)", request.start_gap_m);
   }
@@ -311,6 +335,10 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
     if (j.contains("overrides")) req.overrides = j.at("overrides").get<std::vector<std::string>>();
     if (j.contains("goal_chain")) {
       req.goal_chain = integer(j.at("goal_chain"), "goal_chain", 1, kMaxGoalChain);
+    }
+    if (j.contains("goal_heading")) {
+      req.goal_heading = j.at("goal_heading").get<double>();
+      req.goal_heading_spread_rad = j.at("goal_heading_spread_rad").get<double>();
     }
     if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req, source);
@@ -370,18 +398,32 @@ SleTrainingOutcome resume_training(
 
 namespace {
 
+GoalHeadings goal_headings_of(const modelio::LoadedModel& model) {
+  const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
+  GoalHeadings out;
+  if (extra.contains("goal_heading")) {
+    out.fraction = extra.at("goal_heading").get<double>();
+    out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
+  }
+  return out;
+}
+
 /// Throws Error(kInvalidData, naming the model) unless its network reads the simulator's
-/// observation (eq. 3: 6 values per stacked frame) and answers its eight actions (eq. 4).
+/// observation (eq. 3: 6 values per stacked frame, 11 for a model of goal headings) and
+/// answers its eight actions (eq. 4).
 void check_fits_the_mdp(const modelio::LoadedModel& model, const std::string& model_dir) {
-  const sim::MdpConfig mdp;
+  sim::MdpConfig mdp;
+  mdp.observe_heading = goal_headings_of(model).fraction > 0;
+  const std::size_t frame = sim::frame_size(mdp);
   const auto inputs = static_cast<std::size_t>(model.net.shape().inputs);
   const auto outputs = static_cast<std::size_t>(model.net.shape().outputs);
-  if (inputs != 6 * static_cast<std::size_t>(mdp.frames) || outputs != sim::kActionCount) {
+  const std::size_t want = frame * static_cast<std::size_t>(mdp.frames);
+  if (inputs != want || outputs != sim::kActionCount) {
     throw Error(ErrorKind::kInvalidData, model_dir,
                 fmt::format("invalid model: its layout has {} inputs and {} outputs; the "
-                            "observation (eq. 3, {} frames of 6) has {} and the actions (eq. 4) "
+                            "observation (eq. 3, {} frames of {}) has {} and the actions (eq. 4) "
                             "are {}",
-                            inputs, outputs, mdp.frames, 6 * mdp.frames, sim::kActionCount));
+                            inputs, outputs, mdp.frames, frame, want, sim::kActionCount));
   }
 }
 
@@ -397,6 +439,10 @@ sim::PolicyFactory model_policy(const std::string& model_dir, std::optional<doub
 
 double model_sle(const std::string& model_dir) {
   return modelio::load_model(model_dir).info.sle_m;
+}
+
+GoalHeadings model_goal_headings(const std::string& model_dir) {
+  return goal_headings_of(modelio::load_model(model_dir));
 }
 
 double model_act_epsilon(const std::string& model_dir) {

@@ -21,6 +21,8 @@ struct ModelInfo {
   /// (it breaks the loops a deterministic policy can fall into). 0: greedy. Absent in older
   /// model.json files: 0.
   double act_epsilon = 0.0;
+  /// What the network reads (model.json "observation"); empty: the paper's eq. (3).
+  std::string observation;
   std::string extra_json = "{}";
 };
 

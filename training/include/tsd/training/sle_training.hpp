@@ -28,6 +28,11 @@ struct SleTrainingRequest {
   int max_units = 0;              ///< units at most (0: the preset's)
   /// Goals per SLE episode (`tsdtrain --goal-chain`, sim::EnvConfig::goal_chain; 1: the paper).
   int goal_chain = 1;
+  /// Ours (`tsdtrain --goal-heading`, sim::EnvConfig::goal_heading_fraction): the share of goals
+  /// with a heading; above 0 the model observes headings (sim::MdpConfig::observe_heading).
+  double goal_heading = 0.0;
+  /// rad, sim::EnvConfig::goal_heading_spread_rad (`tsdtrain --heading-spread`).
+  double goal_heading_spread_rad = sim::EnvConfig{}.goal_heading_spread_rad;
   /// m, least gap between the pallet's footprint and the walls at an episode's start
   /// (`tsdtrain --start-gap`, sim::EnvConfig::pallet_wall_gap_m; 0.05 lets the pallet start
   /// against a wall, docs/paper-mapping.md).
@@ -133,6 +138,14 @@ sim::PolicyFactory model_policy(const std::string& model_dir,
 
 /// The SLE side a model directory was trained in, m (0 for an end-to-end model).
 double model_sle(const std::string& model_dir);
+/// The goal headings a model was trained on (model.json "goal_heading" and
+/// "goal_heading_spread_rad"): a share of 0 for a model of the paper's observation; above 0 the
+/// model needs sim::MdpConfig::observe_heading.
+struct GoalHeadings {
+  double fraction = 0.0;
+  double spread_rad = sim::EnvConfig{}.goal_heading_spread_rad;  ///< rad
+};
+GoalHeadings model_goal_headings(const std::string& model_dir);
 /// The world a model directory was trained in (model.json "world"; the defaults for a model
 /// that records none). Error(kInvalidData) when the recorded world is malformed.
 sim::SimConfig model_world(const std::string& model_dir);
