@@ -69,23 +69,6 @@ double axis_error(double pallet_theta, double heading) {
   return std::abs(wrap_angle(2 * (pallet_theta - heading))) / 2;
 }
 
-std::size_t frame_size(const MdpConfig& mdp) {
-  return mdp.observe_heading ? 11 : 6;
-}
-
-std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading) {
-  const double phi = 2 * (pallet_theta - robot.theta);
-  std::array<float, 5> out{static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)),
-                           0.0F, 0.0F, 0.0F};
-  if (std::isfinite(goal_heading)) {
-    const double psi = 2 * (goal_heading - pallet_theta);
-    out[2] = 1.0F;
-    out[3] = static_cast<float>(std::cos(psi));
-    out[4] = static_cast<float>(std::sin(psi));
-  }
-  return out;
-}
-
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal) {
   const Vec2 to_o = to_local(object - robot.p, robot.theta);
   const Vec2 to_g = to_local(goal - robot.p, robot.theta);
@@ -97,6 +80,20 @@ std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal) {
   return {static_cast<float>(d_o),           static_cast<float>(d_g),
           static_cast<float>(std::cos(a_o)), static_cast<float>(std::sin(a_o)),
           static_cast<float>(std::cos(a_g)), static_cast<float>(std::sin(a_g))};
+}
+
+std::size_t frame_size(const MdpConfig& mdp) {
+  return mdp.observe_heading ? 11 : 6;
+}
+
+std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading) {
+  // All 0 without a heading: the pallet's axis is only of use for one (and, measured, the
+  // axis alone slows the learning of the paper's task: docs/results.md).
+  if (!std::isfinite(goal_heading)) return {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
+  const double phi = 2 * (pallet_theta - robot.theta);
+  const double psi = 2 * (goal_heading - pallet_theta);
+  return {static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 1.0F,
+          static_cast<float>(std::cos(psi)), static_cast<float>(std::sin(psi))};
 }
 
 }  // namespace tsd::sim

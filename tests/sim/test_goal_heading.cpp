@@ -21,7 +21,7 @@ TEST(GoalHeading, TheAxisErrorIsModuloAHalfTurn) {
   EXPECT_TRUE(std::isnan(axis_error(0.0, NAN)));
 }
 
-TEST(GoalHeading, FeaturesHoldTheAxisInTheRobotsFrameAndTheHeadingLeft) {
+TEST(GoalHeading, FeaturesHoldTheAxisInTheRobotsFrameAndTheHeadingLeftOrNothing) {
   // Robot facing +y, pallet's axis along +x: the axis is 90° off the robot's heading, i.e.
   // cos 2φ = −1. The goal's heading 45° from the axis: cos 2ψ = 0, sin 2ψ = 1.
   const auto f = heading_features(Pose{{0, 0}, M_PI / 2}, 0.0, M_PI / 4);
@@ -30,13 +30,11 @@ TEST(GoalHeading, FeaturesHoldTheAxisInTheRobotsFrameAndTheHeadingLeft) {
   EXPECT_EQ(f[2], 1.0F);
   EXPECT_NEAR(f[3], 0.0, 1e-6);
   EXPECT_NEAR(f[4], 1.0, 1e-6);
-  // The same pallet turned half round reads the same; no heading: the flag and its terms 0.
+  // The same pallet turned half round reads the same; no heading: all 0.
   const auto g = heading_features(Pose{{0, 0}, M_PI / 2}, M_PI, M_PI / 4);
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(f[i], g[i], 1e-6) << i;
   const auto none = heading_features(Pose{{0, 0}, M_PI / 2}, 0.0, NAN);
-  EXPECT_EQ(none[2], 0.0F);
-  EXPECT_EQ(none[3], 0.0F);
-  EXPECT_EQ(none[4], 0.0F);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(none[i], 0.0F) << i;
 }
 
 TEST(GoalHeading, AHeadedGoalIsReachedOnlyLinedUpAndPaysForTurningTowardsIt) {

@@ -1,13 +1,16 @@
 // A short seeded training run in a small SLE measurably improves the greedy success rate, and
-// the same seed gives the same run.
+// the same seed gives the same run; a model of goal headings records them.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
+#include "tsd/core/atomic_file.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/learning/presets.hpp"
+#include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/push_env.hpp"
 #include "tsd/training/courses.hpp"
 #include "tsd/training/sle_training.hpp"
@@ -175,4 +178,40 @@ TEST(Checkpoint, RecordNumbersAreRangeChecked) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
+}
+
+// A model of goal headings (tsdtrain --goal-heading): its network reads 11 values per frame,
+// model.json records the headings it trained on, and it loads as a policy that reads them.
+TEST(SleTraining, AModelOfGoalHeadingsRecordsThemAndLoads) {
+  const std::string dir = ::testing::TempDir() + "/tsd_heading_model";
+  std::filesystem::remove_all(dir);
+  training::SleTrainingRequest req;
+  req.sle_m = 4;
+  req.preset = "rl";
+  req.seed = 3;
+  req.out_dir = dir;
+  req.final_eval_episodes = 3;
+  req.goal_heading = 0.5;
+  req.goal_heading_spread_rad = 0.5;
+  req.overrides = {"unit_episodes=3", "test_episodes=3", "iterations_per_episode=2",
+                   "max_units=1",     "min_units=1",     "batch=16"};
+  const training::SleTrainingOutcome out = training::train_in_sle(req);
+  EXPECT_EQ(out.result.units.size(), 1u);
+  const modelio::LoadedModel m = modelio::load_model(dir);
+  EXPECT_EQ(m.net.shape().inputs, 33);
+  const training::GoalHeadings h = training::model_goal_headings(dir);
+  EXPECT_EQ(h.fraction, 0.5);
+  EXPECT_EQ(h.spread_rad, 0.5);
+  const std::string meta = read_file(dir + "/model.json");
+  EXPECT_NE(meta.find("\"eps_heading_rad\""), std::string::npos);
+  EXPECT_NE(meta.find("goal heading"), std::string::npos);  // the observation's description
+  // It acts on the observation with headings; the paper's models record none.
+  sim::EnvConfig c;
+  c.mdp.observe_heading = true;
+  auto env = sim::PushEnv::sle(4, c);
+  const std::vector<float> obs = env->reset(1);
+  const sim::Policy policy = training::model_policy(dir)(0, 1);
+  EXPECT_LT(policy(*env, obs), sim::kActionCount);
+  EXPECT_EQ(training::model_goal_headings(TSD_MODELS_DIR "/sle6").fraction, 0.0);
+  std::filesystem::remove_all(dir);
 }

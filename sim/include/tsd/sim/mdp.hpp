@@ -87,9 +87,9 @@ std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal);
 /// Values per frame: 6 of eq. (2), and heading_features' 5 with observe_heading.
 std::size_t frame_size(const MdpConfig& mdp);
 
-/// Ours, appended to eq. (2) with observe_heading: [cos 2φ, sin 2φ, h, h·cos 2ψ, h·sin 2ψ], φ the
-/// pallet's long axis in the robot's frame, ψ the goal heading less the axis (both modulo π,
-/// hence the doubled angles), h 1 for a goal with a heading and 0 (and ψ's terms 0) without.
+/// Ours, appended to eq. (2) with observe_heading: [cos 2φ, sin 2φ, 1, cos 2ψ, sin 2ψ] for a goal
+/// with a heading, φ the pallet's long axis in the robot's frame, ψ the goal heading less the
+/// axis (both modulo π, hence the doubled angles); all 0 for a goal without one.
 std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading);
 
 }  // namespace tsd::sim
