@@ -100,9 +100,7 @@ int main(int argc, char** argv) {
       policy = training::model_policy(policy_name, tsd::apps::act_epsilon_override(act_epsilon));
       // A model of goal headings observes them, on the share of goals it was trained with.
       const training::GoalHeadings headed = training::model_goal_headings(policy_name);
-      config.goal_heading_fraction = headed.fraction;
-      config.goal_heading_spread_rad = headed.spread_rad;
-      config.mdp.observe_heading = headed.fraction > 0;
+      headed.apply(config, headed.fraction);
       if (auto w = training::world_warning(policy_name, config.sim)) {
         std::cerr << program << ": " << *w << '\n';
       }

@@ -62,10 +62,7 @@ int main(int argc, char** argv) {
         throw Error(ErrorKind::kUsage, "--goal-heading",
                     a.eval_dir + " observes no goal heading (trained without --goal-heading)");
       }
-      env_config.mdp.observe_heading = headed.fraction > 0;
-      env_config.goal_heading_fraction =
-          headed.fraction > 0 && a.goal_heading == 0 ? headed.fraction : a.goal_heading;
-      env_config.goal_heading_spread_rad = headed.spread_rad;
+      headed.apply(env_config, a.goal_heading == 0 ? headed.fraction : a.goal_heading);
       auto env = sim::PushEnv::sle(a.sle, env_config);
       env->set_courses(training::default_courses(a.courses, a.seed));
       if (auto w = training::world_warning(a.eval_dir, world))

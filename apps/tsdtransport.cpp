@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     // The policy first: a bad model is reported before any planning.
     sim::PolicyFactory policy;
     transport::RunInfo info;
-    bool observes_heading = false;  // a model of goal headings (tsdtrain --goal-heading)
+    training::GoalHeadings headed;  // of a model of goal headings (tsdtrain --goal-heading)
     if (a.model_opt->count() > 0) {
       if (!std::filesystem::exists(a.model_dir)) {
         throw Error(ErrorKind::kNoInput, a.model_dir, "no such model directory");
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       info.act_epsilon =
           a.act_epsilon >= 0 ? a.act_epsilon : training::model_act_epsilon(a.model_dir);
       info.sle_m = training::model_sle(a.model_dir);
-      observes_heading = training::model_goal_headings(a.model_dir).fraction > 0;
+      headed = training::model_goal_headings(a.model_dir);
       info.policy = a.model_dir;
       transport::check_model_reach(a.model_dir, info.sle_m, a.config, a.plan_config.lmax_m,
                                    a.end_to_end);
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     transport::TransportTask task = transport::task_along(map, run, world, a.end_to_end);
-    task.env.mdp.observe_heading = observes_heading;
+    headed.apply(task.env, 0.0);  // the route's headings, none drawn
 
     transport::describe_run(info, a.map_path, run, a.method, a.config, a.trials, shard,
                             a.end_to_end);

@@ -202,6 +202,11 @@ TEST(SleTraining, AModelOfGoalHeadingsRecordsThemAndLoads) {
   const training::GoalHeadings h = training::model_goal_headings(dir);
   EXPECT_EQ(h.fraction, 0.5);
   EXPECT_EQ(h.spread_rad, 0.5);
+  EXPECT_EQ(h.eps_rad, sim::MdpConfig{}.eps_heading_rad);
+  sim::EnvConfig given;
+  h.apply(given, 0.0);  // as transport gives it: observed, none drawn
+  EXPECT_TRUE(given.mdp.observe_heading);
+  EXPECT_EQ(given.goal_heading_fraction, 0.0);
   const std::string meta = read_file(dir + "/model.json");
   EXPECT_NE(meta.find("\"eps_heading_rad\""), std::string::npos);
   EXPECT_NE(meta.find("goal heading"), std::string::npos);  // the observation's description

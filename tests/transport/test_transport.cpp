@@ -17,6 +17,7 @@
 #include "tsd/core/error.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
+#include "tsd/sim/scripted_pusher.hpp"
 #include "tsd/training/sle_training.hpp"
 #include "tsd/transport/report.hpp"
 #include "tsd/transport/run_route.hpp"
@@ -312,6 +313,48 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   EXPECT_EQ(limited.failures.at(Ending::kStepLimit), 2u);
   EXPECT_EQ(limited.recoveries, 0u);
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
+}
+
+// A model of goal headings (its MDP observes them) counts a sub-goal with a heading reached only
+// with the pallet's axis lined up with it, as it was trained to; other policies on position
+// alone. Here a pusher blind to headings, with a heading along the corridor at every sub-goal,
+// in both: in the first every leg ends lined up, in the second some do not.
+TEST(Transport, AModelOfGoalHeadingsReachesAHeadedSubgoalOnlyLinedUp) {
+  TransportTask task = corridor_task();
+  task.subgoal_headings.assign(task.subgoals.size(), 0.0);
+  auto misaligned_leg_ends = [&](bool observe) {
+    TransportTask t = task;
+    t.env.mdp.observe_heading = observe;
+    const sim::PolicyFactory blind = [](std::size_t, std::uint64_t) -> sim::Policy {
+      auto pusher = std::make_shared<sim::ScriptedPusher>(sim::SimConfig{});
+      return [pusher](const sim::PushEnv& e, const std::vector<float>&) {
+        return pusher->act(e.world().robot(), e.world().pallet(), e.goal());
+      };
+    };
+    const TransportSummary s =
+        run_trials(t, blind, TransportConfig{}, 4, 5, 1, {}, [](std::size_t) { return true; });
+    int ends = 0;
+    int misaligned = 0;
+    for (const TrialRecord& r : s.records) {
+      for (std::size_t i = 1; i < r.leg_of_step.size(); ++i) {
+        if (r.leg_of_step[i] == r.leg_of_step[i - 1]) continue;
+        const auto k = static_cast<std::size_t>(r.leg_of_step[i - 1]);
+        // The pose kept at the step that reached it (the next one is the next leg's).
+        const Pose& at = r.pallet_path[i - 1];
+        if (distance(at.p, r.subgoals[k]) >= 0.3) {
+          continue;  // a recovery's re-plan, not a sub-goal reached
+        }
+        ++ends;
+        const double e = sim::axis_error(at.theta, r.subgoal_headings[k]);
+        if (e >= t.env.mdp.eps_heading_rad) ++misaligned;
+      }
+    }
+    EXPECT_GT(ends, 3) << (observe ? "observing" : "not observing") << ", successes "
+                       << s.successes;
+    return misaligned;
+  };
+  EXPECT_EQ(misaligned_leg_ends(true), 0);
+  EXPECT_GT(misaligned_leg_ends(false), 0);
 }
 
 // Through doors of 1.2 and 1.0 m (maps/doors.wkt) planned for the pallet's rectangle: the

@@ -404,6 +404,8 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model) {
   if (extra.contains("goal_heading")) {
     out.fraction = extra.at("goal_heading").get<double>();
     out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
+    out.eps_rad = extra.value("eps_heading_rad", out.eps_rad);
+    out.weight = extra.value("w_heading", out.weight);
   }
   return out;
 }
@@ -439,6 +441,15 @@ sim::PolicyFactory model_policy(const std::string& model_dir, std::optional<doub
 
 double model_sle(const std::string& model_dir) {
   return modelio::load_model(model_dir).info.sle_m;
+}
+
+void GoalHeadings::apply(sim::EnvConfig& env, double fraction_drawn) const {
+  env.mdp.observe_heading = fraction > 0;
+  if (fraction <= 0) return;
+  env.mdp.eps_heading_rad = eps_rad;
+  env.mdp.w_heading = weight;
+  env.goal_heading_fraction = fraction_drawn;
+  env.goal_heading_spread_rad = spread_rad;
 }
 
 GoalHeadings model_goal_headings(const std::string& model_dir) {

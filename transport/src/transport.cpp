@@ -90,6 +90,15 @@ void show_route_ahead(sim::PushEnv& env, const std::vector<Vec2>& subgoals,
   env.set_turn_ahead(turn);
 }
 
+/// For a model of goal headings, a sub-goal with a heading is reached only with the pallet's axis
+/// as its MDP counts it reached (MdpConfig::eps_heading_rad); for any other policy, or without
+/// a heading, this holds.
+bool lined_up(const sim::PushEnv& env) {
+  const sim::MdpConfig& m = env.config().mdp;
+  return !m.observe_heading ||
+         !(sim::axis_error(env.world().pallet().theta, env.goal_heading()) >= m.eps_heading_rad);
+}
+
 /// Where the pallet is in the current leg, and whether it is stalled.
 struct LegWatch {
   int steps = 0;
@@ -191,7 +200,7 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
     after_step();
     const Vec2 pallet = env.world().pallet().p;
     const double d = distance(pallet, rec.subgoals[k]);
-    if (d < env.config().mdp.eps_success_m ||
+    if ((d < env.config().mdp.eps_success_m && lined_up(env)) ||
         subgoal_passed(rec.subgoals, k, from, pallet, config.pass_radius_m) ||
         (pursuing && on_next_leg(rec.subgoals, k, from, pallet))) {
       // Algorithm 5, lines 7–10: the next sub-goal, or done.

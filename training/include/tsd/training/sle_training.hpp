@@ -138,12 +138,17 @@ sim::PolicyFactory model_policy(const std::string& model_dir,
 
 /// The SLE side a model directory was trained in, m (0 for an end-to-end model).
 double model_sle(const std::string& model_dir);
-/// The goal headings a model was trained on (model.json "goal_heading" and
-/// "goal_heading_spread_rad"): a share of 0 for a model of the paper's observation; above 0 the
-/// model needs sim::MdpConfig::observe_heading.
+/// The goal headings a model was trained on (model.json "goal_heading", "goal_heading_spread_rad",
+/// "eps_heading_rad", "w_heading"): a share of 0 for a model of the paper's observation; above 0
+/// the model needs sim::MdpConfig::observe_heading.
 struct GoalHeadings {
   double fraction = 0.0;
   double spread_rad = sim::EnvConfig{}.goal_heading_spread_rad;  ///< rad
+  double eps_rad = sim::MdpConfig{}.eps_heading_rad;             ///< rad
+  double weight = sim::MdpConfig{}.w_heading;                    ///< per rad
+  /// Gives `env` these headings: observed (when the share is above 0), reached within eps_rad,
+  /// and drawn for `fraction` of the goals (transport gives 0: its route's headings).
+  void apply(sim::EnvConfig& env, double fraction_drawn) const;
 };
 GoalHeadings model_goal_headings(const std::string& model_dir);
 /// The world a model directory was trained in (model.json "world"; the defaults for a model
