@@ -220,8 +220,13 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   // The coin has a generator of its own: an episode in the arena is the paper's episode of the
   // same seed, with or without courses.
   std::mt19937_64 coin(seed ^ 0xC0'1D'C0'1DULL);
+  // A generator of its own for a goal's heading: the placement is the same with or without.
+  std::mt19937_64 heading_rng(seed ^ 0x4EAD'1E6ULL);
   if (courses_ && uniform(coin, 0.0, 1.0) < config_.course_fraction) {
     const EpisodeStart start = start_on_course(rng);
+    if (config_.goal_heading_fraction > 0) {
+      goal_heading_ = draw_heading(heading_rng, start.pallet.p, goal_);
+    }
     return begin(start);
   }
   use_arena();
@@ -241,8 +246,6 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
     throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
   }
   if (config_.goal_heading_fraction > 0) {
-    // A generator of its own: the placement is the same with or without headings.
-    std::mt19937_64 heading_rng(seed ^ 0x4EAD'1E6ULL);
     goal_heading_ = draw_heading(heading_rng, start->pallet.p, goal_);
   }
   std::vector<float> obs = reset_to(*start);
@@ -416,8 +419,13 @@ StepOutcome PushEnv::step(std::size_t action) {
   if (next_leg) {
     const Vec2 from = leg_from_;
     leg_from_ = o1.p;
-    out.observation =
-        set_goal(course_ != nullptr ? course_->route[++course_goal_] : next_goal(from));
+    if (course_ == nullptr) {
+      out.observation = set_goal(next_goal(from));
+      return out;
+    }
+    const Vec2 next = course_->route[++course_goal_];
+    if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(chain_rng_, goal_, next);
+    out.observation = set_goal(next);
     return out;
   }
   out.observation = stacked();
@@ -462,7 +470,7 @@ std::vector<double> PushEnv::achieved_goal(std::span<const double> state) const 
 }
 
 bool PushEnv::reached(std::span<const double> state, std::span<const double> goal) const {
-  const double e = axis_error(state[7], heading_of(goal));
+  const double e = config_.mdp.observe_heading ? axis_error(state[7], heading_of(goal)) : NAN;
   return distance(Vec2{state[3], state[4]}, goal_of(goal)) < config_.mdp.eps_success_m &&
          !(e >= config_.mdp.eps_heading_rad);
 }
