@@ -33,6 +33,10 @@ void SimConfig::validate() const {
                 fmt::format("velocity and position iterations must be ≥ 1, got {} and {}",
                             velocity_iterations, position_iterations));
   }
+  if (pallet_friction_grid < 1 || pallet_friction_grid > 10) {
+    throw Error(ErrorKind::kUsage, "friction_grid",
+                fmt::format("must be in [1, 10], got {}", pallet_friction_grid));
+  }
   if (!(restitution >= 0 && restitution <= 1)) {
     throw Error(ErrorKind::kUsage, "restitution",
                 fmt::format("must be in [0, 1], got {}", restitution));

@@ -38,6 +38,7 @@ const Field kFields[] = {
     {"object", "width_m", &SimConfig::pallet_width_m},
     {"object", "mass_kg", &SimConfig::pallet_mass_kg},
     {"object", "ground_friction", &SimConfig::pallet_ground_friction},
+    {"object", "friction_grid", &SimConfig::pallet_friction_grid},
     {"contacts", "robot_object_friction", &SimConfig::robot_pallet_friction},
     {"contacts", "wall_friction", &SimConfig::wall_friction},
     {"contacts", "restitution", &SimConfig::restitution},

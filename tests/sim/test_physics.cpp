@@ -123,3 +123,25 @@ TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
   EXPECT_LT(again, -0.03);
   EXPECT_GT(w.pallet().p.x, 0.3);  // it slid on all the while
 }
+
+// With friction over a grid of points (SimConfig::pallet_friction_grid, ours) the floor's force
+// and moment share one limit, as friction over a patch does: the same push near the corner
+// turns the pallet while it slides as well.
+TEST(Physics, WithFrictionOverAGridAPushNearTheCornerTurnsASlidingPallet) {
+  SimConfig c;
+  c.pallet_friction_grid = 3;
+  PushWorld w(c, kRoom, Pose{{-0.75, 0.35}, 0}, Pose{{0, 0}, 0});
+  auto push = [&](int steps) {
+    const double from = w.pallet().theta;
+    for (int i = 0; i < steps; ++i) w.step(0.3, 0);
+    return wrap_angle(w.pallet().theta - from);
+  };
+  push(4);
+  const double sliding = push(4);
+  EXPECT_LT(sliding, -0.03);
+  // At rest it stays put: the points hold it as the one joint does.
+  for (int i = 0; i < 3; ++i) w.step(-0.3, 0);
+  const Pose stopped = w.pallet();
+  for (int i = 0; i < 10; ++i) w.step(0, 0);
+  EXPECT_LT(distance(w.pallet().p, stopped.p), 0.01);
+}

@@ -33,10 +33,12 @@ TEST(WorldFile, WritesAndReadsBackEveryField) {
   c.robot_length_m = 0.4;
   c.substeps = 20;
   c.gravity_mps2 = 9.8;
+  c.pallet_friction_grid = 3;
   const SimConfig back = world_from_json(world_json(c), "x");
   EXPECT_TRUE(world_differences(c, back).empty());
   EXPECT_EQ(back.pallet_mass_kg, 30.0);
   EXPECT_EQ(back.substeps, 20);
+  EXPECT_EQ(back.pallet_friction_grid, 3);
 }
 
 TEST(WorldFile, OmittedFieldsKeepTheirDefaults) {

@@ -30,6 +30,12 @@ struct SimConfig {
   double pallet_width_m = 0.8;          ///< m, along its local y
   double pallet_mass_kg = 15.0;         ///< kg (a plastic pallet)
   double pallet_ground_friction = 0.3;  ///< μ between pallet and floor (quasi-static sliding)
+  /// How the floor holds the pallet back. 1: one Box2D friction joint at its centre, the force
+  /// and the moment limited each on its own (μ·N, μ·N·r̄), so a sliding pallet turns only under a
+  /// moment above μ·N·r̄. n ≥ 2 (ours): Coulomb friction at n × n points over its footprint (the
+  /// cells' centres, μ·N/n² each, no moment of their own), so that force and moment share the
+  /// limit as friction over a patch does.
+  int pallet_friction_grid = 1;
 
   // Contacts.
   double robot_pallet_friction = 0.5;  ///< μ, robot bumper on pallet
