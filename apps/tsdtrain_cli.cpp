@@ -78,8 +78,7 @@ void check_train_flags(const TrainArgs& a) {
     throw Error(ErrorKind::kUsage, "--resume",
                 "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
                 "--map, --world, --preset, --max-units, --set, --goal-chain, --goal-heading, "
-                "--start-gap, "
-                "--courses, --init or --eval with it");
+                "--start-gap, --courses, --init or --eval with it");
   }
   if (a.resume.empty() && a.end_to_end != !a.map_path.empty()) {
     throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");

@@ -241,8 +241,8 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   if (env->config().mdp.observe_heading) {
     info.observation =
         "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
-        "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), h, h cos/sin 2(goal "
-        "heading - pallet axis)], h 1 for a goal with a heading, 0 (and its terms 0) without";
+        "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
+        "heading - pallet axis)] for a goal with a heading, all 5 of them 0 without";
   }
   info.extra_json = fmt::format(
       R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
