@@ -142,6 +142,7 @@ LoadedModel load_model(const std::string& dir) {
       }
     }
     info.commit = meta.value("commit", "");
+    info.observation = meta.value("observation", "");
     info.act_epsilon = meta.value("act_epsilon", 0.0);
     if (!(info.act_epsilon >= 0.0 && info.act_epsilon <= 1.0)) {
       corrupt(meta_path, "act_epsilon must be in [0, 1]");

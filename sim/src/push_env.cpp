@@ -220,12 +220,12 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   // The coin has a generator of its own: an episode in the arena is the paper's episode of the
   // same seed, with or without courses.
   std::mt19937_64 coin(seed ^ 0xC0'1D'C0'1DULL);
-  // A generator of its own for a goal's heading: the placement is the same with or without.
-  std::mt19937_64 heading_rng(seed ^ 0x4EAD'1E6ULL);
+  // Goals' headings have a generator of their own: the episodes are the same with or without.
+  heading_rng_.seed(seed ^ 0x4EAD'1E6ULL);
   if (courses_ && uniform(coin, 0.0, 1.0) < config_.course_fraction) {
     const EpisodeStart start = start_on_course(rng);
     if (config_.goal_heading_fraction > 0) {
-      goal_heading_ = draw_heading(heading_rng, start.pallet.p, goal_);
+      goal_heading_ = draw_heading(start.pallet.p, goal_);
     }
     return begin(start);
   }
@@ -246,7 +246,7 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
     throw Error(ErrorKind::kUsage, "", "no room to place the robot and the pallet in this arena");
   }
   if (config_.goal_heading_fraction > 0) {
-    goal_heading_ = draw_heading(heading_rng, start->pallet.p, goal_);
+    goal_heading_ = draw_heading(start->pallet.p, goal_);
   }
   std::vector<float> obs = reset_to(*start);
   chain_rng_.seed(seed ^ 0xC4A1'4C4A'1ULL);
@@ -276,17 +276,19 @@ Vec2 PushEnv::next_goal(Vec2 from) {
     g = goal_ + r * heading(a);
     if (g.x > bounds_.min.x + inset && g.x < bounds_.max.x - inset && g.y > bounds_.min.y + inset &&
         g.y < bounds_.max.y - inset && detail::inside(walls_, g)) {
-      if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(chain_rng_, goal_, g);
+      if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(goal_, g);
       return g;
     }
   }
-  return first_goal_;  // an arena too small for any leg: back to the start's goal
+  // An arena too small for any leg: back to the start's goal.
+  if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(goal_, first_goal_);
+  return first_goal_;
 }
 
-double PushEnv::draw_heading(std::mt19937_64& rng, Vec2 from, Vec2 goal) const {
-  const double coin = uniform(rng, 0.0, 1.0);
+double PushEnv::draw_heading(Vec2 from, Vec2 goal) {
+  const double coin = uniform(heading_rng_, 0.0, 1.0);
   const double spread = config_.goal_heading_spread_rad;
-  const double turn = uniform(rng, -spread, spread);
+  const double turn = uniform(heading_rng_, -spread, spread);
   if (!(coin < config_.goal_heading_fraction)) return NAN;
   const Vec2 d = goal - from;
   const double along = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : 0.0;
@@ -424,7 +426,7 @@ StepOutcome PushEnv::step(std::size_t action) {
       return out;
     }
     const Vec2 next = course_->route[++course_goal_];
-    if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(chain_rng_, goal_, next);
+    if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(goal_, next);
     out.observation = set_goal(next);
     return out;
   }

@@ -163,6 +163,8 @@ TEST(Checkpoint, RecordNumbersAreRangeChecked) {
       {R"("goal_chain": 2, "courses": {"count": 3, "fraction": 0.5, "min_legs": 0, "max_legs": 0,
           "min_width_m": 2, "max_width_m": 3, "lmax_m": 2, "turn_room_m": 0})",
        "corrupt: course legs"},
+      {R"("goal_chain": 2, "goal_heading": 1.5, "goal_heading_spread_rad": 0.5)",
+       "corrupt: goal_heading"},
   };
   for (const auto& [field, message] : bad) {
     std::string text = good;
@@ -218,5 +220,21 @@ TEST(SleTraining, AModelOfGoalHeadingsRecordsThemAndLoads) {
   const sim::Policy policy = training::model_policy(dir)(0, 1);
   EXPECT_LT(policy(*env, obs), sim::kActionCount);
   EXPECT_EQ(training::model_goal_headings(TSD_MODELS_DIR "/sle6").fraction, 0.0);
+  // A model.json whose headings are out of range or mistyped is refused as invalid data.
+  for (const char* bad : {R"("goal_heading": 1.5)", R"("goal_heading": "half")",
+                          R"("eps_heading_rad": 0)"}) {
+    std::string edited = meta;
+    const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+    const auto at = edited.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    edited.replace(at, edited.find_first_of(",\n}", at) - at, bad);
+    write_file_atomic(dir + "/model.json", edited);
+    try {
+      (void)training::model_goal_headings(dir);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidData) << bad;
+    }
+  }
   std::filesystem::remove_all(dir);
 }

@@ -108,6 +108,22 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
 
 }  // namespace
 
+namespace {
+
+/// Throws Error(kUsage) naming the field when the headings are out of their ranges.
+void check_goal_headings(double fraction, double spread_rad) {
+  if (!(fraction >= 0 && fraction <= 1)) {
+    throw Error(ErrorKind::kUsage, "goal_heading",
+                fmt::format("must be in [0, 1], got {}", fraction));
+  }
+  if (!(spread_rad >= 0 && spread_rad <= 1.5708)) {
+    throw Error(ErrorKind::kUsage, "goal_heading_spread_rad",
+                fmt::format("must be in [0, 1.5708], got {}", spread_rad));
+  }
+}
+
+}  // namespace
+
 learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
@@ -362,6 +378,7 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
   // What a run checks of its flags, checked here as the record's: a bad value is corrupt data.
   try {
     if (req.courses.count > 0) req.courses.validate();
+    check_goal_headings(req.goal_heading, req.goal_heading_spread_rad);
     (void)resolved_config(req);
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kUsage) throw;
@@ -398,14 +415,28 @@ SleTrainingOutcome resume_training(
 
 namespace {
 
-GoalHeadings goal_headings_of(const modelio::LoadedModel& model) {
+/// The model's goal headings; Error(kInvalidData, naming model.json) when they are mistyped or
+/// out of range.
+GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::string& model_dir) {
   const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
   GoalHeadings out;
-  if (extra.contains("goal_heading")) {
+  if (!extra.contains("goal_heading")) return out;
+  const std::string source = (std::filesystem::path(model_dir) / "model.json").string();
+  try {
     out.fraction = extra.at("goal_heading").get<double>();
     out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
     out.eps_rad = extra.value("eps_heading_rad", out.eps_rad);
     out.weight = extra.value("w_heading", out.weight);
+    check_goal_headings(out.fraction, out.spread_rad);
+    if (!(out.eps_rad > 0) || !(out.weight >= 0) || !std::isfinite(out.weight)) {
+      throw Error(ErrorKind::kUsage, "eps_heading_rad",
+                  "and w_heading must be > 0 and ≥ 0 (finite)");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorKind::kInvalidData, source, std::string("mistyped goal heading: ") + e.what());
+  } catch (const Error& e) {
+    throw Error(ErrorKind::kInvalidData, source,
+                fmt::format("invalid model: {} {}", e.subject(), e.what()));
   }
   return out;
 }
@@ -415,7 +446,7 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model) {
 /// answers its eight actions (eq. 4).
 void check_fits_the_mdp(const modelio::LoadedModel& model, const std::string& model_dir) {
   sim::MdpConfig mdp;
-  mdp.observe_heading = goal_headings_of(model).fraction > 0;
+  mdp.observe_heading = goal_headings_of(model, model_dir).fraction > 0;
   const std::size_t frame = sim::frame_size(mdp);
   const auto inputs = static_cast<std::size_t>(model.net.shape().inputs);
   const auto outputs = static_cast<std::size_t>(model.net.shape().outputs);
@@ -453,7 +484,7 @@ void GoalHeadings::apply(sim::EnvConfig& env, double fraction_drawn) const {
 }
 
 GoalHeadings model_goal_headings(const std::string& model_dir) {
-  return goal_headings_of(modelio::load_model(model_dir));
+  return goal_headings_of(modelio::load_model(model_dir), model_dir);
 }
 
 double model_act_epsilon(const std::string& model_dir) {

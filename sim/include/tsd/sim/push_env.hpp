@@ -158,8 +158,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// The chain's next goal after goal_ (the last leg ran from `from`).
   Vec2 next_goal(Vec2 from);
   /// A heading for a training goal at `goal` on a leg from `from` (goal_heading_fraction of
-  /// them), or NaN.
-  double draw_heading(std::mt19937_64& rng, Vec2 from, Vec2 goal) const;
+  /// them), or NaN; from heading_rng_.
+  double draw_heading(Vec2 from, Vec2 goal);
   /// One frame of the observation (eq. 2, and heading_features with observe_heading).
   void push_frame(Pose robot, Pose pallet);
   /// Recomputes every stacked frame from the remembered poses (after the goal changed).
@@ -187,6 +187,7 @@ class PushEnv : public Environment, public GoalEnvironment {
   int goals_left_ = 1;                   ///< of the chain, this one included
   Vec2 leg_from_;                        ///< where the pallet was when this leg began
   std::mt19937_64 chain_rng_;            ///< the chain's goals, seeded by the episode
+  std::mt19937_64 heading_rng_;          ///< the goals' headings, seeded by the episode
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;
