@@ -38,6 +38,17 @@ std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
 
 }  // namespace
 
+void validate_goal_headings(double fraction, double spread_rad) {
+  if (!(fraction >= 0 && fraction <= 1)) {
+    throw Error(ErrorKind::kUsage, "goal_heading_fraction",
+                fmt::format("must be in [0, 1], got {}", fraction));
+  }
+  if (!(spread_rad >= 0 && spread_rad <= kPi / 2 + 1e-3)) {
+    throw Error(ErrorKind::kUsage, "goal_heading_spread_rad",
+                fmt::format("must be in [0, π/2], got {}", spread_rad));
+  }
+}
+
 PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bool random_pallet,
                  Vec2 pallet_start)
     : config_(config),
@@ -48,15 +59,7 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
       pallet_start_(pallet_start) {
   config_.sim.validate();
   config_.mdp.validate();
-  if (!(config_.goal_heading_fraction >= 0 && config_.goal_heading_fraction <= 1)) {
-    throw Error(ErrorKind::kUsage, "goal_heading_fraction",
-                fmt::format("must be in [0, 1], got {}", config_.goal_heading_fraction));
-  }
-  if (!(config_.goal_heading_spread_rad >= 0 &&
-        config_.goal_heading_spread_rad <= kPi / 2 + 1e-3)) {
-    throw Error(ErrorKind::kUsage, "goal_heading_spread_rad",
-                fmt::format("must be in [0, π/2], got {}", config_.goal_heading_spread_rad));
-  }
+  validate_goal_headings(config_.goal_heading_fraction, config_.goal_heading_spread_rad);
   if (config_.goal_chain < 1) {
     throw Error(ErrorKind::kUsage, "goal_chain",
                 fmt::format("must be ≥ 1, got {}", config_.goal_chain));
@@ -295,19 +298,26 @@ double PushEnv::draw_heading(Vec2 from, Vec2 goal) {
   return wrap_angle(2 * (along + turn)) / 2;  // modulo π, in [−π/2, π/2]
 }
 
-void PushEnv::push_frame(Pose robot, Pose pallet) {
-  const auto f = frame_observation(robot, pallet.p, goal_);
-  std::vector<float> frame(f.begin(), f.end());
+PushEnv::Frame PushEnv::frame_of(Pose robot, Pose pallet, Vec2 goal, double goal_heading) const {
+  Frame out{};
+  const auto f = frame_observation(robot, pallet.p, goal);
+  std::copy(f.begin(), f.end(), out.begin());
   if (config_.mdp.observe_heading) {
-    const auto h = heading_features(robot, pallet.theta, goal_heading_);
-    frame.insert(frame.end(), h.begin(), h.end());
+    const auto h = heading_features(robot, pallet.theta, goal_heading);
+    std::copy(h.begin(), h.end(), out.begin() + f.size());
   }
-  frames_.push_back(std::move(frame));
+  return out;
+}
+
+double PushEnv::observed_heading() const {
+  return config_.mdp.observe_heading ? goal_heading_ : NAN;
 }
 
 void PushEnv::refresh_frames() {
   frames_.clear();
-  for (const auto& [robot, pallet] : history_) push_frame(robot, pallet);
+  for (const auto& [robot, pallet] : history_) {
+    frames_.push_back(frame_of(robot, pallet, goal_, goal_heading_));
+  }
 }
 
 std::vector<float> PushEnv::set_goal_heading(double heading_rad) {
@@ -353,7 +363,8 @@ std::vector<float> PushEnv::set_goal(Vec2 goal) {
 std::vector<float> PushEnv::stacked() const {
   std::vector<float> out;
   out.reserve(observation_size());
-  for (const auto& f : frames_) out.insert(out.end(), f.begin(), f.end());
+  const auto n = static_cast<std::ptrdiff_t>(frame_size(config_.mdp));
+  for (const Frame& f : frames_) out.insert(out.end(), f.begin(), f.begin() + n);
   return out;
 }
 
@@ -385,7 +396,7 @@ StepOutcome PushEnv::step(std::size_t action) {
   robot_travel_ += distance(r0.p, r1.p);
 
   frames_.pop_front();
-  push_frame(r1, o1);
+  frames_.push_back(frame_of(r1, o1, goal_, goal_heading_));
   history_.pop_front();
   history_.emplace_back(r1, o1);
 
@@ -396,10 +407,9 @@ StepOutcome PushEnv::step(std::size_t action) {
       m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
   object_near_ = object_near;
   robot_near_ = robot_near;
-  const bool headed = m.observe_heading && std::isfinite(goal_heading_);
+  const double h = observed_heading();
   const StepReward r = step_reward(r0.p, o0.p, r1.p, o1.p, goal_, object_near, robot_near, m,
-                                   headed ? axis_error(o0.theta, goal_heading_) : NAN,
-                                   headed ? axis_error(o1.theta, goal_heading_) : NAN);
+                                   axis_error(o0.theta, h), axis_error(o1.theta, h));
   out.reward = r.reward;
   bool next_leg = false;
   if (r.reached) {
@@ -437,7 +447,6 @@ StepOutcome PushEnv::step(std::size_t action) {
 std::vector<double> PushEnv::state() const {
   const Pose r = world_->robot();
   const Pose o = world_->pallet();
-  const bool headed = config_.mdp.observe_heading && std::isfinite(goal_heading_);
   return {r.p.x,
           r.p.y,
           r.theta,
@@ -446,7 +455,7 @@ std::vector<double> PushEnv::state() const {
           object_near_ ? 1.0 : 0.0,
           robot_near_ ? 1.0 : 0.0,
           o.theta,
-          headed ? goal_heading_ : NAN};
+          observed_heading()};
 }
 
 namespace {
@@ -484,13 +493,10 @@ std::vector<float> PushEnv::observe(std::span<const std::vector<double>> states,
   out.reserve(observation_size());
   for (std::size_t k = 0; k < frames; ++k) {
     const std::size_t i = t + k + 1 >= frames ? t + k + 1 - frames : 0;
-    const Pose robot = robot_of(states[i]);
-    const auto f = frame_observation(robot, pallet_of(states[i]), goal_of(goal));
-    out.insert(out.end(), f.begin(), f.end());
-    if (config_.mdp.observe_heading) {
-      const auto h = heading_features(robot, states[i][7], heading_of(goal));
-      out.insert(out.end(), h.begin(), h.end());
-    }
+    const Frame f = frame_of(robot_of(states[i]), {pallet_of(states[i]), states[i][7]},
+                             goal_of(goal), heading_of(goal));
+    out.insert(out.end(), f.begin(),
+               f.begin() + static_cast<std::ptrdiff_t>(frame_size(config_.mdp)));
   }
   return out;
 }

@@ -317,12 +317,12 @@ std::size_t ScriptedPusher::act(Pose robot, Pose pallet, Vec2 goal, double goal_
     } else if (steps_ - corner_window_->since >= config_.align_restart_steps) {
       const bool turned = std::abs(wrap_angle(pallet.theta - corner_window_->from_rad)) >=
                           config_.align_restart_rad;
-      corner_window_ = CornerWindow{steps_, pallet.theta};
       if (!turned) {
         corner_window_.reset();
         backoff_until_ = steps_ + config_.align_restart_back_steps;
         return kB;
       }
+      corner_window_ = CornerWindow{steps_, pallet.theta};
     }
   } else {
     corner_window_.reset();

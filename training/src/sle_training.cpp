@@ -108,22 +108,6 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
 
 }  // namespace
 
-namespace {
-
-/// Throws Error(kUsage) naming the field when the headings are out of their ranges.
-void check_goal_headings(double fraction, double spread_rad) {
-  if (!(fraction >= 0 && fraction <= 1)) {
-    throw Error(ErrorKind::kUsage, "goal_heading",
-                fmt::format("must be in [0, 1], got {}", fraction));
-  }
-  if (!(spread_rad >= 0 && spread_rad <= 1.5708)) {
-    throw Error(ErrorKind::kUsage, "goal_heading_spread_rad",
-                fmt::format("must be in [0, 1.5708], got {}", spread_rad));
-  }
-}
-
-}  // namespace
-
 learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
   learning::TrainConfig config = learning::preset_named(request.preset);
   if (request.max_units > 0) config.max_units = request.max_units;
@@ -378,7 +362,7 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
   // What a run checks of its flags, checked here as the record's: a bad value is corrupt data.
   try {
     if (req.courses.count > 0) req.courses.validate();
-    check_goal_headings(req.goal_heading, req.goal_heading_spread_rad);
+    sim::validate_goal_headings(req.goal_heading, req.goal_heading_spread_rad);
     (void)resolved_config(req);
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kUsage) throw;
@@ -427,11 +411,12 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
     out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
     out.eps_rad = extra.value("eps_heading_rad", out.eps_rad);
     out.weight = extra.value("w_heading", out.weight);
-    check_goal_headings(out.fraction, out.spread_rad);
-    if (!(out.eps_rad > 0) || !(out.weight >= 0) || !std::isfinite(out.weight)) {
-      throw Error(ErrorKind::kUsage, "eps_heading_rad",
-                  "and w_heading must be > 0 and ≥ 0 (finite)");
-    }
+    sim::validate_goal_headings(out.fraction, out.spread_rad);
+    sim::MdpConfig mdp;  // its own checks of the tolerance and the weight
+    mdp.observe_heading = true;
+    mdp.eps_heading_rad = out.eps_rad;
+    mdp.w_heading = out.weight;
+    mdp.validate();
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, source, std::string("mistyped goal heading: ") + e.what());
   } catch (const Error& e) {

@@ -60,6 +60,10 @@ struct Course {
   std::vector<Vec2> route;  ///< the start, then every sub-goal, m (at least two points)
 };
 
+/// Throws Error(kUsage) naming the field unless the share of goals with a heading is in [0, 1]
+/// and their spread in [0, π/2] rad (EnvConfig::goal_heading_fraction, goal_heading_spread_rad).
+void validate_goal_headings(double fraction, double spread_rad);
+
 /// An episode's start: the robot's and the pallet's poses.
 struct EpisodeStart {
   Pose robot;
@@ -160,8 +164,12 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// A heading for a training goal at `goal` on a leg from `from` (goal_heading_fraction of
   /// them), or NaN; from heading_rng_.
   double draw_heading(Vec2 from, Vec2 goal);
-  /// One frame of the observation (eq. 2, and heading_features with observe_heading).
-  void push_frame(Pose robot, Pose pallet);
+  /// One frame of the observation: eq. (2), and heading_features after it with observe_heading
+  /// (its first frame_size values).
+  using Frame = std::array<float, 11>;
+  Frame frame_of(Pose robot, Pose pallet, Vec2 goal, double goal_heading) const;
+  /// The goal's heading as the MDP sees it: NaN unless it observes headings.
+  double observed_heading() const;
   /// Recomputes every stacked frame from the remembered poses (after the goal changed).
   void refresh_frames();
   std::vector<float> stacked() const;
@@ -191,7 +199,7 @@ class PushEnv : public Environment, public GoalEnvironment {
   bool random_pallet_;
   Vec2 pallet_start_;
   std::unique_ptr<PushWorld> world_;
-  std::deque<std::vector<float>> frames_;
+  std::deque<Frame> frames_;
   std::deque<std::pair<Pose, Pose>> history_;  ///< robot and pallet pose of each frame
   int steps_ = 0;
   bool object_near_ = false;  ///< the last step's wall terms
