@@ -130,6 +130,15 @@ SimConfig world_from_json(const std::string& text, const std::string& where) {
   return c;
 }
 
+SimConfig recorded_world_from_json(const std::string& text, const std::string& where) {
+  SimConfig c = world_from_json(text, where);
+  const json j = json::parse(text);
+  if (!j.contains("object") || !j.at("object").contains("friction_grid")) {
+    c.pallet_friction_grid = SimConfig::kFrictionGridBefore;
+  }
+  return c;
+}
+
 SimConfig read_world_file(const std::string& path) {
   return world_from_json(read_file(path, std::uint64_t{1} << 20), path);
 }

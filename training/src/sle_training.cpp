@@ -346,7 +346,11 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
       req.init_model = j.at("init_model").get<std::string>();
       if (j.contains("init")) req.init_record = j.at("init").dump();
     }
-    if (j.contains("world")) req.world = sim::world_from_json(j.at("world").dump(), source);
+    if (j.contains("world")) {
+      req.world = sim::recorded_world_from_json(j.at("world").dump(), source);
+    } else {  // made before world files, on the friction joint
+      req.world.pallet_friction_grid = sim::SimConfig::kFrictionGridBefore;
+    }
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");
       const std::string map_path = e.at("map").get<std::string>();
@@ -479,9 +483,13 @@ double model_act_epsilon(const std::string& model_dir) {
 sim::SimConfig model_world(const std::string& model_dir) {
   const modelio::LoadedModel model = modelio::load_model(model_dir);
   const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
-  if (!extra.contains("world")) return sim::SimConfig{};
-  return sim::world_from_json(extra.at("world").dump(),
-                              (std::filesystem::path(model_dir) / "model.json").string());
+  if (!extra.contains("world")) {  // made before world files, on the friction joint
+    sim::SimConfig joint;
+    joint.pallet_friction_grid = sim::SimConfig::kFrictionGridBefore;
+    return joint;
+  }
+  return sim::recorded_world_from_json(extra.at("world").dump(),
+                                       (std::filesystem::path(model_dir) / "model.json").string());
 }
 
 std::optional<std::string> world_warning(const std::string& model_dir,

@@ -36,7 +36,9 @@ struct ScriptedPusherConfig {
   double aim_ahead_m = 1.0;       ///< m, it steers at a point this far ahead of the pallet's centre
   double push_lateral_m = 0.2;    ///< m, largest sideways offset from the push line to keep pushing
   double push_heading_rad = 0.6;  ///< rad, largest heading error to keep pushing
-  double straight_rad = 0.08;     ///< rad, heading error below which it drives straight
+  /// rad, heading error below which it drives straight (on a floor that lets the pallet turn,
+  /// the pallet follows the robot's heading: 0.08 steered it past a 1.0 m door's jambs)
+  double straight_rad = 0.03;
   double turn_in_place_rad = 0.6;  ///< rad, heading error above which it turns in place
   /// Steps over which a push must bring the pallet push_progress_m nearer the goal; otherwise
   /// it stops, backs off and lines up again (a push off the pallet's centre turns it in circles).
@@ -47,9 +49,11 @@ struct ScriptedPusherConfig {
   double align_lookahead_m = 0.8;
   double align_steer_rad = 0.45;  ///< rad, the most a push along the axis steers off it
   /// rad: the pallet is turned (pushed on a long face near an end) once its axis is this far
-  /// off the goal's heading, until it is within align_done_rad
-  double align_start_rad = 0.06;
-  double align_done_rad = 0.02;  ///< rad
+  /// off the goal's heading, until it is within align_done_rad; within align_start_rad the pushes
+  /// along the axis steer it (on friction over a grid a turn from the side overshoots a tighter
+  /// band, and the robot circled the pallet pushing it back and forth)
+  double align_start_rad = 0.2;
+  double align_done_rad = 0.08;  ///< rad
   double align_end_frac = 0.75;  ///< of the half length: where on a long face it pushes to turn
   /// rad: where it has no room to turn the pallet from the side and its axis is more than this
   /// off, it pushes the trailing face align_pivot_offset_m off the axis (the walls hold it); a
@@ -63,9 +67,9 @@ struct ScriptedPusherConfig {
   /// A push on the corner that has turned the pallet less than align_restart_rad (either way)
   /// after align_restart_steps control steps (from the step it began, the robot's last few
   /// centimetres to the pallet included) is broken off: the robot backs off
-  /// align_restart_back_steps and pushes again. The floor holds a pallet's turning apart from its
-  /// sliding (PushWorld's friction joint limits force and moment each on its own), so a push
-  /// whose contact is nearer the axis than the footprint's mean radius (0.39 m for the
+  /// align_restart_back_steps and pushes again. On the friction joint (friction_grid 1) the floor
+  /// holds a pallet's turning apart from its sliding (force and moment limited each on its own),
+  /// so a push whose contact is nearer the axis than the footprint's mean radius (0.39 m for the
   /// 1.2 × 0.8 m pallet, whose face reaches 0.4 m off its axis) turns a sliding pallet only while
   /// it sets it moving, pushing harder than the floor holds it back.
   long align_restart_steps = 10;      ///< control steps (0.2 s)

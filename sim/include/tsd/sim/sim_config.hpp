@@ -25,17 +25,21 @@ struct SimConfig {
   double turn_gain = 0.65;          ///< N·m/(rad/s), proportional gain of the turn-rate controller
   double turn_integral_gain = 6.5;  ///< N·m/(rad/s·s), its integral gain
 
+  /// pallet_friction_grid of a world recorded before the field existed (model.json, checkpoint).
+  static constexpr int kFrictionGridBefore = 1;
+
   // Pallet.
   double pallet_length_m = 1.2;         ///< m, along its local x
   double pallet_width_m = 0.8;          ///< m, along its local y
   double pallet_mass_kg = 15.0;         ///< kg (a plastic pallet)
   double pallet_ground_friction = 0.3;  ///< μ between pallet and floor (quasi-static sliding)
-  /// How the floor holds the pallet back. 1: one Box2D friction joint at its centre, the force
-  /// and the moment limited each on its own (μ·N, μ·N·r̄), so a sliding pallet turns only under a
-  /// moment above μ·N·r̄. n ≥ 2 (ours): Coulomb friction at n × n points over its footprint (the
-  /// cells' centres, μ·N/n² each, no moment of their own), so that force and moment share the
-  /// limit as friction over a patch does.
-  int pallet_friction_grid = 1;
+  /// How the floor holds the pallet back. n ≥ 2: Coulomb friction at n × n points over its
+  /// footprint (the cells' centres, μ·N/n² each, no moment of their own), so that force and
+  /// moment share the limit as friction over a patch does (3: a block pallet's nine feet; ODE's
+  /// box contacts in the paper's Gazebo are at its corners). 1: one Box2D friction joint at its
+  /// centre, the force and the moment limited each on its own (μ·N, μ·N·r̄), so a sliding pallet
+  /// turns only under a moment above μ·N·r̄ (the default until 2026-12-25, kFrictionGridBefore).
+  int pallet_friction_grid = 3;
 
   // Contacts.
   double robot_pallet_friction = 0.5;  ///< μ, robot bumper on pallet
