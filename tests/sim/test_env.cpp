@@ -152,39 +152,46 @@ TEST(ScriptedPusher, SolvesTheSixMetreSle) {
 // rarely does. (In the SLE, starts near the goal leave little room to line up.)
 TEST(ScriptedPusher, BringsThePalletInAtTheGoalsHeading) {
   auto env = PushEnv::sle(8, EnvConfig{});
+  // rad: the band within which its pushes along the axis steer it (align_start_rad)
+  const double kWithin = ScriptedPusherConfig{}.align_start_rad;
   auto lined_up = [&](double heading) {
     env->set_goal_heading(heading);
     const RolloutSummary s = run_episodes(*env, scripted_policy(), 40, 3, true);
     std::size_t within = 0;
     for (const EpisodeRecord& e : s.episodes) {
       const double off = wrap_angle(2 * (e.pallet_path.back().theta - 0.5)) / 2;
-      within += e.success && std::abs(off) < 0.1 ? 1 : 0;
+      within += e.success && std::abs(off) < kWithin ? 1 : 0;
     }
     return std::pair{s.successes, within};
   };
-  // (Measured: 36 reached, 31 of them within 0.1 rad; with no heading 40 and 0.)
+  // (Measured: 34 reached, all 34 within 0.2 rad; with no heading 40 and 5.)
   const auto [reached, aligned] = lined_up(0.5);
-  EXPECT_GE(reached, 32u);
-  EXPECT_GE(aligned, 28u);
+  EXPECT_GE(reached, 30u);
+  EXPECT_GE(aligned, 30u);
   const auto [reached_free, aligned_free] = lined_up(NAN);
   EXPECT_GE(reached_free, 36u);
-  EXPECT_LE(aligned_free, 8u);
+  EXPECT_LE(aligned_free, 12u);
 }
 
 // In a corridor about as wide as the pallet there is no room beside it, so the scripted pusher
-// turns it by pushes on its trailing corner; those turn a sliding pallet only as they set it
-// moving (Physics.APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving), so it breaks off
-// one that does not turn the pallet and pushes again. Held on, a pallet that starts pointing at
-// a wall slides on at a slant, its corner along the wall (as in the 1.3 m L, where it then
-// wedges in the corner).
+// turns it by pushes on its trailing corner. On the friction joint (friction_grid 1) those turn
+// a sliding pallet only as they set it moving
+// (Physics.APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving), so it breaks off one
+// that does not turn the pallet and pushes again; held on, a pallet that starts pointing at a
+// wall slides on at a slant, its corner along the wall (as in the 1.3 m L, where it then wedges
+// in the corner). (There with the pusher's tuning of then: lined up within 0.02 rad, pushes
+// along the axis steering only within 0.06 rad, straight within 0.08 rad.) On the default floor
+// (a grid) the push turns it while it slides: held on or not, it straightens.
 TEST(ScriptedPusher, StraightensAPalletSlantedInANarrowCorridor) {
   geometry::PolygonData corridor;
   corridor.outer = {{0, 0}, {12, 0}, {12, 1.3}, {0, 1.3}};
-  auto env = PushEnv::on_map(corridor, Vec2{10.5, 0.65}, Vec2{3.0, 0.65}, EnvConfig{});
-  env->set_goal_heading(0.0);
   // How far the pallet is off the corridor's axis 4 m on, on average over starts with its
   // leading end turned by `tilt` rad (towards the wall at y = 0 for tilt > 0).
-  auto mean_slant = [&](const ScriptedPusherConfig& config) {
+  auto mean_slant = [&](const SimConfig& sim, const ScriptedPusherConfig& config) {
+    EnvConfig ec;
+    ec.sim = sim;
+    auto env = PushEnv::on_map(corridor, Vec2{10.5, 0.65}, Vec2{3.0, 0.65}, ec);
+    env->set_goal_heading(0.0);
     const std::vector<double> tilts{-0.35, -0.32, -0.3, -0.25, -0.2, -0.1,
                                     0.1,   0.2,   0.25, 0.3,   0.32, 0.35};
     double sum = 0.0;
@@ -202,13 +209,26 @@ TEST(ScriptedPusher, StraightensAPalletSlantedInANarrowCorridor) {
     }
     return sum / static_cast<double>(tilts.size());
   };
+  ScriptedPusherConfig then;
+  then.align_start_rad = 0.06;
+  then.align_done_rad = 0.02;
+  then.straight_rad = 0.08;
+  ScriptedPusherConfig then_held = then;
+  then_held.align_restart_steps = 1'000'000;
   ScriptedPusherConfig held;
   held.align_restart_steps = 1'000'000;
-  const double restarted = mean_slant({});
-  const double slid = mean_slant(held);
-  // (Measured: 0.033 rad; held on, 0.070, over 0.1 rad in five of the twelve starts.)
+  SimConfig joint;
+  joint.pallet_friction_grid = 1;
+  const double restarted = mean_slant(joint, then);
+  const double slid = mean_slant(joint, then_held);
+  const double grid = mean_slant(SimConfig{}, {});
+  const double grid_held = mean_slant(SimConfig{}, held);
+  // (Measured: 0.033 rad; held on, 0.069, over 0.1 rad in five of the twelve starts; on the
+  // grid 0.018 either way.)
   EXPECT_LT(restarted, 0.045);
   EXPECT_GT(slid, 0.055);
+  EXPECT_LT(grid, 0.045);
+  EXPECT_LT(grid_held, 0.045);
 }
 
 TEST(Rollout, RandomActionsAtTheGivenRateSeededByTheEpisode) {

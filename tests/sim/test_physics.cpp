@@ -87,26 +87,36 @@ TEST(Physics, SameInputsSameTrajectory) {
 // versions: a Box2D update, a change of compiler flags or of the world's constants that moves
 // any pose by one bit fails here (as Box2D's own determinism test pins one). The digest was
 // printed by this test on Debian 12 (Box2D 2.4.1, GCC 12, x86-64, -ffp-contract=off); when a
-// change is meant, pin the new one and say why in its commit.
+// change is meant, pin the new one and say why in its commit. Both floors are pinned: the
+// default (friction over a 3 × 3 grid since 2026-12-25) and the friction joint before it.
 TEST(Physics, GoldenTrajectoryDigest) {
-  PushWorld w(SimConfig{}, kRoom, Pose{{-1.0, 0.2}, 0.1}, Pose{{0, 0}, 0.3});
-  std::string trace;
-  for (int i = 0; i < 400; ++i) {
-    w.step(i % 3 ? 0.3 : -0.3, i % 5 ? 0.5 : -1.0);
-    trace += fmt::format("{:a} {:a} {:a} {:a} {:a} {:a}\n", w.robot().p.x, w.robot().p.y,
-                         w.robot().theta, w.pallet().p.x, w.pallet().p.y, w.pallet().theta);
-  }
-  EXPECT_EQ(sha256_hex(trace), "408799cff92dbef4b98587fea284c572e93542cbf8a0bed9b3377f74be6b1e49")
-      << trace.substr(trace.size() - 200);
+  auto digest = [](const SimConfig& c) {
+    PushWorld w(c, kRoom, Pose{{-1.0, 0.2}, 0.1}, Pose{{0, 0}, 0.3});
+    std::string trace;
+    for (int i = 0; i < 400; ++i) {
+      w.step(i % 3 ? 0.3 : -0.3, i % 5 ? 0.5 : -1.0);
+      trace += fmt::format("{:a} {:a} {:a} {:a} {:a} {:a}\n", w.robot().p.x, w.robot().p.y,
+                           w.robot().theta, w.pallet().p.x, w.pallet().p.y, w.pallet().theta);
+    }
+    return sha256_hex(trace);
+  };
+  SimConfig joint;
+  joint.pallet_friction_grid = 1;
+  EXPECT_EQ(digest(SimConfig{}),
+            "64be6bac3a35d3987f42980aadb0ddaa1713d1c1d1c307e5d90462f87931ab43");
+  EXPECT_EQ(digest(joint), "408799cff92dbef4b98587fea284c572e93542cbf8a0bed9b3377f74be6b1e49");
 }
 
-// The floor limits the pallet's sliding and its turning each on its own (a friction joint): the
-// robot 0.35 m off the pallet's axis, its face on the outer 0.2 m of the pallet's (nearer the
-// axis than the footprint's mean radius, 0.39 m), turns it while it sets the pallet moving,
-// pushing harder than the floor holds it back, and not while it slides. So the scripted pusher
-// breaks off such a push that does not turn the pallet and pushes again.
+// On the friction joint (friction_grid 1, the default until 2026-12-25) the floor limits the
+// pallet's sliding and its turning each on its own: the robot 0.35 m off the pallet's axis, its
+// face on the outer 0.2 m of the pallet's (nearer the axis than the footprint's mean radius, 0.39
+// m), turns it while it sets the pallet moving, pushing harder than the floor holds it back, and
+// not while it slides. So the scripted pusher breaks off such a push that does not turn the pallet
+// and pushes again.
 TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
-  PushWorld w(SimConfig{}, kRoom, Pose{{-0.75, 0.35}, 0}, Pose{{0, 0}, 0});
+  SimConfig joint;
+  joint.pallet_friction_grid = 1;
+  PushWorld w(joint, kRoom, Pose{{-0.75, 0.35}, 0}, Pose{{0, 0}, 0});
   auto push = [&](int steps) {
     const double from = w.pallet().theta;
     for (int i = 0; i < steps; ++i) w.step(0.3, 0);
@@ -124,8 +134,8 @@ TEST(Physics, APushNearTheCornerTurnsASlidingPalletOnlyAsItSetsItMoving) {
   EXPECT_GT(w.pallet().p.x, 0.3);  // it slid on all the while
 }
 
-// With friction over a grid of points (SimConfig::pallet_friction_grid, ours) the floor's force
-// and moment share one limit, as friction over a patch does: the same push near the corner
+// With friction over a grid of points (SimConfig::pallet_friction_grid, the default) the floor's
+// force and moment share one limit, as friction over a patch does: the same push near the corner
 // turns the pallet while it slides as well.
 TEST(Physics, WithFrictionOverAGridAPushNearTheCornerTurnsASlidingPallet) {
   SimConfig c;

@@ -73,3 +73,16 @@ TEST(WorldFile, TheShippedDefaultWorldIsTheBuiltInOne) {
   EXPECT_TRUE(world_differences(SimConfig{}, shipped).empty());
   EXPECT_THROW(read_world_file(std::string(TSD_WORLDS_DIR) + "/none.json"), Error);
 }
+
+// A world tsdtrain recorded before object.friction_grid existed was trained on the friction
+// joint, the default then: read so, it is not taken for today's grid (and no warning is lost).
+TEST(WorldFile, ARecordWithoutTheFrictionGridWasTrainedOnTheJoint) {
+  const std::string old = R"({"object": {"mass_kg": 15.0}})";
+  EXPECT_EQ(world_from_json(old, "x").pallet_friction_grid, 3);
+  EXPECT_EQ(recorded_world_from_json(old, "x").pallet_friction_grid, 1);
+  EXPECT_EQ(
+      recorded_world_from_json(R"({"object": {"friction_grid": 2}})", "x").pallet_friction_grid, 2);
+  EXPECT_EQ(
+      read_world_file(std::string(TSD_WORLDS_DIR) + "/friction_joint.json").pallet_friction_grid,
+      1);
+}

@@ -379,14 +379,14 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   EXPECT_GE(lined.successes, 9u);
   task.subgoal_headings.clear();
   const TransportSummary free = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
-  EXPECT_LE(free.successes, 2u);
-  // Hardly ever past the first door (x 8–8.2 m). (Measured: 1 of 10, none to the goal: the
-  // route runs straight on each door's axis for the pallet's length either side.)
+  EXPECT_LE(free.successes, 5u);
+  // Seldom past the first door (x 8–8.2 m). (Measured: 3 of 10, each to the goal: the route runs
+  // straight on each door's axis for the pallet's length either side; 9 of 10 lined up.)
   std::size_t past = 0;
   while (past < task.subgoals.size() && task.subgoals[past].x < 8.2) ++past;
   std::size_t through = 0;
   for (const TrialRecord& r : free.records) through += r.legs_done > static_cast<int>(past) ? 1 : 0;
-  EXPECT_LE(through, 2u);
+  EXPECT_LE(through, 5u);
 }
 
 // Round the 1.3 m L the pallet's turn is made on the way into the corner (the corner is too
@@ -407,16 +407,18 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const TransportSummary told = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
   // The same pusher not told the next sub-goal.
   const TransportSummary blind = run_trials(task, sim::scripted_policy(false), c, 20, 1, 1, {}, {});
-  // (Measured: 18 of 20 told, 0 not; told, 14 before a push on the pallet's corner that does not
-  // turn it was broken off and started again.)
+  // (Measured: 19 of 20 told, 7 not; on the friction joint, before the grid was the default
+  // floor, 18 and 0.)
   EXPECT_GE(told.successes, 15u);
-  EXPECT_LE(blind.successes, 3u);
+  EXPECT_LE(blind.successes, 11u);
 }
 
 // To the generated warehouse's office (through its 1.1 m door) the scripted pusher is shown the
 // legs' directions only for sub-goals within 8 m of the door: along the racks it is shown no
-// heading and pushes as it does without. Shown them all the way it turns the pallet in place at
-// every turn of the aisles and wedges it on rack corners.
+// heading and pushes as it does without. On the friction joint (friction_grid 1), shown them all
+// the way, it turned the pallet in place at every turn of the aisles and wedged it on rack
+// corners (28 of 40 against 39); on the default floor (a grid) it gets through either way, and
+// the rule, harmless there, stays.
 TEST(Transport, TheScriptedPusherIsShownHeadingsOnlyNearTheOfficeDoor) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
   planning::PlannerConfig config;  // as tsdtransport --method footprint --goal 27,45
@@ -431,9 +433,10 @@ TEST(Transport, TheScriptedPusherIsShownHeadingsOnlyNearTheOfficeDoor) {
   const planning::Route& r = route.plan.route;
   task.subgoal_headings = lengthwise(r.subgoals, r.subgoal_headings, r.start, INFINITY);
   const TransportSummary all = run_trials(task, sim::scripted_policy(), c, 40, 1, 1, {}, {});
-  // (Measured: 39 of 40 against 28.)
-  EXPECT_GE(near.successes, 34u);
-  EXPECT_LE(all.successes, 33u);
+
+  // (Measured: 40 of 40 either way.)
+  EXPECT_GE(near.successes, 36u);
+  EXPECT_GE(all.successes, 36u);
 }
 
 // Sub-goals with no heading get their leg's direction within 8 m of route before one the route
