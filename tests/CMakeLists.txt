@@ -80,7 +80,7 @@ gtest_discover_tests(training_tests TEST_FILTER SleTraining.*
                      PROPERTIES TIMEOUT ${TSD_TIMEOUT_600} LABELS slow)
 
 add_executable(make_test_model apps/make_test_model.cpp)
-target_link_libraries(make_test_model PRIVATE tsd::modelio)
+target_link_libraries(make_test_model PRIVATE tsd::modelio tsd::sim)
 add_test(NAME cli.tsdtrain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdtrain_cli.sh $<TARGET_FILE:tsdtrain> $<TARGET_FILE:tsdsim>
           $<TARGET_FILE:make_test_model>)

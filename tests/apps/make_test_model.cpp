@@ -1,10 +1,12 @@
 // Writes a model directory with a small random network, for the CLI tests: 18 inputs and 8
-// outputs (the paper's MDP) unless INPUTS and OUTPUTS say otherwise.
+// outputs (the paper's MDP) unless INPUTS and OUTPUTS say otherwise. It records the default world,
+// as tsdtrain does (a model.json without one was made before world files, on the joint).
 
 #include <iostream>
 #include <string>
 
 #include "tsd/modelio/model_dir.hpp"
+#include "tsd/sim/world_file.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2 && argc != 4) {
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   info.shape = net.shape();
   info.sle_m = 6;
   info.command = "make_test_model";
+  info.extra_json = "{\"world\": " + tsd::sim::world_json(tsd::sim::SimConfig{}) + "}";
   tsd::modelio::save_model(argv[1], net, info);
   return 0;
 }

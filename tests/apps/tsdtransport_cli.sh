@@ -84,6 +84,16 @@ run "$TSDT" "$C" --model "$T/model" --lmax 3 --trials 1 --leg-steps 50 --world "
 check "--world: exit 0" is_rc 0
 check "a model in another world: a warning naming each difference" grep -q "warning: trained in another world (object.mass_kg 15.0 → 25.0, contacts.wall_friction 0.3 → 0.5)" "$T/err"
 check "a model in another world: another run" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][0]!=b["trial_results"][0] else 1)' "$T/m1.json" "$T/w.json"
+# Models recorded before the grid floor (2026-12-25) were trained on the friction joint.
+for old in noworld nogrid; do
+  cp -r "$T/model" "$T/$old"
+  "$PY" -c 'import json,sys; p=sys.argv[1]+"/model.json"; d=json.load(open(p))
+if sys.argv[2]=="noworld": del d["world"]
+else: del d["world"]["object"]["friction_grid"]
+json.dump(d,open(p,"w"))' "$T/$old" "$old"
+  run "$TSDT" "$C" --model "$T/$old" --lmax 3 --trials 1 --leg-steps 50
+  check "a model.json of before the grid ($old): exit 0, warned of the floor" grep -q "warning: trained in another world (object.friction_grid 1 → 3)" "$T/err"
+done
 echo '[]' >"$T/notworld.json"
 run "$TSDT" "$C" --policy scripted --trials 1 --world "$T/notworld.json"
 check "a world that is not an object: exit 65" is_rc 65
