@@ -43,7 +43,11 @@ learning::TrainingEnvMaker with_scripted_pusher(PushEnvMaker make_env) {
     auto pusher = std::make_shared<sim::ScriptedPusher>(e->config().sim);
     learning::Demonstrator expert{
         [pusher] { pusher->reset(); },
-        [pusher, e] { return pusher->act(e->world().robot(), e->world().pallet(), e->goal()); },
+        [pusher, e] {
+          // (Told the goal's heading where the episode has one: NaN, none, for the paper's MDP.)
+          return pusher->act(e->world().robot(), e->world().pallet(), e->goal(),
+                             e->goal_heading());
+        },
         [pusher](bool stalled) {
           if (stalled) pusher->back_off();
         }};
