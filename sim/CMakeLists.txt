@@ -2,6 +2,7 @@
 add_library(tsd_sim
   src/sim_config.cpp
   src/push_world.cpp
+  src/floor_friction.cpp
   src/mdp.cpp
   src/footprint.cpp
   src/push_env.cpp

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "floor_friction.hpp"
+
 namespace tsd::sim {
 
 struct BareBox2dScene::Impl {
@@ -37,13 +39,7 @@ BareBox2dScene::BareBox2dScene(const SimConfig& config) : impl_(std::make_unique
                      static_cast<float>(config.robot_width_m / 2), config.robot_mass_kg);
   impl_->pallet = box(0.0f, static_cast<float>(config.pallet_length_m / 2),
                       static_cast<float>(config.pallet_width_m / 2), config.pallet_mass_kg);
-  b2FrictionJointDef fj;
-  fj.Initialize(ground, impl_->pallet, impl_->pallet->GetWorldCenter());
-  fj.collideConnected = true;
-  fj.maxForce = static_cast<float>(config.pallet_ground_friction * config.pallet_mass_kg *
-                                   config.gravity_mps2);
-  fj.maxTorque = fj.maxForce * 0.36f;
-  w.CreateJoint(&fj);
+  detail::add_floor_friction(w, ground, impl_->pallet, config);
 }
 
 BareBox2dScene::~BareBox2dScene() = default;

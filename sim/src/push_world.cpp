@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floor_friction.hpp"
+
 namespace tsd::sim {
 namespace {
 
@@ -157,39 +159,8 @@ PushWorld::PushWorld(const SimConfig& config, const std::vector<Ring>& walls, Po
   impl_->pallet =
       make_box(pallet, config.pallet_length_m, config.pallet_width_m, config.pallet_mass_kg);
 
-  // Floor friction of the pallet: a friction joint to the ground. Box2D turns off collision
-  // between jointed bodies unless collideConnected is set, and the walls are on the ground body.
-  const double normal = config.pallet_mass_kg * config.gravity_mps2;
-  const int n = config.pallet_friction_grid;
-  if (n == 1) {
-    b2FrictionJointDef fj;
-    fj.Initialize(impl_->ground, impl_->pallet, impl_->pallet->GetWorldCenter());
-    fj.collideConnected = true;
-    fj.maxForce = static_cast<float>(config.pallet_ground_friction * normal);
-    // Torque of uniform Coulomb friction over the footprint: μ·N·(mean distance from the centre).
-    const double a = config.pallet_length_m / 2;
-    const double b = config.pallet_width_m / 2;
-    const double d = std::hypot(a, b);
-    const double mean_r =
-        (2 * a * b * d + a * a * a * std::log((b + d) / a) + b * b * b * std::log((a + d) / b)) /
-        (6 * a * b);
-    fj.maxTorque = static_cast<float>(config.pallet_ground_friction * normal * mean_r);
-    world.CreateJoint(&fj);
-  } else {
-    // A point of friction at each cell's centre: the joint's force acts at its anchor.
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        const b2Vec2 local(static_cast<float>(((i + 0.5) / n - 0.5) * config.pallet_length_m),
-                           static_cast<float>(((j + 0.5) / n - 0.5) * config.pallet_width_m));
-        b2FrictionJointDef fj;
-        fj.Initialize(impl_->ground, impl_->pallet, impl_->pallet->GetWorldPoint(local));
-        fj.collideConnected = true;
-        fj.maxForce = static_cast<float>(config.pallet_ground_friction * normal / (n * n));
-        fj.maxTorque = 0.0f;
-        world.CreateJoint(&fj);
-      }
-    }
-  }
+  // Floor friction of the pallet (the walls are on the ground body: jointed bodies collide).
+  detail::add_floor_friction(world, impl_->ground, impl_->pallet, config);
 
   impl_->friction = std::make_unique<FrictionSetter>(
       impl_->robot, impl_->pallet, static_cast<float>(config.robot_pallet_friction),

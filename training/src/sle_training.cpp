@@ -41,16 +41,14 @@ learning::TrainingEnvMaker with_scripted_pusher(PushEnvMaker make_env) {
     std::unique_ptr<sim::PushEnv> env = make_env();
     const sim::PushEnv* e = env.get();  // owned beside the demonstrator that reads it
     auto pusher = std::make_shared<sim::ScriptedPusher>(e->config().sim);
-    learning::Demonstrator expert{
-        [pusher] { pusher->reset(); },
-        [pusher, e] {
-          // (Told the goal's heading where the episode has one: NaN, none, for the paper's MDP.)
-          return pusher->act(e->world().robot(), e->world().pallet(), e->goal(),
-                             e->goal_heading());
-        },
-        [pusher](bool stalled) {
-          if (stalled) pusher->back_off();
-        }};
+    // Told the goal's heading where the episode has one (NaN, none, for the paper's MDP).
+    auto act = [pusher, e] {
+      return pusher->act(e->world().robot(), e->world().pallet(), e->goal(), e->goal_heading());
+    };
+    learning::Demonstrator expert{[pusher] { pusher->reset(); }, act,
+                                  [pusher](bool stalled) {
+                                    if (stalled) pusher->back_off();
+                                  }};
     return learning::TrainingEnv{std::move(env), std::move(expert)};
   };
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The floor under BM_SimStep (CONTRACTS.md): a bare Box2D world with the same bodies, shapes,
-// joint and sub-steps as a PushWorld in the SLE, stepped with no environment logic.
+// floor friction (SimConfig::pallet_friction_grid) and sub-steps as a PushWorld in the SLE,
+// stepped with no environment logic.
 
 #include <memory>
 
