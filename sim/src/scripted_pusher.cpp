@@ -142,8 +142,9 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // No room to turn it from the side (a corridor about as wide as the pallet): turn it by
   // pushing the trailing face off its centre, on the side that brings the leading end round to
   // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
-  // wall). Only a push with the robot's face on the pallet's corner turns it (the floor's moment
-  // limit, PushWorld), and as it slides only that of the last centimetres: otherwise only as the
+  // wall). On the friction joint (friction_grid 1) only a push with the robot's face on the
+  // pallet's corner turns it (the floor's moment limit), and as it slides only that of the last
+  // centimetres: otherwise only as the
   // push sets it moving (act() starts such a push again, align_restart_*); one nearer the axis
   // moves it without turning it. The same pushes keep it `inner` off the goal's line (before a
   // narrow turn): turned towards there.
@@ -184,8 +185,8 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
                       heading(angle_of(lead) + (swing > 0 ? 1.0 : -1.0) * config_.align_steer_rad)};
     }
   }
-  // Lined up: push the end away from the goal, steering the push (not the pallet, which the
-  // floor holds) towards the line.
+  // Lined up: push the end away from the goal, steering the push towards the line (on the
+  // joint the floor holds the pallet's heading; on the grid the pallet turns with the push).
   const double e = wrap_angle(angle_of(want) - angle_of(lead));
   const double steer = std::clamp(e, -config_.align_steer_rad, config_.align_steer_rad);
   return {lead, pallet.p, sim_.pallet_length_m / 2,

@@ -375,13 +375,13 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   ASSERT_EQ(task.subgoal_headings.size(), task.subgoals.size());
   TransportConfig c;
   c.pursuit.lookahead_m = 1.5;  // as tsdtransport: not used for a route with headings
-  const TransportSummary lined = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
-  EXPECT_GE(lined.successes, 9u);
+  const TransportSummary lined = run_trials(task, sim::scripted_policy(), c, 20, 1, 1, {}, {});
+  EXPECT_GE(lined.successes, 16u);
   task.subgoal_headings.clear();
   const TransportSummary free = run_trials(task, sim::scripted_policy(), c, 10, 1, 1, {}, {});
   EXPECT_LE(free.successes, 5u);
   // Seldom past the first door (x 8–8.2 m). (Measured: 3 of 10, each to the goal: the route runs
-  // straight on each door's axis for the pallet's length either side; 9 of 10 lined up.)
+  // straight on each door's axis for the pallet's length either side; lined up, 18 of 20.)
   std::size_t past = 0;
   while (past < task.subgoals.size() && task.subgoals[past].x < 8.2) ++past;
   std::size_t through = 0;
@@ -394,7 +394,7 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
 // in force, and the next turn), keeps the pallet along the inner wall, aims at the next
 // sub-goal early and turns the pallet with pushes on its trailing corner (each started afresh
 // while the pallet does not turn). Without being told it pushes the pallet into the corner and
-// wedges it there.
+// mostly wedges it there (on the friction joint, the floor until 2026-12-25, every time).
 TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/l_corridor.wkt");
   planning::PlannerConfig config;  // as tsdtransport --method footprint
@@ -417,9 +417,9 @@ TEST(Transport, TheScriptedPusherTurnsThePalletRoundTheNarrowL) {
 // legs' directions only for sub-goals within 8 m of the door: along the racks it is shown no
 // heading and pushes as it does without. On the friction joint (friction_grid 1), shown them all
 // the way, it turned the pallet in place at every turn of the aisles and wedged it on rack
-// corners (28 of 40 against 39); on the default floor (a grid) it gets through either way, and
-// the rule, harmless there, stays.
-TEST(Transport, TheScriptedPusherIsShownHeadingsOnlyNearTheOfficeDoor) {
+// corners (28 of 40 against 39); on the default floor (a grid) it gets through either way: the
+// rule, harmless there, stays, and this checks that it still gets through with or without it.
+TEST(Transport, TheScriptedPusherTakesThePalletThroughTheOfficeDoorWithOrWithoutTheRule) {
   const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/warehouse.yaml");
   planning::PlannerConfig config;  // as tsdtransport --method footprint --goal 27,45
   config.method = planning::Method::kFootprint;

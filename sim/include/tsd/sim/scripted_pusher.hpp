@@ -55,9 +55,11 @@ struct ScriptedPusherConfig {
   double align_start_rad = 0.2;
   double align_done_rad = 0.08;  ///< rad
   double align_end_frac = 0.75;  ///< of the half length: where on a long face it pushes to turn
-  /// rad: where it has no room to turn the pallet from the side and its axis is more than this
-  /// off, it pushes the trailing face align_pivot_offset_m off the axis (the walls hold it); a
-  /// turn in place of more than this is made only where the pallet's rectangle fits all through
+  /// rad: where it has no room to turn the pallet from the side, while it turns it (between
+  /// align_start_rad and align_done_rad) or keeps it off the line before a narrow turn, and the
+  /// leading end is more than this off the way, it pushes the trailing face align_pivot_offset_m
+  /// off the axis (the walls hold it); a turn in place of more than this is made only where the
+  /// pallet's rectangle fits all through
   double align_pivot_rad = 0.1;
   double align_pivot_done_rad = 0.03;  ///< rad, until within this
   double align_pivot_offset_m = 0.45;  ///< m, or as far as there is room, down to

@@ -151,8 +151,10 @@ struct GoalHeadings {
   void apply(sim::EnvConfig& env, double fraction_drawn) const;
 };
 GoalHeadings model_goal_headings(const std::string& model_dir);
-/// The world a model directory was trained in (model.json "world"; the defaults for a model
-/// that records none). Error(kInvalidData) when the recorded world is malformed.
+/// The world a model directory was trained in (model.json "world", read by
+/// sim::recorded_world_from_json; for a model that records none, made before world files, the
+/// defaults of then: the friction joint). Error(kInvalidData) when the recorded world is
+/// malformed.
 sim::SimConfig model_world(const std::string& model_dir);
 /// When `world` is not the one the model was trained in, the warning the programs print:
 /// "MODEL: warning: trained in another world (object.mass_kg 15 → 30, …); …". None when they
