@@ -89,9 +89,8 @@ nlohmann::ordered_json value_of(const Field& f, const SimConfig& c) {
   return c.*std::get<int SimConfig::*>(f.member);
 }
 
-}  // namespace
-
-SimConfig world_from_json(const std::string& text, const std::string& where) {
+/// The fields `text` gives, over `c` (a field left out keeps c's value).
+SimConfig read_over(SimConfig c, const std::string& text, const std::string& where) {
   auto bad = [&where](const std::string& what) {
     return Error(ErrorKind::kInvalidData, where, "invalid world: " + what);
   };
@@ -102,7 +101,6 @@ SimConfig world_from_json(const std::string& text, const std::string& where) {
     throw bad(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) throw bad("not a JSON object");
-  SimConfig c;
   auto set = [&](const std::string& group, const std::string& key, const json& v) {
     const Field* f = find(group, key);
     const std::string name = group.empty() ? key : group + "." + key;
@@ -130,13 +128,16 @@ SimConfig world_from_json(const std::string& text, const std::string& where) {
   return c;
 }
 
+}  // namespace
+
+SimConfig world_from_json(const std::string& text, const std::string& where) {
+  return read_over(SimConfig{}, text, where);
+}
+
 SimConfig recorded_world_from_json(const std::string& text, const std::string& where) {
-  SimConfig c = world_from_json(text, where);
-  const json j = json::parse(text);
-  if (!j.contains("object") || !j.at("object").contains("friction_grid")) {
-    c.pallet_friction_grid = SimConfig::kFrictionGridBefore;
-  }
-  return c;
+  SimConfig before;  // what a field the record leaves out was then
+  before.pallet_friction_grid = SimConfig::kFrictionGridBefore;
+  return read_over(before, text, where);
 }
 
 SimConfig read_world_file(const std::string& path) {

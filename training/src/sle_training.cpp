@@ -348,11 +348,9 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
       req.init_model = j.at("init_model").get<std::string>();
       if (j.contains("init")) req.init_record = j.at("init").dump();
     }
-    if (j.contains("world")) {
-      req.world = sim::recorded_world_from_json(j.at("world").dump(), source);
-    } else {  // made before world files, on the friction joint
-      req.world.pallet_friction_grid = sim::SimConfig::kFrictionGridBefore;
-    }
+    // (None: made before world files, in the defaults of then.)
+    req.world =
+        sim::recorded_world_from_json(j.contains("world") ? j.at("world").dump() : "{}", source);
     if (j.contains("end_to_end")) {
       const auto& e = j.at("end_to_end");
       const std::string map_path = e.at("map").get<std::string>();
@@ -485,12 +483,8 @@ double model_act_epsilon(const std::string& model_dir) {
 sim::SimConfig model_world(const std::string& model_dir) {
   const modelio::LoadedModel model = modelio::load_model(model_dir);
   const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
-  if (!extra.contains("world")) {  // made before world files, on the friction joint
-    sim::SimConfig joint;
-    joint.pallet_friction_grid = sim::SimConfig::kFrictionGridBefore;
-    return joint;
-  }
-  return sim::recorded_world_from_json(extra.at("world").dump(),
+  // (None: made before world files, in the defaults of then.)
+  return sim::recorded_world_from_json(extra.contains("world") ? extra.at("world").dump() : "{}",
                                        (std::filesystem::path(model_dir) / "model.json").string());
 }
 

@@ -24,9 +24,10 @@ SimConfig read_world_file(const std::string& path);
 /// The same from JSON text; `where` names its source in errors.
 SimConfig world_from_json(const std::string& text, const std::string& where);
 
-/// A world tsdtrain recorded (model.json's "world", a checkpoint's): as world_from_json, except
-/// that a record without `object.friction_grid` (made before the field existed) was trained on
-/// the friction joint, SimConfig::kFrictionGridBefore, not today's default.
+/// A world tsdtrain recorded (model.json's "world", a checkpoint's; "{}" for a record made
+/// before world files): as world_from_json, except that a field the record leaves out takes the
+/// value of then — for `object.friction_grid` (added 2026-12-25) the friction joint,
+/// SimConfig::kFrictionGridBefore, not today's default.
 SimConfig recorded_world_from_json(const std::string& text, const std::string& where);
 
 /// Every field of `world`, as the JSON object a world file holds (model.json's "world").
