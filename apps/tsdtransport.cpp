@@ -114,9 +114,11 @@ int main(int argc, char** argv) {
     }
     transport::TransportTask task = transport::task_along(map, run, world, a.end_to_end);
     headed.apply(task.env, 0.0);  // the route's headings, none drawn
+    task.env.robot_behind = a.robot_start == "behind";
 
     transport::describe_run(info, a.map_path, run, a.method, a.config, a.trials, shard,
                             a.end_to_end);
+    info.robot_start = a.robot_start;
     const bool draw = !a.svg_path.empty();
     const bool every_pose = !a.trajectories_path.empty();
     // The drawing shows the first ten trials of this shard.

@@ -98,6 +98,11 @@ void add_transport_flags(CLI::App& app, TransportArgs& a) {
                  "move that goal towards the route by this many times the pallet's distance "
                  "from it")
       ->default_val(a.config.pursuit.gain);
+  app.add_option("--robot-start", a.robot_start,
+                 "where the robot starts: near (anywhere free within 1.5 m of the pallet, on "
+                 "any side) or behind (only on its side away from the first sub-goal)")
+      ->check(CLI::IsMember({"near", "behind"}))
+      ->default_val(a.robot_start);
   app.add_flag("--quiet", a.quiet, "no progress output");
   app.add_option("--world", a.world_path,
                  "the robot and the object, a JSON world file (docs/world.md; default: the "

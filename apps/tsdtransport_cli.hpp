@@ -44,6 +44,7 @@ struct TransportArgs {
   geometry::MapReadOptions read;
   std::string plan_only;
   std::string world_path;
+  std::string robot_start = "near";
   CLI::Option* model_opt = nullptr;
   CLI::Option* policy_opt = nullptr;
   CLI::Option* method_opt = nullptr;

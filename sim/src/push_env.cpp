@@ -239,7 +239,7 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   if (config_.goal_chain > 1) goal_ = first_goal_;  // a chain moved it; placement needs it
   std::optional<EpisodeStart> start =
       sample_start(rng, kPlacementTries, random_pallet_, pallet_start_,
-                   std::max(config_.place_gap_m, config_.pallet_wall_gap_m));
+                   std::max(config_.place_gap_m, config_.pallet_wall_gap_m), config_.robot_behind);
   if (!start && !random_pallet_) {
     // A start in a narrow place (a corridor about as wide as the pallet): the pallet only
     // place_gap_m from the walls, and the robot behind it, for it could not get round.

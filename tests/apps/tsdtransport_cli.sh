@@ -133,6 +133,17 @@ check "--lookahead-gain nan: one line naming it" one_line "--lookahead-gain"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --lookahead 0 --json "$T/nopursuit.json"
 check "--lookahead 0 (the paper): recorded, no gain" json_is 'd["run"]["lookahead_m"] == 0 and d["run"]["lookahead_gain"] == 0' "$T/nopursuit.json"
 check "--lookahead 0: the trials differ from pursuit's" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][:2]!=b["trial_results"] else 1)' "$T/a.json" "$T/nopursuit.json"
+check "the robot starts near the pallet by default: recorded in the run" json_is 'd["run"]["robot_start"] == "near"' "$T/a.json"
+run "$TSDT" "$C" --policy scripted --trials 2 --robot-start beside
+check "--robot-start beside: exit 64" is_rc 64
+check "--robot-start beside: one line naming it" one_line "--robot-start"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --robot-start behind --json "$T/behind.json"
+check "--robot-start behind: recorded in the run" json_is 'd["run"]["robot_start"] == "behind"' "$T/behind.json"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --shard 0/2 --json "$T/near0.json"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --shard 1/2 --robot-start behind --json "$T/behind1.json"
+run "$TSDT" merge "$T/near0.json" "$T/behind1.json"
+check "merge: shards of two robot starts are not one run (exit 65)" is_rc 65
+check "merge: shards of two robot starts: one line saying what must agree" one_line "robot start"
 for bad in 2/2 x 1/0 -1/2; do
   run "$TSDT" "$C" --policy scripted --trials 2 --shard "$bad"
   check "--shard $bad: exit 64" is_rc 64

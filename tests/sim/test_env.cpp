@@ -139,6 +139,37 @@ TEST(Env, ANarrowStartPutsTheRobotBehindThePallet) {
   }
 }
 
+// maps/corridor.wkt's start, in a corner 1.5 m from two walls, the first sub-goal 4 m east:
+// by default the robot starts on any side of the pallet (some starts put it between the pallet
+// and the goal); with robot_behind only on the side away from the goal, clear of the pallet's
+// back face along the line to the goal, and as apart from walls and pallet as ever.
+TEST(Env, RobotBehindStartsTheRobotOnThePalletsSideAwayFromTheGoal) {
+  geometry::PolygonData corridor;
+  corridor.outer = {{0, 0}, {11, 0}, {11, 3}, {0, 3}};
+  const Vec2 goal{5.5, 1.7};
+  auto ahead = [&](bool behind) {
+    EnvConfig ec;
+    ec.robot_behind = behind;
+    auto env = PushEnv::on_map(corridor, Vec2{1.5, 1.5}, goal, ec);
+    int in_front = 0;
+    for (std::uint64_t seed = 0; seed < 100; ++seed) {
+      env->reset(seed);
+      const Pose pallet = env->world().pallet();
+      const Vec2 u = (1.0 / distance(goal, pallet.p)) * (goal - pallet.p);
+      EXPECT_GE(env->world().robot_wall_gap(0.5), 0.05) << seed;
+      EXPECT_FALSE(env->world().robot_touches_pallet()) << seed;
+      in_front += dot(env->world().robot().p - pallet.p, u) > 0 ? 1 : 0;
+      if (behind) {
+        // (The pallet's half extent along u is at least its half width, 0.4 m.)
+        EXPECT_LT(dot(env->world().robot().p - pallet.p, u), -0.4) << seed;
+      }
+    }
+    return in_front;
+  };
+  EXPECT_GT(ahead(false), 30);  // (measured: 61 of 100)
+  EXPECT_EQ(ahead(true), 0);
+}
+
 TEST(ScriptedPusher, SolvesTheSixMetreSle) {
   auto env = PushEnv::sle(6, EnvConfig{});
   const RolloutSummary scripted = run_episodes(*env, scripted_policy(), 100, 1, false);

@@ -34,6 +34,7 @@ Json run_json(const RunInfo& r) {
   j["pass_radius_m"] = r.pass_radius_m;
   j["lookahead_m"] = r.lookahead_m;
   j["lookahead_gain"] = r.lookahead_gain;
+  j["robot_start"] = r.robot_start;
   j["trials_total"] = r.trials_total;
   j["shard"] = fmt::format("{}/{}", r.shard.index, r.shard.count);
   j["subgoals"] = r.subgoals;
@@ -100,6 +101,7 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.pass_radius_m = run.value("pass_radius_m", 0.0);
         info.lookahead_m = run.value("lookahead_m", 0.0);
         info.lookahead_gain = run.value("lookahead_gain", 0.0);
+        info.robot_start = run.value("robot_start", std::string("near"));
         // The counts are checked before the run's table of trials is sized from them.
         info.trials_total =
             json_int(run.at("trials_total"), "run.trials_total", std::size_t{1}, kMaxTrials, f);
@@ -112,10 +114,12 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
       } else if (same != first_run ||
                  json_int(j.at("seed"), "seed", std::uint64_t{0},
                           std::numeric_limits<std::uint64_t>::max(), f) != out.seed) {
-        throw Error(ErrorKind::kInvalidData, f,
-                    fmt::format("not a shard of the same run as {} (map, policy, lmax, method, "
-                                "recovery, pass radius, lookahead, trials and seed must agree)",
-                                files.front()));
+        throw Error(
+            ErrorKind::kInvalidData, f,
+            fmt::format(
+                "not a shard of the same run as {} (map, policy, lmax, method, "
+                "recovery, pass radius, lookahead, robot start, trials and seed must agree)",
+                files.front()));
       }
       wall += j.at("wall_s").get<double>();
       for (const Json& t : j.at("trial_results")) {

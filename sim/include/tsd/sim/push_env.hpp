@@ -27,6 +27,12 @@ struct EnvConfig {
   /// and twice ε_margin, so it can drive all the way round the pallet (the paper does not say
   /// how it placed the object; docs/paper-mapping.md). place_gap_m allows every start.
   double pallet_wall_gap_m = 0.506;
+  /// Where the robot starts (ours; the paper does not say for transport): false, anywhere free
+  /// near the pallet (within 1.5 m on a map, anywhere in the SLE), on any side of it; true, only
+  /// on its side away from the goal, behind its back face along the line to the goal by at
+  /// least the robot's half length less 0.1 m plus room_behind_m (a robot set down at its load
+  /// to push it).
+  bool robot_behind = false;
   /// Goals per SLE episode (ours, to learn to carry the pallet on through a turn as transport
   /// does at a sub-goal): when the pallet reaches one (the reward r_success, the episode going
   /// on), the next is drawn chain_leg_min_m to chain_leg_max_m on from it, turned from the last
@@ -78,7 +84,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// robot and pallet placed uniformly at random, not overlapping, inside it.
   static std::unique_ptr<PushEnv> sle(double side_m, const EnvConfig& config);
   /// A map part: its outer ring and holes are the walls; each episode the pallet starts at
-  /// `pallet_start` with a random heading and the robot at a random free pose within 1.5 m of it.
+  /// `pallet_start` with a random heading and the robot at a random free pose within 1.5 m of it
+  /// (behind it with EnvConfig::robot_behind).
   /// Where the pallet cannot keep pallet_wall_gap_m from the walls there (a narrow corridor), it
   /// keeps place_gap_m and the robot starts on its side away from the goal.
   static std::unique_ptr<PushEnv> on_map(const geometry::PolygonData& polygon, Vec2 pallet_start,

@@ -21,10 +21,11 @@ struct RunInfo {
   double lmax_m = 0;
   std::string method;
   bool recovery = true;
-  double pass_radius_m = 0;      ///< TransportConfig::pass_radius_m
-  double lookahead_m = 0;        ///< TransportConfig::pursuit (0: off, the paper)
-  double lookahead_gain = 0;     ///< TransportConfig::pursuit
-  std::size_t trials_total = 0;  ///< trials of the whole run, every shard together
+  double pass_radius_m = 0;          ///< TransportConfig::pass_radius_m
+  double lookahead_m = 0;            ///< TransportConfig::pursuit (0: off, the paper)
+  double lookahead_gain = 0;         ///< TransportConfig::pursuit
+  std::string robot_start = "near";  ///< "near" or "behind" (sim::EnvConfig::robot_behind)
+  std::size_t trials_total = 0;      ///< trials of the whole run, every shard together
   Shard shard;
   std::size_t subgoals = 0;
   double route_length_m = 0;
