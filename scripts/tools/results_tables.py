@@ -137,18 +137,22 @@ lines += ["", "### Table 5: transport via sub-goals", "",
           "re-plan from the pallet; at most 3 times per leg), pursuit of the route (`--lookahead 1.5",
           "--lookahead-gain 1`: the model is shown a goal 1.5 m ahead of the pallet along the route,",
           "moved back towards the route by the pallet's distance from it, instead of each sub-goal), the",
-          "model acting greedily as it records.",
-          "", "| environment | SLE | L_max^w | paper: success | paper: object / robot | as the paper: success | as the paper: object / robot | ours: success | ours: object / robot |",
-          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+          "model acting greedily as it records. The robot starts anywhere free within 1.5 m of the",
+          "pallet's edge (`--robot-start near`, the default); \"as the paper, behind\" is \"as the paper\"",
+          "with the robot starting only on the pallet's side away from the first sub-goal",
+          "(`--robot-start behind`; the paper does not say where its robot starts).",
+          "", "| environment | SLE | L_max^w | paper: success | paper: object / robot | as the paper: success | as the paper: object / robot | as the paper, behind: success | ours: success | ours: object / robot |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for key, title in MAPS:
     for i, (s, l) in enumerate(CONFIGS):
         pr, po, prr = paper_cell(PAPER5[key][i])
         a = load(f"t5_{key}_paper_{s}_{l}")
         b = load(f"t5_{key}_ours_{s}_{l}")
+        c = load(f"t5_{key}_behind_{s}_{l}")
         ao, ar = travel(a)
         bo, br = travel(b)
         lines.append(f"| {title} | {s} m | {l} m | {pr} | {po} / {prr} | {rate(a)} | {ao} / {ar} | "
-                     f"{rate(b)} | {bo} / {br} |")
+                     f"{rate(c)} | {rate(b)} | {bo} / {br} |")
 lines += ["", "The scripted pusher on the same sub-goals (`--policy scripted --method paper --lookahead 0`,",
           "recovery on):",
           "", "| environment | L_max^w | success | object / robot |", "| --- | --- | --- | --- |"]
