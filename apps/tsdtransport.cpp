@@ -132,9 +132,13 @@ int main(int argc, char** argv) {
         a, task, policy, summary, info, pick, tsd::apps::command_line(program, argc, argv));
     write_files_atomic(outputs);
     if (!a.quiet) {
-      std::cerr << fmt::format("{}: {} successes, {} recoveries, {} control steps in {:.2f} s\n",
-                               a.map_path, format_successes(summary.successes, summary.trials),
-                               summary.recoveries, summary.control_steps, summary.wall_s);
+      std::cerr << fmt::format(
+          "{}: {} successes, {} recoveries, {} control steps in {:.2f} s{}\n", a.map_path,
+          format_successes(summary.successes, summary.trials), summary.recoveries,
+          summary.control_steps, summary.wall_s,
+          summary.motionless_failures > 0
+              ? fmt::format("; {} failed trials ended motionless", summary.motionless_failures)
+              : std::string());
     }
     return 0;
   });

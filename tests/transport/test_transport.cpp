@@ -315,6 +315,50 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
   for (const auto& r : limited.records) EXPECT_EQ(r.steps, 100);
 }
 
+// A failed trial says whether it ended in a deadlock: driving straight on (the corridor's start
+// corner: the robot, or the pallet it pushes, soon meets a wall and stops) ends every trial
+// motionless; turning in place (the robot never still) and the scripted pusher's successes end
+// none so.
+TEST(Transport, AFailedTrialThatEndsMotionlessIsCounted) {
+  const TransportTask task = corridor_task();
+  TransportConfig c;
+  c.recovery = false;
+  c.leg_step_limit = 400;
+  for (const std::size_t action : {sim::kF, sim::kB}) {
+    const auto straight = run_trials(task, constant(action), c, 4, 1, 1, {}, {});
+    EXPECT_EQ(straight.successes, 0u);
+    EXPECT_EQ(straight.motionless_failures, 4u) << action;
+    for (const auto& r : straight.records) {
+      EXPECT_GE(r.motionless_end_steps, kMotionlessSteps) << action;
+      EXPECT_LT(r.motionless_end_steps, r.steps) << action;  // it moved first
+    }
+  }
+  const auto turning = run_trials(task, constant(sim::kLT), c, 2, 1, 1, {}, {});
+  EXPECT_EQ(turning.successes, 0u);
+  EXPECT_EQ(turning.motionless_failures, 0u);
+  for (const auto& r : turning.records) EXPECT_EQ(r.motionless_end_steps, 0);
+  const auto scripted =
+      run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 1, 1, {}, {});
+  EXPECT_EQ(scripted.successes, 4u);
+  EXPECT_EQ(scripted.motionless_failures, 0u);
+  // In the summary JSON, and through a merge of shards.
+  const auto one = run_trials(task, constant(sim::kF), c, 2, 1, 1, {}, {});
+  const nlohmann::json j = nlohmann::json::parse(summary_json(one, info_for(2)));
+  EXPECT_EQ(j.at("motionless_failures"), 2);
+  EXPECT_GE(j.at("trial_results").at(0).at("motionless_end_steps").get<int>(), kMotionlessSteps);
+  const test::TempDir dir("transport_motionless");
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto part = run_trials(task, constant(sim::kF), c, 2, 1, 1, Shard{i, 2}, {});
+    files.push_back(dir.file("shard" + std::to_string(i) + ".json"));
+    std::ofstream(files.back()) << summary_json(part, info_for(2, Shard{i, 2}));
+  }
+  const auto [merged, merged_info] = merge_summaries(files);
+  EXPECT_EQ(merged.motionless_failures, 2u);
+  EXPECT_EQ(without_wall(summary_json(merged, merged_info)),
+            without_wall(summary_json(one, info_for(2))));
+}
+
 // A model of goal headings (its MDP observes them) counts a sub-goal with a heading reached only
 // with the pallet's axis lined up with it, as it was trained to; other policies on position
 // alone. Here a pusher blind to headings, with a heading along the corridor at every sub-goal,

@@ -52,6 +52,7 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
   j["mean_robot_approach_m"] = mean(s.mean_robot_approach_m);
   j["mean_robot_still_m"] = mean(s.mean_robot_still_m);
   j["recoveries"] = s.recoveries;
+  j["motionless_failures"] = s.motionless_failures;
   j["run"] = run_json(info);
   Json trials = Json::array();
   for (const TrialRecord& r : s.records) {
@@ -67,6 +68,7 @@ std::string summary_json(const TransportSummary& s, const RunInfo& info) {
     t["robot_distance_m"] = r.robot_distance_m;
     t["robot_approach_m"] = r.robot_approach_m;
     t["robot_still_m"] = r.robot_still_m;
+    t["motionless_end_steps"] = r.motionless_end_steps;
     t["time_s"] = r.time_s;
     trials.push_back(std::move(t));
   }
@@ -149,6 +151,9 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         r.robot_distance_m = t.at("robot_distance_m").get<double>();
         r.robot_approach_m = t.value("robot_approach_m", 0.0);
         r.robot_still_m = t.value("robot_still_m", 0.0);
+        r.motionless_end_steps =
+            json_int(t.value("motionless_end_steps", Json(0)), "motionless_end_steps", 0,
+                     std::numeric_limits<int>::max(), f);
         r.time_s = t.at("time_s").get<double>();
         if (r.index >= owner.size()) {
           throw Error(

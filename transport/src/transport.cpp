@@ -177,11 +177,17 @@ TrialRecord run_trial(sim::PushEnv& env, const TransportTask& task,
   // After every control step: where the robot's travel went, and the pose when kept.
   Vec2 last_pallet = env.world().pallet().p;
   double last_robot_travel = env.robot_travel_m();
+  double last_robot_heading = env.world().robot().theta;
   bool pallet_moved = false;
   auto after_step = [&] {
     const Vec2 now = env.world().pallet().p;
     const double moved = env.robot_travel_m() - last_robot_travel;
     const bool still = distance(now, last_pallet) < kStillStep;
+    const double heading = env.world().robot().theta;
+    const bool turned = std::abs(wrap_angle(heading - last_robot_heading)) >= kStillTurn;
+    rec.motionless_end_steps =
+        still && moved < kStillStep && !turned ? rec.motionless_end_steps + 1 : 0;
+    last_robot_heading = heading;
     pallet_moved = pallet_moved || !still;
     if (!pallet_moved) {
       rec.robot_approach_m += moved;
@@ -290,6 +296,7 @@ void summarise(TransportSummary& s) {
   for (const TrialRecord& r : records) {
     s.add(r.success, r.ending, r.steps, r.object_distance_m, r.robot_distance_m, r.time_s);
     s.recoveries += static_cast<std::size_t>(r.recoveries);
+    if (!r.success && r.motionless_end_steps >= kMotionlessSteps) ++s.motionless_failures;
     if (r.success) {
       s.mean_robot_approach_m += r.robot_approach_m;
       s.mean_robot_still_m += r.robot_still_m;

@@ -31,8 +31,8 @@ struct RunInfo {
   double route_length_m = 0;
 };
 
-/// The summary JSON: CONTRACTS.md's members, then "recoveries", "control_steps", "run" (RunInfo)
-/// and "trial_results" (one object per trial, by index).
+/// The summary JSON: CONTRACTS.md's members, then "recoveries", "control_steps",
+/// "motionless_failures", "run" (RunInfo) and "trial_results" (one object per trial, by index).
 std::string summary_json(const TransportSummary& s, const RunInfo& info);
 
 /// Reads the outputs of `tsdtransport --json` of shards of one run and joins them into the

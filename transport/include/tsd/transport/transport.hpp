@@ -93,6 +93,11 @@ struct TrialRecord {
   /// ...and later, in control steps in which the pallet stood still (moved less than
   /// kStillStep): re-staging round it, recovering.
   double robot_still_m = 0.0;
+  /// Control steps at the trial's end in which neither body moved (the pallet's centre and the
+  /// robot's each by less than kStillStep, the robot's heading by less than kStillTurn): a
+  /// trial that ends in a deadlock (a greedy policy repeating an action that a wall blocks)
+  /// ends with many.
+  int motionless_end_steps = 0;
   double time_s = 0.0;                   ///< simulated
   std::vector<Pose> robot_path;          ///< every pose, when kept
   std::vector<Pose> pallet_path;         ///< every pose, when kept
@@ -114,13 +119,20 @@ Shard parse_shard(const std::string& text);
 struct TransportSummary : sim::RunTally {
   double mean_robot_approach_m = 0.0;
   double mean_robot_still_m = 0.0;
-  std::size_t recoveries = 0;        ///< over every trial
+  std::size_t recoveries = 0;  ///< over every trial
+  /// Failed trials that ended with at least kMotionlessSteps motionless control steps.
+  std::size_t motionless_failures = 0;
   std::vector<TrialRecord> records;  ///< by trial index
 };
 
 /// m, a pallet whose centre moves less than this in a control step stands still (2.5 cm/s at
 /// the default 0.2 s period; a pallet turning on the spot counts as still).
 inline constexpr double kStillStep = 0.005;
+/// rad, a robot whose heading turns less than this in a control step does not turn.
+inline constexpr double kStillTurn = 0.005;
+/// Motionless control steps at its end that make a failed trial a motionless failure (20 s at
+/// the default period: a policy that has stopped for good, not one pausing to re-stage).
+inline constexpr int kMotionlessSteps = 100;
 
 /// The seed of trial `index` of a run seeded `seed`: independent of threads and shards.
 std::uint64_t trial_seed(std::uint64_t seed, std::size_t index);
