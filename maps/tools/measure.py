@@ -4,6 +4,7 @@
     python3 maps/tools/measure.py generate        # rewrite the eight .wkt files from the designs
     python3 maps/tools/measure.py [FILE.wkt ...]  # measure (default: every maps/*.wkt)
     python3 maps/tools/measure.py sketch FILE.wkt [CELL_M]  # ASCII picture with the path
+    python3 maps/tools/measure.py scale FILE.wkt FACTOR OUT.wkt  # every coordinate times FACTOR
 
 Measuring checks that each file parses, is valid and has its start and goal inside the free
 space eroded by the object's clearance (0.821 m = pallet half-diagonal 0.721 m + the paper's
@@ -16,6 +17,7 @@ Exit status 1 when a check fails.
 import heapq
 import math
 import os
+import re
 import sys
 
 try:
@@ -426,7 +428,27 @@ def sketch(path, step):
     print("\n".join(rows))
 
 
+def scale(path, factor, out):
+    """The map with every coordinate (walls, start, goal) multiplied by factor: the same layout
+    with corridors and walls factor times as wide (e.g. maze.wkt's 3 m corridors at 4/3: 4 m)."""
+    if not factor > 0:
+        raise SystemExit("scale: FACTOR must be a positive number, got %r" % factor)
+    with open(path) as f:
+        text = f.read()
+    scaled = re.sub(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?",
+                    lambda m: "%.6g" % (float(m.group(0)) * factor), text)
+    tmp = out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(scaled)
+    os.replace(tmp, out)
+
+
 def main(argv):
+    if argv[:1] == ["scale"]:
+        if len(argv) != 4:
+            raise SystemExit("usage: measure.py scale FILE.wkt FACTOR OUT.wkt")
+        scale(argv[1], float(argv[2]), argv[3])
+        return 0
     if argv[:1] == ["sketch"]:
         sketch(argv[1], float(argv[2]) if len(argv) > 2 else 1.0)
         return 0
