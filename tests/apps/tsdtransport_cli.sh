@@ -133,6 +133,10 @@ check "--lookahead-gain nan: one line naming it" one_line "--lookahead-gain"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --lookahead 0 --json "$T/nopursuit.json"
 check "--lookahead 0 (the paper): recorded, no gain" json_is 'd["run"]["lookahead_m"] == 0 and d["run"]["lookahead_gain"] == 0' "$T/nopursuit.json"
 check "--lookahead 0: the trials differ from pursuit's" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"][:2]!=b["trial_results"] else 1)' "$T/a.json" "$T/nopursuit.json"
+check "the default turn room widens the corridor's route: its clearance recorded" json_is 'abs(d["run"]["clearance_m"] - 1.32111) < 1e-6' "$T/a.json"
+check "--lookahead 0 keeps the widened route (the turn room is on)" json_is 'abs(d["run"]["clearance_m"] - 1.32111) < 1e-6' "$T/nopursuit.json"
+run "$TSDT" "$C" --policy scripted --trials 1 --seed 3 --threads 1 --turn-room 0 --json "$T/noroom.json"
+check "--turn-room 0 (the paper): the asked clearance" json_is 'abs(d["run"]["clearance_m"] - 0.82111) < 1e-6' "$T/noroom.json"
 check "the robot starts near the pallet by default: recorded in the run" json_is 'd["run"]["robot_start"] == "near"' "$T/a.json"
 run "$TSDT" "$C" --policy scripted --trials 2 --robot-start beside
 check "--robot-start beside: exit 64" is_rc 64

@@ -15,6 +15,7 @@
 #include "tsd/core/atomic_file.hpp"
 #include "tsd/core/ending.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/geometry/clearance.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
@@ -623,6 +624,81 @@ TEST(RunRoute, TheDefaultFallsBackToAutoOnlyWhenThePaperGraphDoesNotConnect) {
   const RunRoute near = plan_run_route(corridor, paper, {Vec2{0.2, 1.5}, std::nullopt}, true);
   EXPECT_EQ(near.plan.failure, planning::PlanFailure::kStartNearWall);
   EXPECT_FALSE(near.fell_back);
+}
+
+// With a turn room (tsdtransport's default 0.5 m) the route keeps that room from the walls along
+// every leg where the map allows: the corridor's 3 m allow 2 × 1.32 m; the maze's paper
+// midpoints do not connect with it, so the widened route is auto's, which its note says; a
+// passage narrower than that (a corridor 2.2 m wide) keeps the asked clearance, as does no
+// turn room (the paper) and footprint.
+TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
+  const auto map = [](const std::string& name) {
+    return geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/" + name);
+  };
+  planning::PlannerConfig paper;
+  paper.method = planning::Method::kPaper;
+  paper.turn_room_m = 0.5;
+  const double base = paper.clearance_m;
+  const RunRoute corridor = plan_run_route(map("corridor.wkt"), paper, {}, true);
+  ASSERT_TRUE(corridor.plan.ok());
+  EXPECT_TRUE(corridor.widened);
+  EXPECT_DOUBLE_EQ(corridor.config.clearance_m, base + 0.5);
+  EXPECT_EQ(corridor.config.method, planning::Method::kPaper);
+  EXPECT_FALSE(corridor.fell_back);
+  // The contract of the wider clearance: every leg keeps it.
+  const geometry::ClearanceMap wide(corridor.plan.route.workspace, base + 0.5);
+  const std::vector<Vec2>& s = corridor.plan.route.subgoals;
+  EXPECT_TRUE(wide.segment_clear(corridor.plan.route.start, s.front()));
+  for (std::size_t i = 1; i < s.size(); ++i) EXPECT_TRUE(wide.segment_clear(s[i - 1], s[i])) << i;
+
+  const RunRoute maze = plan_run_route(map("maze.wkt"), paper, {}, true);
+  ASSERT_TRUE(maze.plan.ok());
+  EXPECT_TRUE(maze.widened);
+  EXPECT_EQ(maze.config.method, planning::Method::kAuto);
+  ASSERT_TRUE(maze.fell_back);
+  EXPECT_NE(maze.fell_back->find("widened by the 0.5 m turn room"), std::string::npos);
+  // Without --method (paper_else_auto false) the paper's method is kept, so is its clearance.
+  const RunRoute strict = plan_run_route(map("maze.wkt"), paper, {}, false);
+  ASSERT_TRUE(strict.plan.ok());
+  EXPECT_FALSE(strict.widened);
+  EXPECT_EQ(strict.config.method, planning::Method::kPaper);
+  EXPECT_DOUBLE_EQ(strict.config.clearance_m, base);
+
+  geometry::Map narrow;
+  narrow.parts.push_back({});
+  narrow.parts.back().outer = {{0, 0}, {12, 0}, {12, 2.2}, {0, 2.2}};
+  narrow.start = Vec2{1.1, 1.1};
+  narrow.goal = Vec2{10.9, 1.1};
+  const RunRoute kept = plan_run_route(narrow, paper, {}, true);
+  ASSERT_TRUE(kept.plan.ok()) << kept.plan.message;
+  EXPECT_FALSE(kept.widened);
+  EXPECT_DOUBLE_EQ(kept.config.clearance_m, base);
+
+  // A 2.2 m passage straight to the goal, and a 4 m one the long way round a block: the
+  // widened route would be 1.8 times as long, so the narrow one is kept.
+  geometry::Map detour;
+  detour.parts.push_back({});
+  detour.parts.back().outer = {{0, 0}, {24, 0}, {24, 12}, {0, 12}};
+  detour.parts.back().holes = {{{4, 2.2}, {4, 8}, {20, 8}, {20, 2.2}}};
+  detour.start = Vec2{2, 2};
+  detour.goal = Vec2{22, 2};
+  const RunRoute straight = plan_run_route(detour, paper, {}, true);
+  ASSERT_TRUE(straight.plan.ok()) << straight.plan.message;
+  EXPECT_FALSE(straight.widened);
+  EXPECT_LT(straight.plan.route.length_m, 22.0);  // (21.3 m: along the narrow passage)
+  planning::PlannerConfig asked_wide = paper;
+  asked_wide.clearance_m = base + 0.5;
+  asked_wide.turn_room_m = 0.0;
+  const RunRoute round = plan_run_route(detour, asked_wide, {}, true);
+  ASSERT_TRUE(round.plan.ok()) << round.plan.message;
+  EXPECT_GT(round.plan.route.length_m, kWidenedLengthRatio * straight.plan.route.length_m);
+
+  planning::PlannerConfig no_room = paper;
+  no_room.turn_room_m = 0.0;
+  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), no_room, {}, true).widened);
+  planning::PlannerConfig footprint = paper;
+  footprint.method = planning::Method::kFootprint;
+  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), footprint, {}, true).widened);
 }
 
 TEST(RunRoute, AModelMustHaveSeenTheGoalsItIsShown) {

@@ -39,6 +39,7 @@ Json run_json(const RunInfo& r) {
   j["shard"] = fmt::format("{}/{}", r.shard.index, r.shard.count);
   j["subgoals"] = r.subgoals;
   j["route_length_m"] = sim::round6(r.route_length_m);
+  j["clearance_m"] = sim::round6(r.clearance_m);
   return j;
 }
 
@@ -110,6 +111,7 @@ std::pair<TransportSummary, RunInfo> merge_summaries(const std::vector<std::stri
         info.subgoals =
             json_int(run.at("subgoals"), "run.subgoals", std::size_t{0}, kMaxSubgoalCount, f);
         info.route_length_m = run.at("route_length_m").get<double>();
+        info.clearance_m = run.value("clearance_m", 0.0);
         out.seed = json_int(j.at("seed"), "seed", std::uint64_t{0},
                             std::numeric_limits<std::uint64_t>::max(), f);
         owner.assign(info.trials_total, "");

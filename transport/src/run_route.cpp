@@ -33,8 +33,10 @@ void check_model_reach(const std::string& model, double sle_m, const TransportCo
                           model, sle_m));
 }
 
-RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
-                        const planning::Endpoints& ends, bool paper_else_auto) {
+namespace {
+
+RunRoute plan_or_auto(const geometry::Map& map, const planning::PlannerConfig& config,
+                      const planning::Endpoints& ends, bool paper_else_auto) {
   RunRoute out{planning::plan_route(map, config, ends), config, std::nullopt};
   if (!paper_else_auto || out.plan.failure != planning::PlanFailure::kMidpointGraphDisconnected) {
     return out;
@@ -47,6 +49,27 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
   out.plan = std::move(second);
   out.config = fallback;
   return out;
+}
+
+}  // namespace
+
+RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
+                        const planning::Endpoints& ends, bool paper_else_auto) {
+  RunRoute out = plan_or_auto(map, config, ends, paper_else_auto);
+  if (!out.plan.ok() || config.turn_room_m <= 0 || config.method == planning::Method::kFootprint) {
+    return out;
+  }
+  planning::PlannerConfig wide = config;
+  wide.clearance_m = config.clearance_m + config.turn_room_m;
+  RunRoute w = plan_or_auto(map, wide, ends, paper_else_auto);
+  if (!w.plan.ok() || w.plan.route.length_m > kWidenedLengthRatio * out.plan.route.length_m) {
+    return out;
+  }
+  if (w.fell_back && !out.fell_back) {
+    *w.fell_back += fmt::format(" widened by the {:g} m turn room", config.turn_room_m);
+  }
+  w.widened = true;
+  return w;
 }
 
 void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, bool keep_leg_steps,
@@ -104,6 +127,7 @@ void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
   info.shard = shard;
   info.subgoals = route.plan.route.subgoals.size();
   info.route_length_m = route.plan.route.length_m;
+  info.clearance_m = route.config.clearance_m;
 }
 
 Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal) {

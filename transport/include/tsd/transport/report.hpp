@@ -29,6 +29,7 @@ struct RunInfo {
   Shard shard;
   std::size_t subgoals = 0;
   double route_length_m = 0;
+  double clearance_m = 0;  ///< the route's: the asked clearance, plus the turn room if widened
 };
 
 /// The summary JSON: CONTRACTS.md's members, then "recoveries", "control_steps",

@@ -27,10 +27,21 @@ struct RunRoute {
   planning::PlannerConfig config;  ///< what planned it: method auto after a fall-back
   /// When the paper's method was left for auto: why it had no route (its message up to ';').
   std::optional<std::string> fell_back;
+  /// Whether the route keeps the turn room along its whole length (config.clearance_m is then
+  /// the asked clearance plus the turn room).
+  bool widened = false;
 };
+/// A widened route is taken only if it is at most this many times as long as the narrower one.
+inline constexpr double kWidenedLengthRatio = 1.1;
 /// Plans `map` with `config`. With `paper_else_auto` (tsdtransport's default, no --method
 /// given), a paper-method plan whose midpoint graph does not join start and goal is planned
-/// again with auto, which is taken when it has a route. Errors as plan_route's, naming no file.
+/// again with auto, which is taken when it has a route. Ours, with a turn room (the paper's
+/// method and auto; not footprint): the route is also planned with the clearance widened by the
+/// turn room — the pallet then keeps that room from the walls along every leg, not only at
+/// turns — and that route (falling back to auto as above, its note saying the clearance was
+/// widened) is taken when it plans and is at most kWidenedLengthRatio times as long (a passage
+/// too narrow for it, or a long way round, keeps the route of the asked clearance). Errors as
+/// plan_route's, naming no file.
 RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
                         const planning::Endpoints& ends, bool paper_else_auto);
 
@@ -61,7 +72,7 @@ TransportTask task_along(const geometry::Map& map, const RunRoute& route,
 /// Records in `info` (whose policy members the caller set) what the run does: the map as given,
 /// L_max (0 end to end), the method ("end-to-end" end to end), recovery, the pass radius, the
 /// lookahead (its gain only when pursuing), the trials of the whole run, the shard, and the
-/// route's sub-goal count and length.
+/// route's sub-goal count, length and clearance.
 void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
                   const std::string& method, const TransportConfig& config,
                   std::size_t trials_total, Shard shard, bool end_to_end);
