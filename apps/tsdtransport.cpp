@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
 
     transport::describe_run(info, a.map_path, run, a.method, a.config, a.trials, shard,
                             a.end_to_end);
-    info.robot_start = a.robot_start;
+    info.robot_start = task.env.robot_behind ? "behind" : "near";
     const bool draw = !a.svg_path.empty();
     const bool every_pose = !a.trajectories_path.empty();
     // The drawing shows the first ten trials of this shard.
@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
           format_successes(summary.successes, summary.trials), summary.recoveries,
           summary.control_steps, summary.wall_s,
           summary.motionless_failures > 0
-              ? fmt::format("; {} failed trials ended motionless", summary.motionless_failures)
+              ? fmt::format("; {} failed trial{} ended motionless", summary.motionless_failures,
+                            summary.motionless_failures == 1 ? "" : "s")
               : std::string());
     }
     return 0;

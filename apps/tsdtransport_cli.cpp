@@ -45,7 +45,8 @@ void add_transport_flags(CLI::App& app, TransportArgs& a) {
       ->default_val(a.plan_config.clearance_m);
   app.add_option("--turn-room", a.plan_config.turn_room_m,
                  "move each turn of the route (up to 1.5 m) so the pallet has this much more "
-                 "room than the clearance there, m (0: off)")
+                 "room than the clearance there, and keep that room along every leg where the "
+                 "map allows (a route at most 1.1 x as long), m (0: off)")
       ->default_val(a.plan_config.turn_room_m);
   tsd::apps::add_grid_flags(app, a.read.grid);
   app.add_option("--start", a.start_text, "start X,Y, m (overrides the map's)");
@@ -99,8 +100,8 @@ void add_transport_flags(CLI::App& app, TransportArgs& a) {
                  "from it")
       ->default_val(a.config.pursuit.gain);
   app.add_option("--robot-start", a.robot_start,
-                 "where the robot starts: near (anywhere free within 1.5 m of the pallet, on "
-                 "any side) or behind (only on its side away from the first sub-goal)")
+                 "where the robot starts: near (anywhere free within 1.5 m of the pallet's edge, "
+                 "on any side) or behind (only on its side away from the first sub-goal)")
       ->check(CLI::IsMember({"near", "behind"}))
       ->default_val(a.robot_start);
   app.add_flag("--quiet", a.quiet, "no progress output");

@@ -431,12 +431,12 @@ def sketch(path, step):
 def scale(path, factor, out):
     """The map with every coordinate (walls, start, goal) multiplied by factor: the same layout
     with corridors and walls factor times as wide (e.g. maze.wkt's 3 m corridors at 4/3: 4 m)."""
-    if not factor > 0:
+    if not (math.isfinite(factor) and factor > 0):
         raise SystemExit("scale: FACTOR must be a positive number, got %r" % factor)
     with open(path) as f:
         text = f.read()
-    scaled = re.sub(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?",
-                    lambda m: "%.6g" % (float(m.group(0)) * factor), text)
+    scaled = re.sub(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?",
+                    lambda m: "%.12g" % (float(m.group(0)) * factor), text)
     tmp = out + ".tmp"
     with open(tmp, "w") as f:
         f.write(scaled)

@@ -143,6 +143,8 @@ check "--robot-start beside: exit 64" is_rc 64
 check "--robot-start beside: one line naming it" one_line "--robot-start"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --robot-start behind --json "$T/behind.json"
 check "--robot-start behind: recorded in the run" json_is 'd["run"]["robot_start"] == "behind"' "$T/behind.json"
+run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --json "$T/near.json"
+check "--robot-start behind: other trials than near's of the same seed" "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); sys.exit(0 if a["trial_results"]!=b["trial_results"] else 1)' "$T/near.json" "$T/behind.json"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --shard 0/2 --json "$T/near0.json"
 run "$TSDT" "$C" --policy scripted --trials 2 --seed 3 --threads 1 --shard 1/2 --robot-start behind --json "$T/behind1.json"
 run "$TSDT" merge "$T/near0.json" "$T/behind1.json"

@@ -160,8 +160,9 @@ TEST(Env, RobotBehindStartsTheRobotOnThePalletsSideAwayFromTheGoal) {
       EXPECT_FALSE(env->world().robot_touches_pallet()) << seed;
       in_front += dot(env->world().robot().p - pallet.p, u) > 0 ? 1 : 0;
       if (behind) {
-        // (The pallet's half extent along u is at least its half width, 0.4 m.)
-        EXPECT_LT(dot(env->world().robot().p - pallet.p, u), -0.4) << seed;
+        // (The pallet's half extent along u, at least its half width 0.4 m, the robot's half
+        // length 0.14 m and room_behind_m 0.2 m, less 0.1 m.)
+        EXPECT_LT(dot(env->world().robot().p - pallet.p, u), -0.64) << seed;
       }
     }
     return in_front;

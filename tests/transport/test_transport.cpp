@@ -318,8 +318,8 @@ TEST(Transport, StuckTrialsFailWithTheirReason) {
 
 // A failed trial says whether it ended in a deadlock: driving straight on (the corridor's start
 // corner: the robot, or the pallet it pushes, soon meets a wall and stops) ends every trial
-// motionless; turning in place (the robot never still) and the scripted pusher's successes end
-// none so.
+// motionless; turning in place (the robot never still) ends none so, nor does a trial stuck for
+// 300 steps that then turns.
 TEST(Transport, AFailedTrialThatEndsMotionlessIsCounted) {
   const TransportTask task = corridor_task();
   TransportConfig c;
@@ -338,10 +338,16 @@ TEST(Transport, AFailedTrialThatEndsMotionlessIsCounted) {
   EXPECT_EQ(turning.successes, 0u);
   EXPECT_EQ(turning.motionless_failures, 0u);
   for (const auto& r : turning.records) EXPECT_EQ(r.motionless_end_steps, 0);
-  const auto scripted =
-      run_trials(task, sim::scripted_policy(), TransportConfig{}, 4, 1, 1, {}, {});
-  EXPECT_EQ(scripted.successes, 4u);
-  EXPECT_EQ(scripted.motionless_failures, 0u);
+  // Stuck, then turning in place to the end: the count starts again when anything moves.
+  const sim::PolicyFactory stuck_then_turning = [](std::size_t, std::uint64_t) -> sim::Policy {
+    return [steps = 0](const sim::PushEnv&, const std::vector<float>&) mutable -> std::size_t {
+      return ++steps <= 300 ? sim::kF : sim::kLT;
+    };
+  };
+  const auto resumed = run_trials(task, stuck_then_turning, c, 2, 1, 1, {}, {});
+  EXPECT_EQ(resumed.successes, 0u);
+  EXPECT_EQ(resumed.motionless_failures, 0u);
+  for (const auto& r : resumed.records) EXPECT_EQ(r.motionless_end_steps, 0);
   // In the summary JSON, and through a merge of shards.
   const auto one = run_trials(task, constant(sim::kF), c, 2, 1, 1, {}, {});
   const nlohmann::json j = nlohmann::json::parse(summary_json(one, info_for(2)));
@@ -664,11 +670,12 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   EXPECT_EQ(strict.config.method, planning::Method::kPaper);
   EXPECT_DOUBLE_EQ(strict.config.clearance_m, base);
 
-  geometry::Map narrow;
+  geometry::Map narrow;  // two 6 m rooms joined by a passage 2.2 m wide and 8 m long
   narrow.parts.push_back({});
-  narrow.parts.back().outer = {{0, 0}, {12, 0}, {12, 2.2}, {0, 2.2}};
-  narrow.start = Vec2{1.1, 1.1};
-  narrow.goal = Vec2{10.9, 1.1};
+  narrow.parts.back().outer = {{0, 0},  {6, 0},  {6, 1.9},  {14, 1.9}, {14, 0}, {20, 0},
+                               {20, 6}, {14, 6}, {14, 4.1}, {6, 4.1},  {6, 6},  {0, 6}};
+  narrow.start = Vec2{3, 3};
+  narrow.goal = Vec2{17, 3};
   const RunRoute kept = plan_run_route(narrow, paper, {}, true);
   ASSERT_TRUE(kept.plan.ok()) << kept.plan.message;
   EXPECT_FALSE(kept.widened);
@@ -731,6 +738,35 @@ TEST(RunRoute, TheReplannerPlansFromThePalletOrKeepsTheSubgoals) {
   EXPECT_EQ(from_start->points.back(), *corridor.goal);
   EXPECT_TRUE(from_start->headings_rad.empty());       // a disc route has no headings
   EXPECT_FALSE(replan(Vec2{-100, -100}).has_value());  // off the map: the old sub-goals stay
+  // A widened route's re-planner, from a pallet 1.0 m from the wall of an L-shaped corridor 4 m
+  // wide (too near for the widened 1.32 m, not for the asked 0.82 m): with the asked clearance,
+  // whose path keeps 0.82 m; without it, only the bare half-diagonal's, which rounds the inner
+  // corner nearer.
+  geometry::Map ell;
+  ell.parts.push_back({});
+  ell.parts.back().outer = {{0, 0}, {20, 0}, {20, 4}, {4, 4}, {4, 20}, {0, 20}};
+  ell.goal = Vec2{2, 18};
+  planning::PlannerConfig wide;  // auto: its path rounds the corner at the clearance
+  wide.method = planning::Method::kAuto;
+  wide.clearance_m += 0.5;
+  const Vec2 pallet{10.0, 1.0};
+  const double asked_m = planning::PlannerConfig{}.clearance_m;
+  const geometry::ClearanceMap asked(ell.parts.front(), asked_m);
+  const auto keeps = [&](const std::optional<Subgoals>& s) {
+    if (!s) return false;
+    Vec2 from = pallet;
+    for (const Vec2& p : s->points) {
+      if (!asked.segment_clear(from, p)) return false;
+      from = p;
+    }
+    return true;
+  };
+  const auto with_asked = replanner(ell, wide, *ell.goal, asked_m)(pallet);
+  ASSERT_TRUE(with_asked.has_value());
+  EXPECT_TRUE(keeps(with_asked));
+  const auto without = replanner(ell, wide, *ell.goal)(pallet);
+  ASSERT_TRUE(without.has_value());
+  EXPECT_FALSE(keeps(without));
 }
 
 }  // namespace tsd::transport

@@ -61,10 +61,16 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
   }
   planning::PlannerConfig wide = config;
   wide.clearance_m = config.clearance_m + config.turn_room_m;
-  RunRoute w = plan_or_auto(map, wide, ends, paper_else_auto);
+  RunRoute w;
+  try {
+    w = plan_or_auto(map, wide, ends, paper_else_auto);
+  } catch (const Error&) {
+    return out;  // the wider route breaks a limit the asked one keeps (e.g. too many legs)
+  }
   if (!w.plan.ok() || w.plan.route.length_m > kWidenedLengthRatio * out.plan.route.length_m) {
     return out;
   }
+  w.asked_clearance_m = config.clearance_m;
   if (w.fell_back && !out.fell_back) {
     *w.fell_back += fmt::format(" widened by the {:g} m turn room", config.turn_room_m);
   }
@@ -109,7 +115,11 @@ TransportTask task_along(const geometry::Map& map, const RunRoute& route,
   task.start = r.start;
   task.subgoals = end_to_end ? std::vector<Vec2>{r.goal} : r.subgoals;
   if (!end_to_end) task.subgoal_headings = lengthwise(r.subgoals, r.subgoal_headings, r.start);
-  if (!end_to_end) task.replan = replanner(map, route.config, r.goal);
+  if (!end_to_end) {
+    task.replan =
+        replanner(map, route.config, r.goal,
+                  route.widened ? std::optional<double>(route.asked_clearance_m) : std::nullopt);
+  }
   return task;
 }
 
@@ -130,12 +140,17 @@ void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
   info.clearance_m = route.config.clearance_m;
 }
 
-Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal) {
+Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal,
+                    std::optional<double> asked_clearance_m) {
   auto shared = std::make_shared<const geometry::Map>(map);
-  return [shared, config, goal](Vec2 pallet) -> std::optional<Subgoals> {
+  return [shared, config, goal, asked_clearance_m](Vec2 pallet) -> std::optional<Subgoals> {
     const planning::Endpoints from{pallet, goal};
-    // A smaller disc second; footprint plans its rectangle either way, so once.
+    // Smaller discs next (a widened route's asked clearance, then the bare half-diagonal);
+    // footprint plans its rectangle either way, so once.
     std::vector<double> clearances{config.clearance_m};
+    if (asked_clearance_m && *asked_clearance_m < config.clearance_m) {
+      clearances.push_back(*asked_clearance_m);
+    }
     if (config.method != planning::Method::kFootprint) {
       clearances.push_back(planning::kPalletHalfDiagonal);
     }

@@ -31,7 +31,7 @@ struct EnvConfig {
   /// near the pallet (within 1.5 m on a map, anywhere in the SLE), on any side of it; true, only
   /// on its side away from the goal, behind its back face along the line to the goal by at
   /// least the robot's half length less 0.1 m plus room_behind_m (a robot set down at its load
-  /// to push it).
+  /// to push it). Not on a training course (PushEnv::set_courses), whose robot is always near.
   bool robot_behind = false;
   /// Goals per SLE episode (ours, to learn to carry the pallet on through a turn as transport
   /// does at a sub-goal): when the pallet reaches one (the reward r_success, the episode going

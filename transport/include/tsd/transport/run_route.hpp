@@ -30,6 +30,7 @@ struct RunRoute {
   /// Whether the route keeps the turn room along its whole length (config.clearance_m is then
   /// the asked clearance plus the turn room).
   bool widened = false;
+  double asked_clearance_m = 0.0;  ///< m, the clearance asked for, when widened
 };
 /// A widened route is taken only if it is at most this many times as long as the narrower one.
 inline constexpr double kWidenedLengthRatio = 1.1;
@@ -38,10 +39,10 @@ inline constexpr double kWidenedLengthRatio = 1.1;
 /// again with auto, which is taken when it has a route. Ours, with a turn room (the paper's
 /// method and auto; not footprint): the route is also planned with the clearance widened by the
 /// turn room — the pallet then keeps that room from the walls along every leg, not only at
-/// turns — and that route (falling back to auto as above, its note saying the clearance was
-/// widened) is taken when it plans and is at most kWidenedLengthRatio times as long (a passage
-/// too narrow for it, or a long way round, keeps the route of the asked clearance). Errors as
-/// plan_route's, naming no file.
+/// turns — and that route (falling back to auto as above; when the asked clearance did not, its
+/// note says the clearance was widened) is taken when it plans, within plan_route's limits, and
+/// is at most kWidenedLengthRatio times as long (a passage too narrow for it, or a long way
+/// round, keeps the route of the asked clearance). Errors as plan_route's, naming no file.
 RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
                         const planning::Endpoints& ends, bool paper_else_auto);
 
@@ -78,8 +79,10 @@ void describe_run(RunInfo& info, const std::string& map, const RunRoute& route,
                   std::size_t trials_total, Shard shard, bool end_to_end);
 
 /// Recovery's re-planner: from where the pallet is to `goal` with `config`, or, when the pallet
-/// is too near a wall for that clearance, with the pallet's bare half-diagonal; none when
-/// neither plans (the trial keeps its sub-goals). Holds its own copy of the map.
-Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal);
+/// is too near a wall for that clearance, with `asked_clearance_m` (a widened route's asked
+/// one) when given and smaller, then with the pallet's bare half-diagonal; none when none plans
+/// (the trial keeps its sub-goals). Holds its own copy of the map.
+Replanner replanner(const geometry::Map& map, const planning::PlannerConfig& config, Vec2 goal,
+                    std::optional<double> asked_clearance_m = std::nullopt);
 
 }  // namespace tsd::transport
