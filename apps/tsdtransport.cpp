@@ -99,8 +99,15 @@ int main(int argc, char** argv) {
           a.plan_config.method == planning::Method::kPaper && a.method_opt->count() == 0);
     });
     if (run.fell_back && !a.quiet) {  // a note, not an error: the default falls back by design
-      std::cerr << program << ": " << a.map_path << ": note: the paper's method has no route ("
-                << *run.fell_back << "); planning with --method auto\n";
+      if (run.widened_off_paper) {
+        std::cerr << program << ": " << a.map_path
+                  << ": note: planning with --method auto, whose route keeps the turn room from "
+                     "the walls ("
+                  << *run.fell_back << "; --method paper pushes the paper's route)\n";
+      } else {
+        std::cerr << program << ": " << a.map_path << ": note: the paper's method has no route ("
+                  << *run.fell_back << "); planning with --method auto\n";
+      }
     }
     if (!run.plan.ok()) {
       tsd::apps::print_error(program, a.map_path, run.plan.error_line());

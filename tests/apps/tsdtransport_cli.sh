@@ -137,6 +137,11 @@ check "the default turn room widens the corridor's route: its clearance recorded
 check "--lookahead 0 keeps the widened route (the turn room is on)" json_is 'abs(d["run"]["clearance_m"] - 1.32111) < 1e-6' "$T/nopursuit.json"
 run "$TSDT" "$C" --policy scripted --trials 1 --seed 3 --threads 1 --turn-room 0 --json "$T/noroom.json"
 check "--turn-room 0 (the paper): the asked clearance" json_is 'abs(d["run"]["clearance_m"] - 0.82111) < 1e-6' "$T/noroom.json"
+run "$TSDT" "$MAPS/maze.wkt" --plan-only "$T/maze.geojson"
+check "the maze, widened: auto's route, one note saying so" one_line "whose route keeps the turn room from the walls"
+run "$TSDT" "$MAPS/maze.wkt" --turn-room 0 --plan-only "$T/maze0.geojson"
+check "the maze, no turn room: the paper's route, no note" is_rc 0
+check "the maze, no turn room: nothing on stderr" "$PY" -c 'import os,sys; sys.exit(0 if os.path.getsize(sys.argv[1]) == 0 else 1)' "$T/err"
 check "the robot starts near the pallet by default: recorded in the run" json_is 'd["run"]["robot_start"] == "near"' "$T/a.json"
 run "$TSDT" "$C" --policy scripted --trials 2 --robot-start beside
 check "--robot-start beside: exit 64" is_rc 64

@@ -663,6 +663,8 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   EXPECT_EQ(maze.config.method, planning::Method::kAuto);
   ASSERT_TRUE(maze.fell_back);
   EXPECT_NE(maze.fell_back->find("widened by the 0.5 m turn room"), std::string::npos);
+  EXPECT_TRUE(maze.widened_off_paper);
+  EXPECT_FALSE(corridor.widened_off_paper);
   // Without --method (paper_else_auto false) the paper's method is kept, so is its clearance.
   const RunRoute strict = plan_run_route(map("maze.wkt"), paper, {}, false);
   ASSERT_TRUE(strict.plan.ok());

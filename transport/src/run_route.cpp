@@ -73,6 +73,7 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
   w.asked_clearance_m = config.clearance_m;
   if (w.fell_back && !out.fell_back) {
     *w.fell_back += fmt::format(" widened by the {:g} m turn room", config.turn_room_m);
+    w.widened_off_paper = true;
   }
   w.widened = true;
   return w;

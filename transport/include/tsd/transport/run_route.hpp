@@ -31,6 +31,9 @@ struct RunRoute {
   /// the asked clearance plus the turn room).
   bool widened = false;
   double asked_clearance_m = 0.0;  ///< m, the clearance asked for, when widened
+  /// Whether the paper's method planned the asked clearance and only the widened route is
+  /// auto's (fell_back then says why).
+  bool widened_off_paper = false;
 };
 /// A widened route is taken only if it is at most this many times as long as the narrower one.
 inline constexpr double kWidenedLengthRatio = 1.1;
