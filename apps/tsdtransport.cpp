@@ -98,16 +98,9 @@ int main(int argc, char** argv) {
           map, a.plan_config, ends,
           a.plan_config.method == planning::Method::kPaper && a.method_opt->count() == 0);
     });
-    if (run.fell_back && !a.quiet) {  // a note, not an error: the default falls back by design
-      if (run.widened_off_paper) {
-        std::cerr << program << ": " << a.map_path
-                  << ": note: planning with --method auto, whose route keeps the turn room from "
-                     "the walls ("
-                  << *run.fell_back << "; --method paper pushes the paper's route)\n";
-      } else {
-        std::cerr << program << ": " << a.map_path << ": note: the paper's method has no route ("
-                  << *run.fell_back << "); planning with --method auto\n";
-      }
+    // A note, not an error: the default falls back by design.
+    if (const auto note = transport::fallback_note(run); note && !a.quiet) {
+      std::cerr << program << ": " << a.map_path << ": note: " << *note << '\n';
     }
     if (!run.plan.ok()) {
       tsd::apps::print_error(program, a.map_path, run.plan.error_line());
@@ -125,7 +118,7 @@ int main(int argc, char** argv) {
 
     transport::describe_run(info, a.map_path, run, a.method, a.config, a.trials, shard,
                             a.end_to_end);
-    info.robot_start = task.env.robot_behind ? "behind" : "near";
+    info.robot_start = a.robot_start;
     const bool draw = !a.svg_path.empty();
     const bool every_pose = !a.trajectories_path.empty();
     // The drawing shows the first ten trials of this shard.

@@ -144,10 +144,9 @@ ScriptedPusher::Aligned ScriptedPusher::aligned(Pose robot, Pose pallet, Vec2 go
   // the way the leg goes (not modulo π: in a corner the other way sends the trailing end into a
   // wall). On the friction joint (friction_grid 1) only a push with the robot's face on the
   // pallet's corner turns it (the floor's moment limit), and as it slides only that of the last
-  // centimetres: otherwise only as the
-  // push sets it moving (act() starts such a push again, align_restart_*); one nearer the axis
-  // moves it without turning it. The same pushes keep it `inner` off the goal's line (before a
-  // narrow turn): turned towards there.
+  // centimetres: otherwise only as the push sets it moving (act() starts such a push again,
+  // align_restart_*); one nearer the axis moves it without turning it. The same pushes keep it
+  // `inner` off the goal's line (before a narrow turn): turned towards there.
   const double aside = cross(axis, pallet.p - goal) - inner;  // m, left of the line kept: +
   const double beyond = std::max(std::abs(aside) - config_.align_track_dead_m, 0.0);
   const double track =

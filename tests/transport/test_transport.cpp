@@ -647,7 +647,7 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   const double base = paper.clearance_m;
   const RunRoute corridor = plan_run_route(map("corridor.wkt"), paper, {}, true);
   ASSERT_TRUE(corridor.plan.ok());
-  EXPECT_TRUE(corridor.widened);
+  EXPECT_TRUE(corridor.widened());
   EXPECT_DOUBLE_EQ(corridor.config.clearance_m, base + 0.5);
   EXPECT_EQ(corridor.config.method, planning::Method::kPaper);
   EXPECT_FALSE(corridor.fell_back);
@@ -659,7 +659,7 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
 
   const RunRoute maze = plan_run_route(map("maze.wkt"), paper, {}, true);
   ASSERT_TRUE(maze.plan.ok());
-  EXPECT_TRUE(maze.widened);
+  EXPECT_TRUE(maze.widened());
   EXPECT_EQ(maze.config.method, planning::Method::kAuto);
   ASSERT_TRUE(maze.fell_back);
   EXPECT_NE(maze.fell_back->find("widened by the 0.5 m turn room"), std::string::npos);
@@ -668,7 +668,7 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   // Without --method (paper_else_auto false) the paper's method is kept, so is its clearance.
   const RunRoute strict = plan_run_route(map("maze.wkt"), paper, {}, false);
   ASSERT_TRUE(strict.plan.ok());
-  EXPECT_FALSE(strict.widened);
+  EXPECT_FALSE(strict.widened());
   EXPECT_EQ(strict.config.method, planning::Method::kPaper);
   EXPECT_DOUBLE_EQ(strict.config.clearance_m, base);
 
@@ -680,7 +680,7 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   narrow.goal = Vec2{17, 3};
   const RunRoute kept = plan_run_route(narrow, paper, {}, true);
   ASSERT_TRUE(kept.plan.ok()) << kept.plan.message;
-  EXPECT_FALSE(kept.widened);
+  EXPECT_FALSE(kept.widened());
   EXPECT_DOUBLE_EQ(kept.config.clearance_m, base);
 
   // A 2.2 m passage straight to the goal, and a 4 m one the long way round a block: the
@@ -693,7 +693,7 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
   detour.goal = Vec2{22, 2};
   const RunRoute straight = plan_run_route(detour, paper, {}, true);
   ASSERT_TRUE(straight.plan.ok()) << straight.plan.message;
-  EXPECT_FALSE(straight.widened);
+  EXPECT_FALSE(straight.widened());
   EXPECT_LT(straight.plan.route.length_m, 22.0);  // (21.3 m: along the narrow passage)
   planning::PlannerConfig asked_wide = paper;
   asked_wide.clearance_m = base + 0.5;
@@ -704,10 +704,10 @@ TEST(RunRoute, ATurnRoomWidensTheRouteWhereTheMapAllows) {
 
   planning::PlannerConfig no_room = paper;
   no_room.turn_room_m = 0.0;
-  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), no_room, {}, true).widened);
+  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), no_room, {}, true).widened());
   planning::PlannerConfig footprint = paper;
   footprint.method = planning::Method::kFootprint;
-  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), footprint, {}, true).widened);
+  EXPECT_FALSE(plan_run_route(map("corridor.wkt"), footprint, {}, true).widened());
 }
 
 TEST(RunRoute, AModelMustHaveSeenTheGoalsItIsShown) {

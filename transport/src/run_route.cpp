@@ -70,13 +70,24 @@ RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig&
   if (!w.plan.ok() || w.plan.route.length_m > kWidenedLengthRatio * out.plan.route.length_m) {
     return out;
   }
-  w.asked_clearance_m = config.clearance_m;
+  w.asked_clearance_m = config.clearance_m;  // widened
   if (w.fell_back && !out.fell_back) {
     *w.fell_back += fmt::format(" widened by the {:g} m turn room", config.turn_room_m);
     w.widened_off_paper = true;
   }
-  w.widened = true;
   return w;
+}
+
+std::optional<std::string> fallback_note(const RunRoute& route) {
+  if (!route.fell_back) return std::nullopt;
+  if (route.widened_off_paper) {
+    return fmt::format(
+        "planning with --method auto, whose route keeps the turn room from the walls ({}; "
+        "--method paper pushes the paper's route)",
+        *route.fell_back);
+  }
+  return fmt::format("the paper's method has no route ({}); planning with --method auto",
+                     *route.fell_back);
 }
 
 void make_end_to_end(planning::PlannerConfig& plan, TransportConfig& config, bool keep_leg_steps,
@@ -117,9 +128,7 @@ TransportTask task_along(const geometry::Map& map, const RunRoute& route,
   task.subgoals = end_to_end ? std::vector<Vec2>{r.goal} : r.subgoals;
   if (!end_to_end) task.subgoal_headings = lengthwise(r.subgoals, r.subgoal_headings, r.start);
   if (!end_to_end) {
-    task.replan =
-        replanner(map, route.config, r.goal,
-                  route.widened ? std::optional<double>(route.asked_clearance_m) : std::nullopt);
+    task.replan = replanner(map, route.config, r.goal, route.asked_clearance_m);
   }
   return task;
 }

@@ -27,13 +27,13 @@ struct RunRoute {
   planning::PlannerConfig config;  ///< what planned it: method auto after a fall-back
   /// When the paper's method was left for auto: why it had no route (its message up to ';').
   std::optional<std::string> fell_back;
-  /// Whether the route keeps the turn room along its whole length (config.clearance_m is then
-  /// the asked clearance plus the turn room).
-  bool widened = false;
-  double asked_clearance_m = 0.0;  ///< m, the clearance asked for, when widened
+  /// m, the clearance asked for, when the route keeps the turn room along its whole length
+  /// (config.clearance_m is then that plus the turn room); none otherwise.
+  std::optional<double> asked_clearance_m = std::nullopt;
   /// Whether the paper's method planned the asked clearance and only the widened route is
   /// auto's (fell_back then says why).
   bool widened_off_paper = false;
+  bool widened() const { return asked_clearance_m.has_value(); }
 };
 /// A widened route is taken only if it is at most this many times as long as the narrower one.
 inline constexpr double kWidenedLengthRatio = 1.1;
@@ -48,6 +48,10 @@ inline constexpr double kWidenedLengthRatio = 1.1;
 /// round, keeps the route of the asked clearance). Errors as plan_route's, naming no file.
 RunRoute plan_run_route(const geometry::Map& map, const planning::PlannerConfig& config,
                         const planning::Endpoints& ends, bool paper_else_auto);
+
+/// The note tsdtransport prints when the route is not the paper's method's although no --method
+/// asked otherwise (`route.fell_back`), without the program and file; none otherwise.
+std::optional<std::string> fallback_note(const RunRoute& route);
 
 /// The paper's Table 4 baseline (--end-to-end): one leg from the start straight to the goal
 /// (legs unlimited, method auto, no turn room: the planner only checks the endpoints), no route
