@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     req.goal_chain = a.goal_chain;
     req.goal_heading = a.goal_heading;
     req.goal_heading_spread_rad = a.heading_spread;
+    req.axis_always = a.axis_always;
     req.start_gap_m = a.start_gap;
     req.courses.count = a.courses;
     req.course_fraction = a.course_fraction;

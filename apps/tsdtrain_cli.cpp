@@ -12,8 +12,9 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
   app.add_option("--out", a.out_dir, "the model directory to write");
   a.preset_opt = app.add_option("--preset", a.preset,
                                 "paper (Table 2), fast (ours, learns from the scripted pusher's "
-                                "demonstrations) or rl (ours, reinforcement learning alone)")
-                     ->check(CLI::IsMember({"paper", "fast", "rl"}))
+                                "demonstrations), rl (ours, reinforcement learning alone) or "
+                                "imitate (ours, DAgger: imitates the scripted pusher, no reward)")
+                     ->check(CLI::IsMember({"paper", "fast", "rl", "imitate"}))
                      ->capture_default_str();
   app.add_option("--goal-chain", a.goal_chain,
                  "goals per SLE episode: each reached goal is followed by another 1-2 m on, "
@@ -30,6 +31,9 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
                                 "direction turned by up to this either way, rad (1.5708: any)")
                      ->check(CLI::Range(0.0, 1.5708))
                      ->capture_default_str();
+  app.add_flag("--axis-always", a.axis_always,
+               "ours, with --goal-heading: the model observes the pallet's axis for a goal "
+               "without a heading too (as the imitate preset's expert reads it)");
   a.start_gap_opt =
       app.add_option("--start-gap", a.start_gap,
                      "least gap between the pallet and the walls at an episode's start, m "
@@ -85,6 +89,9 @@ void check_train_flags(const TrainArgs& a) {
   }
   if (a.end_to_end && a.goal_chain != 1) {
     throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
+  }
+  if (a.axis_always && (a.goal_heading == 0 || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage, "--axis-always", "goes with --goal-heading, in training");
   }
   if (a.spread_opt->count() > 0 && (a.goal_heading == 0 || !a.eval_dir.empty())) {
     throw Error(ErrorKind::kUsage, "--heading-spread", "goes with --goal-heading, in training");

@@ -30,6 +30,7 @@ struct TrainArgs {
   double goal_heading = 0.0;
   double heading_spread = sim::EnvConfig{}.goal_heading_spread_rad;
   CLI::Option* spread_opt = nullptr;
+  bool axis_always = false;
   double start_gap = sim::EnvConfig{}.pallet_wall_gap_m;
   int courses = 0;
   double course_fraction = sim::EnvConfig{}.course_fraction;

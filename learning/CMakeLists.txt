@@ -8,6 +8,7 @@ add_library(tsd_learning
   src/replay_buffer.cpp
   src/dqn.cpp
   src/trainer.cpp
+  src/imitation.cpp
   src/presets.cpp
   src/config_fields.cpp)
 # The vector kernels: each file built for its instruction set and called only on a CPU that has

@@ -58,7 +58,7 @@ add_test(NAME cli.tsdsim
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/tsdsim_cli.sh $<TARGET_FILE:tsdsim> ${TSD_MAPS_DIR})
 set_tests_properties(cli.tsdsim PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} LABELS slow)
 
-add_executable(learning_tests learning/test_cartpole.cpp learning/test_config_fields.cpp learning/test_kernels.cpp learning/test_mlp.cpp learning/test_dqn.cpp learning/test_trainer.cpp)
+add_executable(learning_tests learning/test_cartpole.cpp learning/test_config_fields.cpp learning/test_kernels.cpp learning/test_mlp.cpp learning/test_dqn.cpp learning/test_trainer.cpp learning/test_imitation.cpp)
 target_include_directories(learning_tests PRIVATE ${CMAKE_SOURCE_DIR}/learning/src)
 target_link_libraries(learning_tests PRIVATE tsd::learning GTest::gtest_main)
 # CartPole's 500,000-step budget is the learner's slow test (label slow; ctest -LE slow skips it).

@@ -63,11 +63,33 @@ TrainConfig rl_preset() {
   return c;
 }
 
+TrainConfig imitate_preset() {
+  // Ours: no reinforcement at all; DAgger imitates the scripted pusher (learning/imitation.hpp).
+  TrainConfig c;
+  c.dqn.network = MlpShape{18, {256, 256, 256}, 8};
+  c.dqn.adam.learning_rate = 5e-4f;
+  c.dagger = true;
+  c.dagger_beta = 0.5f;  // round 1 the expert alone, round 2 half its steps, round 3 a quarter…
+  c.batch = 256;
+  c.replay_capacity = 2'000'000;  // labels kept: every round's, for runs of this length
+  c.unit_episodes = 100;
+  c.iterations_per_episode = 20;  // 2,000 updates a round
+  c.test_episodes = 100;
+  c.confirm_episodes = 1000;  // as the fast and rl presets
+  c.eval_epsilon = 0.0f;      // measured, kept and shipped greedy
+  c.epsilon_start = 0.0f;     // (Algorithm 1's; unused)
+  c.epsilon_end = 0.0f;
+  c.max_units = 30;
+  return c;
+}
+
 TrainConfig preset_named(const std::string& name) {
   if (name == "paper") return paper_preset();
   if (name == "fast") return fast_preset();
   if (name == "rl") return rl_preset();
-  throw Error(ErrorKind::kUsage, "--preset", "must be paper, fast or rl, got '" + name + "'");
+  if (name == "imitate") return imitate_preset();
+  throw Error(ErrorKind::kUsage, "--preset",
+              "must be paper, fast, rl or imitate, got '" + name + "'");
 }
 
 }  // namespace tsd::learning

@@ -58,6 +58,9 @@ void TrainConfig::validate() const {
   if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");
   }
+  if (!(dagger_beta >= 0.0f && dagger_beta <= 1.0f)) {
+    throw Error(ErrorKind::kUsage, "dagger_beta", "must be in [0, 1]");
+  }
   if (!(weight_average >= 0 && weight_average < 1)) {
     throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
   }

@@ -86,11 +86,15 @@ std::size_t frame_size(const MdpConfig& mdp) {
   return mdp.observe_heading ? 11 : 6;
 }
 
-std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading) {
-  // All 0 without a heading: the pallet's axis is only of use for one (and, measured, the
-  // axis alone slows the learning of the paper's task: docs/results.md).
-  if (!std::isfinite(goal_heading)) return {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
+std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading,
+                                      bool axis_always) {
   const double phi = 2 * (pallet_theta - robot.theta);
+  // All 0 without a heading: the pallet's axis is only of use for one (and, measured, the
+  // axis alone slows the learning of the paper's task: docs/results.md) — unless asked.
+  if (!std::isfinite(goal_heading)) {
+    if (!axis_always) return {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
+    return {static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 0.0F, 0.0F, 0.0F};
+  }
   const double psi = 2 * (goal_heading - pallet_theta);
   return {static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 1.0F,
           static_cast<float>(std::cos(psi)), static_cast<float>(std::sin(psi))};

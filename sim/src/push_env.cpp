@@ -303,7 +303,8 @@ PushEnv::Frame PushEnv::frame_of(Pose robot, Pose pallet, Vec2 goal, double goal
   const auto f = frame_observation(robot, pallet.p, goal);
   std::copy(f.begin(), f.end(), out.begin());
   if (config_.mdp.observe_heading) {
-    const auto h = heading_features(robot, pallet.theta, goal_heading);
+    const auto h =
+        heading_features(robot, pallet.theta, goal_heading, config_.mdp.observe_axis_always);
     std::copy(h.begin(), h.end(), out.begin() + f.size());
   }
   return out;

@@ -16,6 +16,7 @@
 #include "tsd/core/version.hpp"
 #include "tsd/geometry/map_io.hpp"
 #include "tsd/learning/config_fields.hpp"
+#include "tsd/learning/imitation.hpp"
 #include "tsd/learning/presets.hpp"
 #include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
@@ -94,6 +95,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
   if (r.goal_heading > 0) {
     j["goal_heading"] = r.goal_heading;
     j["goal_heading_spread_rad"] = r.goal_heading_spread_rad;
+    if (r.axis_always) j["observe_axis_always"] = true;
   }
   // Only when changed, so the models made before it keep their records.
   if (r.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) j["start_gap_m"] = r.start_gap_m;
@@ -151,6 +153,11 @@ std::vector<std::string> config_changes(const SleTrainingRequest& request) {
 
 namespace {
 
+SleTrainingOutcome write_trained(
+    SleTrainingOutcome out, const PushEnvMaker& make_env, const SleTrainingRequest& request,
+    const learning::TrainConfig& config, double sle_m, const std::string& extra_json,
+    const std::function<void(const learning::TrainProgress&)>& on_episode);
+
 /// Trains in `make_env`'s environments, keeps the best unit, evaluates it on fresh seeds and
 /// writes the model.
 SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingRequest& request,
@@ -159,13 +166,27 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
                             const std::function<void(const learning::TrainProgress&)>& on_episode) {
   const learning::TrainConfig config = resolved_config(request);
   // A preset with no demonstrations and no take-over trains with no scripted pusher at all.
-  const bool taught = config.demo_episodes > 0 || config.stuck_window > 0;
+  const bool taught = config.demo_episodes > 0 || config.stuck_window > 0 || config.dagger;
   const learning::TrainingEnvMaker envs =
       taught ? with_scripted_pusher(make_env) : learning::TrainingEnvMaker([make_env] {
         return learning::TrainingEnv{make_env(), {}};
       });
-  learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::filesystem::path dir(request.out_dir);
+  SleTrainingOutcome out;
+  if (config.dagger) {
+    // DAgger keeps no checkpoint and starts from nothing.
+    if (request.resume || !request.init_model.empty()) {
+      throw Error(ErrorKind::kUsage, request.resume ? "--resume" : "--init",
+                  "training by imitation (dagger) runs in one go from a random network");
+    }
+    std::filesystem::create_directories(dir);
+    remove_stale_temporaries(dir.string(), {"weights.safetensors", "model.json", "training.csv"});
+    const auto t0 = std::chrono::steady_clock::now();
+    out.result = learning::imitate(envs, config, request.seed, request.threads, on_episode);
+    out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return write_trained(out, make_env, request, config, sle_m, extra_json, on_episode);
+  }
+  learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::string ckpt = (dir / kCheckpointFile).string();
   // A warm start, and where it came from (a resumed run has the network in its checkpoint,
   // and the record in the checkpoint's json).
@@ -200,9 +221,21 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
     write_files_atomic(
         {{ckpt, t.checkpoint()}, {(dir / kCheckpointInfo).string(), run_json.dump(2) + "\n"}});
   };
-  SleTrainingOutcome out;
   out.result = trainer.run(on_episode, save_checkpoint);
   out.train_s = trainer.elapsed_s();
+  out = write_trained(out, make_env, request, config, sle_m, extra_json + init_json, on_episode);
+  std::filesystem::remove(ckpt);
+  std::filesystem::remove(dir / kCheckpointInfo);
+  return out;
+}
+
+/// Evaluates the kept network on fresh seeds and writes the model directory (weights,
+/// model.json, training.csv).
+SleTrainingOutcome write_trained(
+    SleTrainingOutcome out, const PushEnvMaker& make_env, const SleTrainingRequest& request,
+    const learning::TrainConfig& config, double sle_m, const std::string& extra_json,
+    const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  const std::filesystem::path dir(request.out_dir);
 
   // The acting ε as a decimal (0.03, not the float's 0.029999999329447746).
   const double act_epsilon = std::stod(fmt::format("{}", config.eval_epsilon));
@@ -245,18 +278,26 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
         "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
         "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
         "heading - pallet axis)] for a goal with a heading, all 5 of them 0 without";
+    if (env->config().mdp.observe_axis_always) {
+      info.observation =
+          "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
+          "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
+          "heading - pallet axis)] for a goal with a heading, [cos/sin 2(pallet axis - robot "
+          "heading), 0, 0, 0] without";
+    }
   }
   info.extra_json = fmt::format(
-      R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}}},"evaluation":{}}})",
-      request.preset, config_json(config), sim::world_json(request.world), extra_json + init_json,
-      episodes, out.result.units.size(), out.train_s,
-      out.result.reached_threshold ? "true" : "false", out.result.best_unit,
-      out.result.best_success, out.result.demo_transitions, out.result.takeovers,
+      R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}{}}},"evaluation":{}}})",
+      request.preset, config_json(config), sim::world_json(request.world), extra_json, episodes,
+      out.result.units.size(), out.train_s, out.result.reached_threshold ? "true" : "false",
+      out.result.best_unit, out.result.best_success, out.result.demo_transitions,
+      out.result.takeovers,
+      out.result.expert_success < 0
+          ? std::string()
+          : fmt::format(R"(,"expert_success":{:.4f})", out.result.expert_success),
       sim::summary_json(out.evaluation));
   modelio::save_model(request.out_dir, best, info);
   write_file_atomic((dir / "training.csv").string(), csv);
-  std::filesystem::remove(ckpt);
-  std::filesystem::remove(dir / kCheckpointInfo);
   return out;
 }
 
@@ -274,12 +315,14 @@ SleTrainingOutcome train_in_sle(
   env.goal_heading_fraction = request.goal_heading;
   env.goal_heading_spread_rad = request.goal_heading_spread_rad;
   env.mdp.observe_heading = request.goal_heading > 0;
+  env.mdp.observe_axis_always = request.goal_heading > 0 && request.axis_always;
   std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
   if (request.goal_heading > 0) {
     extra += fmt::format(
         R"("goal_heading":{},"goal_heading_spread_rad":{},"eps_heading_rad":{},"w_heading":{},)",
         request.goal_heading, request.goal_heading_spread_rad, env.mdp.eps_heading_rad,
         env.mdp.w_heading);
+    if (env.mdp.observe_axis_always) extra += R"("observe_axis_always":true,)";
   }
   if (request.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) {
     extra += fmt::format(R"("start_gap_m":{},)", request.start_gap_m);
@@ -341,6 +384,7 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
     if (j.contains("goal_heading")) {
       req.goal_heading = j.at("goal_heading").get<double>();
       req.goal_heading_spread_rad = j.at("goal_heading_spread_rad").get<double>();
+      req.axis_always = j.value("observe_axis_always", false);
     }
     if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req, source);
@@ -415,6 +459,7 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
     out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
     out.eps_rad = extra.value("eps_heading_rad", out.eps_rad);
     out.weight = extra.value("w_heading", out.weight);
+    out.axis_always = extra.value("observe_axis_always", false);
     sim::validate_goal_headings(out.fraction, out.spread_rad);
     sim::MdpConfig mdp;  // its own checks of the tolerance and the weight
     mdp.observe_heading = true;
@@ -465,6 +510,7 @@ double model_sle(const std::string& model_dir) {
 
 void GoalHeadings::apply(sim::EnvConfig& env, double fraction_drawn) const {
   env.mdp.observe_heading = fraction > 0;
+  env.mdp.observe_axis_always = fraction > 0 && axis_always;
   if (fraction <= 0) return;
   env.mdp.eps_heading_rad = eps_rad;
   env.mdp.w_heading = weight;

@@ -48,6 +48,8 @@ void for_each_field(Config& c, F&& f) {
   f("weight_average", c.weight_average);
   f("confirm_episodes", c.confirm_episodes);
   f("eval_epsilon", c.eval_epsilon);
+  f("dagger", c.dagger);
+  f("dagger_beta", c.dagger_beta);
 }
 
 /// Sets the field `name` of `config` from `value` (as a number, true/false, or for

@@ -23,7 +23,11 @@ TrainConfig fast_preset();
 /// shipped greedy.
 TrainConfig rl_preset();
 
-/// "paper", "fast" or "rl"; throws Error(kUsage) for anything else.
+/// Ours, imitation alone: DAgger (learning/imitation.hpp) of the demonstrator (the scripted
+/// pusher) on the states the network reaches, no reward used; measured and shipped greedy.
+TrainConfig imitate_preset();
+
+/// "paper", "fast", "rl" or "imitate"; throws Error(kUsage) for anything else.
 TrainConfig preset_named(const std::string& name);
 
 }  // namespace tsd::learning

@@ -66,6 +66,12 @@ struct TrainConfig {
   /// evaluations have used ε = 0.05 since Mnih et al. 2015). The model is shipped with it.
   /// 0: greedy.
   float eval_epsilon = 0.0f;
+  /// Ours (the imitate preset): train by DAgger (learning/imitation.hpp) instead of Algorithm 1,
+  /// imitating the demonstrator; the DQN-only fields (γ, targets, ε, demonstrations, hindsight)
+  /// are then unused. false: Algorithm 1.
+  bool dagger = false;
+  /// With dagger: the chance that the expert drives a step in round k is dagger_beta^(k−1).
+  float dagger_beta = 0.5f;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -93,6 +99,9 @@ struct TrainResult {
   int best_unit = 0;
   long demo_transitions = 0;
   long takeovers = 0;  ///< times the demonstrator took over a stuck agent
+  /// DAgger (imitate): the share of round 1's episodes, the expert driving alone, that succeeded
+  /// (−1: not measured, Algorithm 1).
+  double expert_success = -1.0;
 };
 
 /// What a training run is doing, in Algorithm 1's order (and the final evaluation after it).

@@ -41,6 +41,10 @@ struct MdpConfig {
   /// reached only with the axis within eps_heading_rad of it, and eq. (5)'s progress term gains
   /// w_heading times how much a step brought the axis nearer it. False: the paper's MDP.
   bool observe_heading = false;
+  /// Ours, with observe_heading: a goal without a heading shows the pallet's axis too
+  /// ([cos 2φ, sin 2φ, 0, 0, 0]), as a model imitating the scripted pusher needs (the pusher
+  /// reads the axis for every goal). False: all five 0 for such a goal.
+  bool observe_axis_always = false;
   double eps_heading_rad = 0.15;  ///< rad, modulo π
   double w_heading = 0.3;         ///< per rad of the axis' error
 
@@ -89,7 +93,9 @@ std::size_t frame_size(const MdpConfig& mdp);
 
 /// Ours, appended to eq. (2) with observe_heading: [cos 2φ, sin 2φ, 1, cos 2ψ, sin 2ψ] for a goal
 /// with a heading, φ the pallet's long axis in the robot's frame, ψ the goal heading less the
-/// axis (both modulo π, hence the doubled angles); all 0 for a goal without one.
-std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading);
+/// axis (both modulo π, hence the doubled angles); for a goal without one all 0, or with
+/// `axis_always` [cos 2φ, sin 2φ, 0, 0, 0].
+std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading,
+                                      bool axis_always = false);
 
 }  // namespace tsd::sim

@@ -20,7 +20,7 @@ namespace tsd::training {
 /// One training run.
 struct SleTrainingRequest {
   double sle_m = 6.0;           ///< m
-  std::string preset = "fast";  ///< "paper", "fast" or "rl"
+  std::string preset = "fast";  ///< "paper", "fast", "rl" or "imitate"
   std::uint64_t seed = 1;
   std::string out_dir;            ///< the model directory to write
   std::string command;            ///< the command line, recorded in model.json
@@ -33,6 +33,9 @@ struct SleTrainingRequest {
   double goal_heading = 0.0;
   /// rad, sim::EnvConfig::goal_heading_spread_rad (`tsdtrain --heading-spread`).
   double goal_heading_spread_rad = sim::EnvConfig{}.goal_heading_spread_rad;
+  /// Ours (`tsdtrain --axis-always`, with goal_heading above 0): the pallet's axis observed for
+  /// goals without a heading too (sim::MdpConfig::observe_axis_always).
+  bool axis_always = false;
   /// m, least gap between the pallet's footprint and the walls at an episode's start
   /// (`tsdtrain --start-gap`, sim::EnvConfig::pallet_wall_gap_m; 0.05 lets the pallet start
   /// against a wall, docs/paper-mapping.md).
@@ -146,6 +149,7 @@ struct GoalHeadings {
   double spread_rad = sim::EnvConfig{}.goal_heading_spread_rad;  ///< rad
   double eps_rad = sim::MdpConfig{}.eps_heading_rad;             ///< rad
   double weight = sim::MdpConfig{}.w_heading;                    ///< per rad
+  bool axis_always = false;  ///< model.json "observe_axis_always": sim::MdpConfig's
   /// Gives `env` these headings: observed (when the share is above 0), reached within eps_rad,
   /// and drawn for `fraction` of the goals (transport gives 0: its route's headings).
   void apply(sim::EnvConfig& env, double fraction_drawn) const;

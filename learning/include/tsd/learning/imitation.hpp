@@ -1,0 +1,33 @@
+#pragma once
+// Ours, beside Algorithm 1: DAgger (Ross, Gordon & Bagnell 2011), imitation of an expert on the
+// states the learner itself reaches. For skills the DQN does not find here (a pallet lined up
+// for a door, docs/results.md): the expert (the scripted pusher, which sees the pallet's full
+// pose) labels every state of every episode with its action, the network is trained as a
+// classifier of those labels over everything gathered, and the next round's episodes are driven
+// more and more by the network, so that it learns to recover from its own mistakes.
+
+#include <cstdint>
+#include <functional>
+
+#include "tsd/learning/trainer.hpp"
+
+namespace tsd::learning {
+
+/// Runs DAgger in `make_env`'s environments (each with its demonstrator: the expert), with the
+/// TrainConfig fields it shares with Algorithm 1 — the network and Adam; rounds of unit_episodes
+/// episodes (a unit each, min_units to max_units of them); after each round
+/// iterations_per_episode × unit_episodes updates on mini-batches of `batch` labels drawn from
+/// the last replay_capacity labels; each round measured greedily on test_episodes (and
+/// confirm_episodes) fresh episodes, the best kept, stopping at success_threshold. In round k
+/// every step is driven by the expert with chance dagger_beta^(k−1) (round 1: the expert alone)
+/// and otherwise by the network's greedy action; the expert's action is the label either way.
+/// Loss: cross-entropy of the softmax of the network's outputs, so its greedy action (argmax,
+/// as a Q-network's) is the action it rates likeliest. TrainResult::demo_transitions counts the
+/// labels, TrainResult::expert_success is the expert's own success in round 1. Deterministic for a
+/// given seed, the same for any thread count. Throws Error(kUsage) for an invalid config or an
+/// environment without a demonstrator.
+TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
+                    int threads = 1,
+                    const std::function<void(const TrainProgress&)>& on_progress = {});
+
+}  // namespace tsd::learning

@@ -1,0 +1,252 @@
+#include "tsd/learning/imitation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "tsd/core/error.hpp"
+#include "tsd/core/parallel.hpp"
+#include "tsd/learning/adam.hpp"
+
+namespace tsd::learning {
+
+namespace {
+
+/// The labelled states, the oldest overwritten once `capacity` are held.
+class LabelMemory {
+ public:
+  LabelMemory(std::size_t capacity, std::size_t obs_size)
+      : capacity_(capacity), obs_size_(obs_size) {}
+  void push(const float* obs, int label) {
+    if (labels_.size() < capacity_) {
+      obs_.insert(obs_.end(), obs, obs + obs_size_);
+      labels_.push_back(static_cast<unsigned char>(label));
+      return;
+    }
+    std::copy(obs, obs + obs_size_, obs_.begin() + static_cast<long>(next_ * obs_size_));
+    labels_[next_] = static_cast<unsigned char>(label);
+    next_ = (next_ + 1) % capacity_;
+  }
+  std::size_t size() const { return labels_.size(); }
+  const float* obs(std::size_t i) const { return obs_.data() + i * obs_size_; }
+  int label(std::size_t i) const { return labels_[i]; }
+
+ private:
+  std::size_t capacity_;
+  std::size_t obs_size_;
+  std::size_t next_ = 0;  ///< the slot overwritten next, once full
+  std::vector<float> obs_;
+  std::vector<unsigned char> labels_;
+};
+
+/// One round's episode: every state it passed and the expert's label there.
+struct LabelledEpisode {
+  std::vector<float> obs;  ///< the observations, one after another
+  std::vector<int> labels;
+  bool success = false;
+};
+
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+/// An episode from `seed`, each step driven by the expert with chance `beta` (else by `net`,
+/// greedily), each state labelled with the expert's action.
+LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, std::uint64_t seed) {
+  LabelledEpisode ep;
+  std::mt19937_64 mix(seed ^ 0xDA66E2DA66E2ULL);
+  te.demonstrator.reset();
+  std::vector<float> obs = te.env->reset(seed);
+  for (;;) {
+    const std::size_t label = te.demonstrator.act();
+    const bool by_expert = uniform(mix) < beta;
+    const std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
+    ep.obs.insert(ep.obs.end(), obs.begin(), obs.end());
+    ep.labels.push_back(static_cast<int>(label));
+    StepOutcome out = te.env->step(a);
+    if (out.terminated || out.truncated) {
+      ep.success = out.ending == Ending::kSuccess;
+      return ep;
+    }
+    obs = std::move(out.observation);
+  }
+}
+
+/// Success rate of `net` (greedy but for eval_epsilon) over `episodes` episodes seeded
+/// seed_base, seed_base + 1, …, as Trainer::evaluate measures.
+double measure(std::vector<TrainingEnv>& envs, const Mlp& net, float eval_epsilon, int episodes,
+               std::uint64_t seed_base) {
+  std::vector<unsigned char> success(static_cast<std::size_t>(episodes), 0);
+  parallel_for(success.size(), static_cast<int>(envs.size()), [&](int worker, std::size_t i) {
+    Environment& env = *envs[static_cast<std::size_t>(worker)].env;
+    const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
+    std::vector<float> obs = env.reset(seed);
+    std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);
+    for (;;) {
+      auto a = static_cast<std::size_t>(net.greedy_action(obs));
+      const double u = uniform(noise);
+      const auto random = static_cast<std::size_t>(noise() % env.action_count());
+      if (u < eval_epsilon) a = random;
+      StepOutcome out = env.step(a);
+      if (out.terminated || out.truncated) {
+        success[i] = out.ending == Ending::kSuccess ? 1 : 0;
+        return;
+      }
+      obs = std::move(out.observation);
+    }
+  });
+  int n = 0;
+  for (const unsigned char ok : success) n += ok;
+  return static_cast<double>(n) / episodes;
+}
+
+/// One Adam step on the cross-entropy of a mini-batch of labels; returns the mean loss.
+double classify_step(Mlp& net, Adam& adam, MlpParams& grads, const LabelMemory& memory,
+                     std::size_t batch, std::mt19937_64& rng, Eigen::MatrixXf& x,
+                     std::vector<int>& y) {
+  const auto n = static_cast<long>(batch);
+  for (long b = 0; b < n; ++b) {
+    const std::size_t i = rng() % memory.size();
+    x.col(b) = Eigen::Map<const Eigen::VectorXf>(memory.obs(i), x.rows());
+    y[static_cast<std::size_t>(b)] = memory.label(i);
+  }
+  Eigen::MatrixXf d = net.forward(x);  // the logits, then dLoss/dlogits
+  double loss = 0.0;
+  for (long b = 0; b < n; ++b) {
+    auto col = d.col(b);
+    const float top = col.maxCoeff();
+    col = (col.array() - top).exp().matrix();
+    const float sum = col.sum();
+    col /= sum;
+    const int label = y[static_cast<std::size_t>(b)];
+    loss -= std::log(std::max(col(label), 1e-30f));
+    col(label) -= 1.0f;
+  }
+  d /= static_cast<float>(n);
+  net.backward(d, grads);
+  adam.step(net.params(), grads);
+  return loss / static_cast<double>(n);
+}
+
+}  // namespace
+
+TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
+                    int threads, const std::function<void(const TrainProgress&)>& on_progress) {
+  config.validate();
+  if (threads < 1) throw Error(ErrorKind::kUsage, "threads", "must be ≥ 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::vector<TrainingEnv> envs;
+  for (int w = 0; w < threads; ++w) {
+    envs.push_back(make_env());
+    if (!envs.back().demonstrator.act) {
+      throw Error(ErrorKind::kUsage, "dagger", "imitation needs an expert (a demonstrator)");
+    }
+  }
+  const std::size_t obs_size = envs.front().env->observation_size();
+  Mlp net(config.dqn.network, seed);
+  net.set_threads(threads);
+  Adam adam(net.params(), config.dqn.adam);
+  adam.set_threads(threads);
+  MlpParams grads = net.params().zeros_like();
+  LabelMemory memory(config.replay_capacity, obs_size);
+  std::mt19937_64 rng(seed ^ 0xDA66E2000000ULL);
+  Eigen::MatrixXf x(static_cast<long>(obs_size), static_cast<long>(config.batch));
+  std::vector<int> y(config.batch);
+
+  TrainResult result;
+  long episodes = 0;
+  long env_steps = 0;
+  const std::uint64_t eval_base = seed * 1'000'003ULL + 0x7E57000000ULL;
+  for (int unit = 1; unit <= config.max_units; ++unit) {
+    // The round's episodes, on every thread; their labels into memory in episode order.
+    const double beta = std::pow(static_cast<double>(config.dagger_beta), unit - 1);
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(config.unit_episodes));
+    for (auto& s : seeds) s = rng();
+    std::vector<LabelledEpisode> round(seeds.size());
+    parallel_for(seeds.size(), threads, [&](int worker, std::size_t i) {
+      round[i] = run_labelled(envs[static_cast<std::size_t>(worker)], net, beta, seeds[i]);
+    });
+    int driven_ok = 0;
+    for (const LabelledEpisode& ep : round) {
+      driven_ok += ep.success ? 1 : 0;
+      for (std::size_t k = 0; k < ep.labels.size(); ++k) {
+        memory.push(ep.obs.data() + k * obs_size, ep.labels[k]);
+      }
+      env_steps += static_cast<long>(ep.labels.size());
+      result.demo_transitions += static_cast<long>(ep.labels.size());
+    }
+    episodes += config.unit_episodes;
+    if (unit == 1) result.expert_success = driven_ok / static_cast<double>(round.size());
+    if (on_progress) {
+      TrainProgress p;
+      p.phase = TrainPhase::kEpisodes;
+      p.unit = unit;
+      p.max_units = config.max_units;
+      p.unit_episodes = config.unit_episodes;
+      p.episode = episodes;
+      p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
+      p.epsilon = static_cast<float>(beta);
+      p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
+      p.env_steps = env_steps;
+      p.elapsed_s = elapsed();
+      on_progress(p);
+    }
+    // The classifier on everything gathered so far.
+    double loss_sum = 0.0;
+    const long updates = static_cast<long>(config.iterations_per_episode) * config.unit_episodes;
+    for (long u = 0; u < updates; ++u) {
+      loss_sum += classify_step(net, adam, grads, memory, config.batch, rng, x, y);
+    }
+    // Measured as Algorithm 1's units are.
+    UnitRecord rec;
+    rec.unit = unit;
+    rec.episodes = episodes;
+    rec.env_steps = env_steps;
+    rec.updates = adam.steps();
+    rec.epsilon = static_cast<float>(beta);
+    rec.mean_loss = updates > 0 ? loss_sum / static_cast<double>(updates) : 0.0;
+    rec.success_rate = measure(envs, net, config.eval_epsilon, config.test_episodes,
+                               eval_base + static_cast<std::uint64_t>(unit) * 1000);
+    rec.pooled_rate = rec.success_rate;
+    if (rec.success_rate >= config.success_threshold && config.confirm_episodes > 0) {
+      rec.confirm_rate =
+          measure(envs, net, config.eval_epsilon, config.confirm_episodes,
+                  eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
+      rec.pooled_rate =
+          (rec.success_rate * config.test_episodes + rec.confirm_rate * config.confirm_episodes) /
+          (config.test_episodes + config.confirm_episodes);
+    }
+    result.units.push_back(rec);
+    if (rec.pooled_rate > result.best_success) {
+      result.best_success = rec.pooled_rate;
+      result.best_unit = unit;
+      result.best_params = net.params();
+    }
+    if (on_progress) {
+      TrainProgress p;
+      p.phase = TrainPhase::kEpisodes;
+      p.unit = unit;
+      p.max_units = config.max_units;
+      p.unit_episodes = config.unit_episodes;
+      p.episode = episodes;
+      p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
+      p.epsilon = rec.epsilon;
+      p.last_success = rec.success_rate;
+      p.recent_loss = rec.mean_loss;
+      p.env_steps = env_steps;
+      p.elapsed_s = elapsed();
+      p.unit_done = &result.units.back();
+      on_progress(p);
+    }
+    if (result.best_success >= config.success_threshold) result.reached_threshold = true;
+    if (result.reached_threshold && unit >= config.min_units) break;
+  }
+  return result;
+}
+
+}  // namespace tsd::learning
