@@ -53,8 +53,10 @@ double uniform(std::mt19937_64& rng) {
 }
 
 /// An episode from `seed`, each step driven by the expert with chance `beta` (else by `net`,
-/// greedily), each state labelled with the expert's action.
-LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, std::uint64_t seed) {
+/// greedily) and then replaced by a random action with chance `noise`, each state labelled with
+/// the expert's action.
+LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, double noise,
+                             std::uint64_t seed) {
   LabelledEpisode ep;
   std::mt19937_64 mix(seed ^ 0xDA66E2DA66E2ULL);
   te.demonstrator.reset();
@@ -62,7 +64,11 @@ LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, std::
   for (;;) {
     const std::size_t label = te.demonstrator.act();
     const bool by_expert = uniform(mix) < beta;
-    const std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
+    std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
+    // Both draws every step, so the choice does not shift the stream.
+    const bool noisy = uniform(mix) < noise;
+    const auto random = static_cast<std::size_t>(mix() % te.env->action_count());
+    if (noisy) a = random;
     ep.obs.insert(ep.obs.end(), obs.begin(), obs.end());
     ep.labels.push_back(static_cast<int>(label));
     StepOutcome out = te.env->step(a);
@@ -169,7 +175,8 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     for (auto& s : seeds) s = rng();
     std::vector<LabelledEpisode> round(seeds.size());
     parallel_for(seeds.size(), threads, [&](int worker, std::size_t i) {
-      round[i] = run_labelled(envs[static_cast<std::size_t>(worker)], net, beta, seeds[i]);
+      round[i] = run_labelled(envs[static_cast<std::size_t>(worker)], net, beta,
+                              config.dagger_noise, seeds[i]);
     });
     int driven_ok = 0;
     for (const LabelledEpisode& ep : round) {

@@ -64,22 +64,26 @@ TrainConfig rl_preset() {
 }
 
 TrainConfig imitate_preset() {
-  // Ours: no reinforcement at all; DAgger imitates the scripted pusher (learning/imitation.hpp).
+  // Ours: no reinforcement at all; the scripted pusher imitated (learning/imitation.hpp).
   TrainConfig c;
   c.dqn.network = MlpShape{18, {256, 256, 256}, 8};
   c.dqn.adam.learning_rate = 5e-4f;
   c.dagger = true;
-  c.dagger_beta = 0.5f;  // round 1 the expert alone, round 2 half its steps, round 3 a quarter…
+  // The expert drives every round (behaviour cloning on a growing set of its episodes):
+  // measured better here than handing the driving over (β 0.8 or 0.9 a round), whose labels
+  // come from an expert whose own phase the network's steps have put out of step
+  // (docs/results.md, "Imitation through doors").
+  c.dagger_beta = 1.0f;
   c.batch = 256;
   c.replay_capacity = 2'000'000;  // labels kept: every round's, for runs of this length
   c.unit_episodes = 100;
-  c.iterations_per_episode = 20;  // 2,000 updates a round
+  c.iterations_per_episode = 100;  // 10,000 updates a round
   c.test_episodes = 100;
   c.confirm_episodes = 1000;  // as the fast and rl presets
   c.eval_epsilon = 0.0f;      // measured, kept and shipped greedy
   c.epsilon_start = 0.0f;     // (Algorithm 1's; unused)
   c.epsilon_end = 0.0f;
-  c.max_units = 30;
+  c.max_units = 10;  // 1,000 of the expert's episodes: measured, docs/results.md
   return c;
 }
 

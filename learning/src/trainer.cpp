@@ -61,6 +61,9 @@ void TrainConfig::validate() const {
   if (!(dagger_beta >= 0.0f && dagger_beta <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "dagger_beta", "must be in [0, 1]");
   }
+  if (!(dagger_noise >= 0.0f && dagger_noise <= 1.0f)) {
+    throw Error(ErrorKind::kUsage, "dagger_noise", "must be in [0, 1]");
+  }
   if (!(weight_average >= 0 && weight_average < 1)) {
     throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
   }

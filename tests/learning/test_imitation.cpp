@@ -113,6 +113,20 @@ TEST(Imitation, AFewLabelsAreNotEnough) {
   EXPECT_LT(r.best_success, 1.0);
 }
 
+TEST(Imitation, RandomStepsAreStillLabelledWithTheExpertsAction) {
+  // Every step random (dagger_noise 1): the walk never follows the expert, yet every state it
+  // visits carries the expert's action, so the network learns the expert all the same.
+  TrainConfig c = small();
+  c.dagger_beta = 1.0f;
+  c.dagger_noise = 1.0f;
+  const TrainResult r = imitate(valleys(), c, 1);
+  EXPECT_TRUE(r.reached_threshold);
+  EXPECT_LT(r.expert_success, 1.0);  // the random walks of round 1 often miss the goal
+  EXPECT_EQ(imitate(valleys(), small(), 1).expert_success, 1.0);  // the expert never does
+  c.dagger_noise = 1.5f;
+  EXPECT_THROW(imitate(valleys(), c, 1), Error);
+}
+
 TEST(Imitation, AnyThreadCountGivesTheSameNetwork) {
   TrainConfig c = small();
   c.max_units = 2;

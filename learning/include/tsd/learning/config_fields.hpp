@@ -50,6 +50,7 @@ void for_each_field(Config& c, F&& f) {
   f("eval_epsilon", c.eval_epsilon);
   f("dagger", c.dagger);
   f("dagger_beta", c.dagger_beta);
+  f("dagger_noise", c.dagger_noise);
 }
 
 /// Sets the field `name` of `config` from `value` (as a number, true/false, or for

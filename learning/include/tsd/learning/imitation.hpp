@@ -20,7 +20,8 @@ namespace tsd::learning {
 /// the last replay_capacity labels; each round measured greedily on test_episodes (and
 /// confirm_episodes) fresh episodes, the best kept, stopping at success_threshold. In round k
 /// every step is driven by the expert with chance dagger_beta^(k−1) (round 1: the expert alone)
-/// and otherwise by the network's greedy action; the expert's action is the label either way.
+/// and otherwise by the network's greedy action, and any step is replaced by a uniformly random
+/// action with chance dagger_noise; the expert's action is the label either way.
 /// Loss: cross-entropy of the softmax of the network's outputs, so its greedy action (argmax,
 /// as a Q-network's) is the action it rates likeliest. TrainResult::demo_transitions counts the
 /// labels, TrainResult::expert_success is the expert's own success in round 1. Deterministic for a

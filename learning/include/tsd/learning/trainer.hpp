@@ -72,6 +72,10 @@ struct TrainConfig {
   bool dagger = false;
   /// With dagger: the chance that the expert drives a step in round k is dagger_beta^(k−1).
   float dagger_beta = 0.5f;
+  /// With dagger: the chance that a step, whoever drives it, is instead a uniformly random
+  /// action (its label is still the expert's): noise that shows the network the expert's
+  /// corrections (DART, Laskey et al. 2017). 0: none.
+  float dagger_noise = 0.0f;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
