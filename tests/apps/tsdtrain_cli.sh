@@ -132,6 +132,25 @@ check "model.json records --start-gap, and only when given" "$PY" -c '
 import json, sys
 w, s = (json.load(open(f)) for f in sys.argv[1:])
 sys.exit(0 if w["start_gap_m"] == 0.2 and "start_gap_m" not in s else 1)' "$T/warm/model.json" "$T/straight/model.json"
+# Imitation (DAgger of the scripted pusher): one small round with headed goals and the axis
+# always shown; model.json says how it was made, and --eval runs it with that observation.
+timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/imit" --preset imitate --goal-heading 0.5 --heading-spread 0 --axis-always --max-units 1 --set unit_episodes=5 --set iterations_per_episode=4 --set test_episodes=5 --set confirm_episodes=5 --quiet 2>"$T/imit.err"
+check "--preset imitate: a model" test -f "$T/imit/model.json"
+check "model.json records the preset, the labels, the expert's success and the axis always shown" "$PY" -c '
+import json, sys
+j = json.load(open(sys.argv[1])); t = j["training"]
+ok = (j["preset"] == "imitate" and j["config"]["dagger"] is True and t["demo_transitions"] > 0
+      and 0 <= t["expert_success"] <= 1 and j["observe_axis_always"] is True
+      and j["layout"]["inputs"] == 33)
+sys.exit(0 if ok else 1)' "$T/imit/model.json"
+run "$TSDTRAIN" --eval "$T/imit" --sle 4 --trials 2 --json
+check "--eval of an imitation model: exit 0" is_rc 0
+run "$TSDTRAIN" --sle 4 --out "$T/imit2" --preset imitate --init "$T/imit" --quiet
+check "--preset imitate --init: exit 64, one line" one_line "in one go"
+run "$TSDTRAIN" --sle 4 --out "$T/imit3" --axis-always
+check "--axis-always without --goal-heading: exit 64" is_rc 64
+run "$TSDTRAIN" --sle 4 --out "$T/imit4" --preset imitate --set dagger_beta=2
+check "dagger_beta 2: exit 64, one line naming it" one_line "dagger_beta"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

@@ -440,6 +440,30 @@ TEST(Transport, TheScriptedPusherTakesThePalletThroughDoorsLinedUp) {
   EXPECT_LE(through, 5u);
 }
 
+// The shipped imitation model (models/sle6-imitate: a network that learned the scripted pusher's
+// actions, reading the pallet's axis and the goals' headings) takes the pallet through both
+// doors on the route's headings, as tsdtransport MAP --model models/sle6-imitate --method
+// footprint runs it; the paper's observation (models/sle6, no heading) does not.
+TEST(Transport, TheShippedImitationModelTakesThePalletThroughDoors) {
+  const geometry::Map map = geometry::read_map_file(std::string(TSD_MAPS_DIR) + "/doors.wkt");
+  planning::PlannerConfig config;  // as tsdtransport --method footprint
+  config.method = planning::Method::kFootprint;
+  config.turn_room_m = 0.5;
+  const RunRoute route = plan_run_route(map, config, {}, false);
+  ASSERT_TRUE(route.plan.ok()) << route.plan.message;
+  auto through = [&](const std::string& name) {
+    const std::string dir = std::string(TSD_MODELS_DIR) + "/" + name;
+    TransportTask task = task_along(map, route, sim::SimConfig{}, false);
+    training::model_goal_headings(dir).apply(task.env, 0.0);
+    return run_trials(task, training::model_policy(dir), TransportConfig{}, 10, 1, 1, {}, {});
+  };
+  const TransportSummary imitated = through("sle6-imitate");
+  const TransportSummary paper = through("sle6");
+  // (Measured: 10 and 0 of these 10; over 100 trials, docs/results.md.)
+  EXPECT_GE(imitated.successes, 8u);
+  EXPECT_LE(paper.successes, 2u);
+}
+
 // Round the 1.3 m L the pallet's turn is made on the way into the corner (the corner is too
 // narrow to turn it in): the scripted pusher, told the route ahead (the sub-goal after the one
 // in force, and the next turn), keeps the pallet along the inner wall, aims at the next
