@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "greedy_success.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/core/parallel.hpp"
 #include "tsd/learning/adam.hpp"
@@ -80,34 +81,6 @@ LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, doubl
   }
 }
 
-/// Success rate of `net` (greedy but for eval_epsilon) over `episodes` episodes seeded
-/// seed_base, seed_base + 1, …, as Trainer::evaluate measures.
-double measure(std::vector<TrainingEnv>& envs, const Mlp& net, float eval_epsilon, int episodes,
-               std::uint64_t seed_base) {
-  std::vector<unsigned char> success(static_cast<std::size_t>(episodes), 0);
-  parallel_for(success.size(), static_cast<int>(envs.size()), [&](int worker, std::size_t i) {
-    Environment& env = *envs[static_cast<std::size_t>(worker)].env;
-    const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
-    std::vector<float> obs = env.reset(seed);
-    std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);
-    for (;;) {
-      auto a = static_cast<std::size_t>(net.greedy_action(obs));
-      const double u = uniform(noise);
-      const auto random = static_cast<std::size_t>(noise() % env.action_count());
-      if (u < eval_epsilon) a = random;
-      StepOutcome out = env.step(a);
-      if (out.terminated || out.truncated) {
-        success[i] = out.ending == Ending::kSuccess ? 1 : 0;
-        return;
-      }
-      obs = std::move(out.observation);
-    }
-  });
-  int n = 0;
-  for (const unsigned char ok : success) n += ok;
-  return static_cast<double>(n) / episodes;
-}
-
 /// One Adam step on the cross-entropy of a mini-batch of labels; returns the mean loss.
 double classify_step(Mlp& net, Adam& adam, MlpParams& grads, const LabelMemory& memory,
                      std::size_t batch, std::mt19937_64& rng, Eigen::MatrixXf& x,
@@ -168,6 +141,21 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
   long episodes = 0;
   long env_steps = 0;
   const std::uint64_t eval_base = seed * 1'000'003ULL + 0x7E57000000ULL;
+  // Where training is, for on_progress (β in the ε field).
+  const auto progress = [&](int unit, double beta) {
+    TrainProgress p;
+    p.phase = TrainPhase::kEpisodes;
+    p.unit = unit;
+    p.max_units = config.max_units;
+    p.unit_episodes = config.unit_episodes;
+    p.episode = episodes;
+    p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
+    p.epsilon = static_cast<float>(beta);
+    p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
+    p.env_steps = env_steps;
+    p.elapsed_s = elapsed();
+    return p;
+  };
   for (int unit = 1; unit <= config.max_units; ++unit) {
     // The round's episodes, on every thread; their labels into memory in episode order.
     const double beta = std::pow(static_cast<double>(config.dagger_beta), unit - 1);
@@ -189,20 +177,7 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     }
     episodes += config.unit_episodes;
     if (unit == 1) result.expert_success = driven_ok / static_cast<double>(round.size());
-    if (on_progress) {
-      TrainProgress p;
-      p.phase = TrainPhase::kEpisodes;
-      p.unit = unit;
-      p.max_units = config.max_units;
-      p.unit_episodes = config.unit_episodes;
-      p.episode = episodes;
-      p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
-      p.epsilon = static_cast<float>(beta);
-      p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
-      p.env_steps = env_steps;
-      p.elapsed_s = elapsed();
-      on_progress(p);
-    }
+    if (on_progress) on_progress(progress(unit, beta));
     // The classifier on everything gathered so far.
     double loss_sum = 0.0;
     const long updates = static_cast<long>(config.iterations_per_episode) * config.unit_episodes;
@@ -217,13 +192,14 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     rec.updates = adam.steps();
     rec.epsilon = static_cast<float>(beta);
     rec.mean_loss = updates > 0 ? loss_sum / static_cast<double>(updates) : 0.0;
-    rec.success_rate = measure(envs, net, config.eval_epsilon, config.test_episodes,
+    rec.success_rate =
+        detail::greedy_success(envs, threads, net, config.eval_epsilon, config.test_episodes,
                                eval_base + static_cast<std::uint64_t>(unit) * 1000);
     rec.pooled_rate = rec.success_rate;
     if (rec.success_rate >= config.success_threshold && config.confirm_episodes > 0) {
-      rec.confirm_rate =
-          measure(envs, net, config.eval_epsilon, config.confirm_episodes,
-                  eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
+      rec.confirm_rate = detail::greedy_success(
+          envs, threads, net, config.eval_epsilon, config.confirm_episodes,
+          eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
       rec.pooled_rate =
           (rec.success_rate * config.test_episodes + rec.confirm_rate * config.confirm_episodes) /
           (config.test_episodes + config.confirm_episodes);
@@ -235,18 +211,8 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
       result.best_params = net.params();
     }
     if (on_progress) {
-      TrainProgress p;
-      p.phase = TrainPhase::kEpisodes;
-      p.unit = unit;
-      p.max_units = config.max_units;
-      p.unit_episodes = config.unit_episodes;
-      p.episode = episodes;
-      p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
-      p.epsilon = rec.epsilon;
-      p.last_success = rec.success_rate;
+      TrainProgress p = progress(unit, beta);
       p.recent_loss = rec.mean_loss;
-      p.env_steps = env_steps;
-      p.elapsed_s = elapsed();
       p.unit_done = &result.units.back();
       on_progress(p);
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "greedy_success.hpp"
 #include "kernels.hpp"
 #include "n_step.hpp"
 #include "state_io.hpp"
@@ -125,13 +126,11 @@ float Trainer::epsilon(long episode) const {
                             f * (config_.epsilon_end - config_.epsilon_start));
 }
 
-double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
-  // Every thread's environment exists before any runs (env_of grows a vector).
-  for (int w = 0; w < threads_; ++w) env_of(w);
+double detail::greedy_success(std::vector<TrainingEnv>& envs, int threads, const Mlp& net,
+                              float eval_epsilon, int episodes, std::uint64_t seed_base) {
   std::vector<unsigned char> success(static_cast<std::size_t>(episodes), 0);
-  const Mlp& net = measured();
-  parallel_for(success.size(), threads_, [&](int worker, std::size_t i) {
-    Environment& env = *envs_[static_cast<std::size_t>(worker)].env;
+  parallel_for(success.size(), threads, [&](int worker, std::size_t i) {
+    Environment& env = *envs[static_cast<std::size_t>(worker)].env;
     const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
     std::vector<float> obs = env.reset(seed);
     std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);  // never the training stream
@@ -139,7 +138,7 @@ double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
       auto best = static_cast<std::size_t>(net.greedy_action(obs));
       const double u = static_cast<double>(noise() >> 11) * 0x1.0p-53;
       const auto random = static_cast<std::size_t>(noise() % env.action_count());
-      if (u < config_.eval_epsilon) best = random;
+      if (u < eval_epsilon) best = random;
       StepOutcome out = env.step(best);
       if (out.terminated || out.truncated) {
         success[i] = out.ending == Ending::kSuccess ? 1 : 0;
@@ -151,6 +150,13 @@ double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
   int successes = 0;
   for (const unsigned char ok : success) successes += ok;
   return static_cast<double>(successes) / episodes;
+}
+
+double Trainer::evaluate(int episodes, std::uint64_t seed_base) {
+  // Every thread's environment exists before any runs (env_of grows a vector).
+  for (int w = 0; w < threads_; ++w) env_of(w);
+  return detail::greedy_success(envs_, threads_, measured(), config_.eval_epsilon, episodes,
+                                seed_base);
 }
 
 long Trainer::collect_demonstrations() {
