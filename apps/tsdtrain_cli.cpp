@@ -13,7 +13,8 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
   a.preset_opt = app.add_option("--preset", a.preset,
                                 "paper (Table 2), fast (ours, learns from the scripted pusher's "
                                 "demonstrations), rl (ours, reinforcement learning alone) or "
-                                "imitate (ours, DAgger: imitates the scripted pusher, no reward)")
+                                "imitate (ours: imitates the scripted pusher, no reward; needs "
+                                "--goal-heading F --axis-always)")
                      ->check(CLI::IsMember({"paper", "fast", "rl", "imitate"}))
                      ->capture_default_str();
   app.add_option("--goal-chain", a.goal_chain,
@@ -76,13 +77,14 @@ void check_train_flags(const TrainArgs& a) {
   if (!a.resume.empty() &&
       (a.sle > 0 || !a.out_dir.empty() || !a.map_path.empty() || a.end_to_end ||
        !a.eval_dir.empty() || !a.world_path.empty() || !a.overrides.empty() || a.goal_chain != 1 ||
-       a.goal_heading != 0 || a.courses != 0 || a.fraction_opt->count() > 0 ||
-       a.start_gap_opt->count() > 0 || !a.init_model.empty() || a.preset_opt->count() > 0 ||
-       a.max_units > 0)) {
+       a.goal_heading != 0 || a.axis_always || a.spread_opt->count() > 0 || a.courses != 0 ||
+       a.fraction_opt->count() > 0 || a.start_gap_opt->count() > 0 || !a.init_model.empty() ||
+       a.preset_opt->count() > 0 || a.max_units > 0)) {
     throw Error(ErrorKind::kUsage, "--resume",
                 "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
                 "--map, --world, --preset, --max-units, --set, --goal-chain, --goal-heading, "
-                "--start-gap, --courses, --init or --eval with it");
+                "--axis-always, --heading-spread, --start-gap, --courses, --init or --eval "
+                "with it");
   }
   if (a.resume.empty() && a.end_to_end != !a.map_path.empty()) {
     throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
@@ -90,8 +92,17 @@ void check_train_flags(const TrainArgs& a) {
   if (a.end_to_end && a.goal_chain != 1) {
     throw Error(ErrorKind::kUsage, "--goal-chain", "is for the SLE, not --end-to-end");
   }
+  if (a.preset == "imitate" && !a.init_model.empty()) {
+    throw Error(ErrorKind::kUsage, "--init",
+                "training by imitation (dagger) runs in one go from a random network");
+  }
   if (a.axis_always && (a.goal_heading == 0 || !a.eval_dir.empty())) {
     throw Error(ErrorKind::kUsage, "--axis-always", "goes with --goal-heading, in training");
+  }
+  if (a.preset == "imitate" && a.resume.empty() && !a.axis_always) {
+    throw Error(ErrorKind::kUsage, "--preset imitate",
+                "needs --goal-heading F --axis-always: the pusher it imitates reads the "
+                "pallet's axis for every goal");
   }
   if (a.spread_opt->count() > 0 && (a.goal_heading == 0 || !a.eval_dir.empty())) {
     throw Error(ErrorKind::kUsage, "--heading-spread", "goes with --goal-heading, in training");

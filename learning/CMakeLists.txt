@@ -9,6 +9,7 @@ add_library(tsd_learning
   src/dqn.cpp
   src/trainer.cpp
   src/imitation.cpp
+  src/greedy_success.cpp
   src/presets.cpp
   src/config_fields.cpp)
 # The vector kernels: each file built for its instruction set and called only on a CPU that has

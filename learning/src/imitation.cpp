@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "greedy_success.hpp"
+#include "label_memory.hpp"
 #include "tsd/core/error.hpp"
 #include "tsd/core/parallel.hpp"
 #include "tsd/learning/adam.hpp"
@@ -14,33 +16,6 @@
 namespace tsd::learning {
 
 namespace {
-
-/// The labelled states, the oldest overwritten once `capacity` are held.
-class LabelMemory {
- public:
-  LabelMemory(std::size_t capacity, std::size_t obs_size)
-      : capacity_(capacity), obs_size_(obs_size) {}
-  void push(const float* obs, int label) {
-    if (labels_.size() < capacity_) {
-      obs_.insert(obs_.end(), obs, obs + obs_size_);
-      labels_.push_back(static_cast<unsigned char>(label));
-      return;
-    }
-    std::copy(obs, obs + obs_size_, obs_.begin() + static_cast<long>(next_ * obs_size_));
-    labels_[next_] = static_cast<unsigned char>(label);
-    next_ = (next_ + 1) % capacity_;
-  }
-  std::size_t size() const { return labels_.size(); }
-  const float* obs(std::size_t i) const { return obs_.data() + i * obs_size_; }
-  int label(std::size_t i) const { return labels_[i]; }
-
- private:
-  std::size_t capacity_;
-  std::size_t obs_size_;
-  std::size_t next_ = 0;  ///< the slot overwritten next, once full
-  std::vector<float> obs_;
-  std::vector<unsigned char> labels_;
-};
 
 /// One round's episode: every state it passed and the expert's label there.
 struct LabelledEpisode {
@@ -60,10 +35,15 @@ LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, doubl
                              std::uint64_t seed) {
   LabelledEpisode ep;
   std::mt19937_64 mix(seed ^ 0xDA66E2DA66E2ULL);
-  te.demonstrator.reset();
+  if (te.demonstrator.reset) te.demonstrator.reset();
   std::vector<float> obs = te.env->reset(seed);
   for (;;) {
     const std::size_t label = te.demonstrator.act();
+    if (label >= te.env->action_count()) {
+      throw Error(ErrorKind::kUsage, "dagger",
+                  "the expert's action " + std::to_string(label) + " is not one of the " +
+                      std::to_string(te.env->action_count()) + " actions");
+    }
     const bool by_expert = uniform(mix) < beta;
     std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
     // Both draws every step, so the choice does not shift the stream.
@@ -82,7 +62,7 @@ LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, doubl
 }
 
 /// One Adam step on the cross-entropy of a mini-batch of labels; returns the mean loss.
-double classify_step(Mlp& net, Adam& adam, MlpParams& grads, const LabelMemory& memory,
+double classify_step(Mlp& net, Adam& adam, MlpParams& grads, const detail::LabelMemory& memory,
                      std::size_t batch, std::mt19937_64& rng, Eigen::MatrixXf& x,
                      std::vector<int>& y) {
   const auto n = static_cast<long>(batch);
@@ -127,12 +107,23 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     }
   }
   const std::size_t obs_size = envs.front().env->observation_size();
+  if (static_cast<std::size_t>(config.dqn.network.inputs) != obs_size ||
+      static_cast<std::size_t>(config.dqn.network.outputs) != envs.front().env->action_count()) {
+    throw Error(ErrorKind::kUsage, "network",
+                "its " + std::to_string(config.dqn.network.inputs) + " inputs and " +
+                    std::to_string(config.dqn.network.outputs) + " outputs must be the " +
+                    "environment's observation (" + std::to_string(obs_size) + ") and actions (" +
+                    std::to_string(envs.front().env->action_count()) + ")");
+  }
+  if (envs.front().env->action_count() > 256) {
+    throw Error(ErrorKind::kUsage, "dagger", "labels are kept for at most 256 actions");
+  }
   Mlp net(config.dqn.network, seed);
   net.set_threads(threads);
   Adam adam(net.params(), config.dqn.adam);
   adam.set_threads(threads);
   MlpParams grads = net.params().zeros_like();
-  LabelMemory memory(config.replay_capacity, obs_size);
+  detail::LabelMemory memory(config.replay_capacity, obs_size);
   std::mt19937_64 rng(seed ^ 0xDA66E2000000ULL);
   Eigen::MatrixXf x(static_cast<long>(obs_size), static_cast<long>(config.batch));
   std::vector<int> y(config.batch);

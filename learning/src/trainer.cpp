@@ -59,12 +59,8 @@ void TrainConfig::validate() const {
   if (!(eval_epsilon >= 0.0f && eval_epsilon <= 1.0f)) {
     throw Error(ErrorKind::kUsage, "eval_epsilon", "must be in [0, 1]");
   }
-  if (!(dagger_beta >= 0.0f && dagger_beta <= 1.0f)) {
-    throw Error(ErrorKind::kUsage, "dagger_beta", "must be in [0, 1]");
-  }
-  if (!(dagger_noise >= 0.0f && dagger_noise <= 1.0f)) {
-    throw Error(ErrorKind::kUsage, "dagger_noise", "must be in [0, 1]");
-  }
+  within("dagger_beta", dagger_beta, 0.0, 1.0, false);
+  within("dagger_noise", dagger_noise, 0.0, 1.0, false);
   if (!(weight_average >= 0 && weight_average < 1)) {
     throw Error(ErrorKind::kUsage, "weight_average", "τ must be in [0, 1)");
   }
@@ -124,32 +120,6 @@ float Trainer::epsilon(long episode) const {
       std::min(1.0, static_cast<double>(episode) / std::max(1, config_.epsilon_decay_episodes));
   return static_cast<float>(config_.epsilon_start +
                             f * (config_.epsilon_end - config_.epsilon_start));
-}
-
-double detail::greedy_success(std::vector<TrainingEnv>& envs, int threads, const Mlp& net,
-                              float eval_epsilon, int episodes, std::uint64_t seed_base) {
-  std::vector<unsigned char> success(static_cast<std::size_t>(episodes), 0);
-  parallel_for(success.size(), threads, [&](int worker, std::size_t i) {
-    Environment& env = *envs[static_cast<std::size_t>(worker)].env;
-    const std::uint64_t seed = seed_base + static_cast<std::uint64_t>(i);
-    std::vector<float> obs = env.reset(seed);
-    std::mt19937_64 noise(seed ^ 0xE951E951E951ULL);  // never the training stream
-    for (;;) {
-      auto best = static_cast<std::size_t>(net.greedy_action(obs));
-      const double u = static_cast<double>(noise() >> 11) * 0x1.0p-53;
-      const auto random = static_cast<std::size_t>(noise() % env.action_count());
-      if (u < eval_epsilon) best = random;
-      StepOutcome out = env.step(best);
-      if (out.terminated || out.truncated) {
-        success[i] = out.ending == Ending::kSuccess ? 1 : 0;
-        break;
-      }
-      obs = std::move(out.observation);
-    }
-  });
-  int successes = 0;
-  for (const unsigned char ok : success) successes += ok;
-  return static_cast<double>(successes) / episodes;
 }
 
 double Trainer::evaluate(int episodes, std::uint64_t seed_base) {

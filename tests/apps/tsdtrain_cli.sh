@@ -145,12 +145,17 @@ ok = (j["preset"] == "imitate" and j["config"]["dagger"] is True and t["demo_tra
 sys.exit(0 if ok else 1)' "$T/imit/model.json"
 run "$TSDTRAIN" --eval "$T/imit" --sle 4 --trials 2 --json
 check "--eval of an imitation model: exit 0" is_rc 0
-run "$TSDTRAIN" --sle 4 --out "$T/imit2" --preset imitate --init "$T/imit" --quiet
-check "--preset imitate --init: exit 64, one line" one_line "in one go"
+run "$TSDTRAIN" --sle 4 --out "$T/imit2" --preset imitate --goal-heading 0.5 --axis-always --init "$T/imit"
+check "--preset imitate --init: exit 64" is_rc 64
+check "--preset imitate --init: one line" one_line "in one go"
+run "$TSDTRAIN" --sle 4 --out "$T/imit5" --preset imitate
+check "--preset imitate without the axis: exit 64" is_rc 64
+check "--preset imitate without the axis: one line saying what it needs" one_line "needs --goal-heading F --axis-always"
 run "$TSDTRAIN" --sle 4 --out "$T/imit3" --axis-always
 check "--axis-always without --goal-heading: exit 64" is_rc 64
-run "$TSDTRAIN" --sle 4 --out "$T/imit4" --preset imitate --set dagger_beta=2
-check "dagger_beta 2: exit 64, one line naming it" one_line "dagger_beta"
+run "$TSDTRAIN" --sle 4 --out "$T/imit4" --preset imitate --goal-heading 0.5 --axis-always --set dagger_beta=2
+check "dagger_beta 2: exit 64" is_rc 64
+check "dagger_beta 2: one line naming it" one_line "dagger_beta"
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

@@ -90,16 +90,50 @@ TrainConfig small() {
 }  // namespace
 
 TEST(Imitation, LearnsAnExpertWhoseActionDependsOnTheState) {
-  const TrainResult r = imitate(valleys(), small(), 1);
+  TrainConfig c = small();
+  c.min_units = 3;
+  const TrainResult r = imitate(valleys(), c, 1);
   EXPECT_TRUE(r.reached_threshold);
   EXPECT_EQ(r.best_success, 1.0);
   EXPECT_GT(r.demo_transitions, 0);
-  // Round 1's β is 1 (the expert alone), round 2's 0.5.
-  ASSERT_GE(r.units.size(), 1u);
+  // Round 1's β is 1 (the expert alone), then 0.5, 0.25.
+  ASSERT_GE(r.units.size(), 3u);
   EXPECT_FLOAT_EQ(r.units[0].epsilon, 1.0f);
-  if (r.units.size() > 1) {
-    EXPECT_FLOAT_EQ(r.units[1].epsilon, 0.5f);
+  EXPECT_FLOAT_EQ(r.units[1].epsilon, 0.5f);
+  EXPECT_FLOAT_EQ(r.units[2].epsilon, 0.25f);
+}
+
+TEST(Imitation, AFullMemoryKeepsTheNewestLabelsAndStillLearns) {
+  // 40 labels kept of the ~450 gathered in ten rounds: the memory wraps many times over.
+  TrainConfig c = small();
+  c.replay_capacity = 40;
+  c.dagger_beta = 1.0f;
+  c.min_units = 10;
+  const TrainResult a = imitate(valleys(), c, 2);
+  const TrainResult b = imitate(valleys(), c, 2, 2);
+  EXPECT_GT(a.demo_transitions, 300);
+  EXPECT_TRUE(a.reached_threshold);
+  ASSERT_EQ(a.units.size(), b.units.size());
+  for (std::size_t u = 0; u < a.units.size(); ++u) {
+    EXPECT_EQ(a.units[u].mean_loss, b.units[u].mean_loss);
   }
+}
+
+TEST(Imitation, AnExpertActionOutsideTheEnvironmentsIsRefused) {
+  const TrainingEnvMaker bad = [] {
+    return TrainingEnv{std::make_unique<Valley>(),
+                       Demonstrator{{}, [] { return std::size_t{3}; }, {}}};
+  };
+  try {
+    imitate(bad, small(), 1);
+    FAIL() << "action 3 of 3 accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+    EXPECT_NE(std::string(e.what()).find("action 3"), std::string::npos) << e.what();
+  }
+  TrainConfig wrong = small();
+  wrong.dqn.network.outputs = 4;
+  EXPECT_THROW(imitate(valleys(), wrong, 1), Error);
 }
 
 TEST(Imitation, AFewLabelsAreNotEnough) {

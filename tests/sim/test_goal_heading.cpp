@@ -35,6 +35,13 @@ TEST(GoalHeading, FeaturesHoldTheAxisInTheRobotsFrameAndTheHeadingLeftOrNothing)
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(f[i], g[i], 1e-6) << i;
   const auto none = heading_features(Pose{{0, 0}, M_PI / 2}, 0.0, NAN);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(none[i], 0.0F) << i;
+  // With the axis always shown (observe_axis_always): the axis, a 0 flag, no heading.
+  const auto axis = heading_features(Pose{{0, 0}, M_PI / 2}, 0.0, NAN, true);
+  EXPECT_NEAR(axis[0], -1.0, 1e-6);
+  EXPECT_NEAR(axis[1], 0.0, 1e-6);
+  for (int i = 2; i < 5; ++i) EXPECT_EQ(axis[i], 0.0F) << i;
+  const auto headed = heading_features(Pose{{0, 0}, M_PI / 2}, 0.0, M_PI / 4, true);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(headed[i], f[i]) << i;  // a heading: as without
 }
 
 TEST(GoalHeading, AHeadedGoalIsReachedOnlyLinedUpAndPaysForTurningTowardsIt) {

@@ -1,8 +1,8 @@
 // The shipped models (models/sle6, sle8 and sle12, learned by reinforcement alone, and
-// sle6-imitate, learned by imitating the scripted pusher) still push:
-// each is re-evaluated on a few seeded
-// episodes of its SLE, so a change to the simulator, the observation or the model format that
-// breaks them is caught. Their full evaluation is in their model.json and docs/results.md.
+// sle6-imitate, learned by imitating the scripted pusher) still push: each is re-evaluated on
+// a few seeded episodes of its SLE, so a change to the simulator, the observation or the model
+// format that breaks them is caught. Their full evaluation is in their model.json and
+// docs/results.md.
 
 #include <gtest/gtest.h>
 
@@ -82,6 +82,7 @@ TEST(ShippedModel, TheImitationModelSaysWhatItLearnedFromAndStillPushes) {
   EXPECT_EQ(j.at("act_epsilon").get<double>(), 0.0);
   EXPECT_GT(j.at("training").at("demo_transitions").get<long>(), 0);
   EXPECT_TRUE(j.at("observe_axis_always").get<bool>());
+  EXPECT_EQ(j.at("weights_sha256").get<std::string>().size(), 64u);
   EXPECT_NE(j.at("command").get<std::string>().find("tsdtrain --sle 6 --preset imitate"),
             std::string::npos);
   const training::GoalHeadings headed = training::model_goal_headings(dir);

@@ -150,6 +150,13 @@ TEST(Checkpoint, RecordNumbersAreRangeChecked) {
   EXPECT_EQ(r.request.max_units, 3);
   EXPECT_EQ(r.request.goal_chain, 2);
   EXPECT_FALSE(r.task.has_value());
+  EXPECT_FALSE(r.request.axis_always);
+  // A heading model's record with the axis always shown reads back so.
+  const std::string headed =
+      R"({"sle_m": 6, "preset": "rl", "seed": 1, "command": "tsdtrain", "final_eval_episodes": 1,
+          "max_units": 1, "goal_heading": 0.5, "goal_heading_spread_rad": 0,
+          "observe_axis_always": true})";
+  EXPECT_TRUE(training::parse_checkpoint_record(headed, "c.json").request.axis_always);
   const std::pair<std::string, std::string> bad[] = {
       {R"("final_eval_episodes": 1e30)", "final_eval_episodes must be an integer"},
       {R"("max_units": -1)", "max_units must be an integer"},
@@ -165,6 +172,12 @@ TEST(Checkpoint, RecordNumbersAreRangeChecked) {
        "corrupt: course legs"},
       {R"("goal_chain": 2, "goal_heading": 1.5, "goal_heading_spread_rad": 0.5)",
        "corrupt: goal_heading"},
+      // The axis always shown needs goal headings; imitation keeps no checkpoint.
+      {R"("goal_chain": 2, "observe_axis_always": true)", "without goal_heading"},
+      {R"("goal_chain": 2, "goal_heading": 0.5, "goal_heading_spread_rad": 0.5,
+          "observe_axis_always": "yes")",
+       "corrupt: "},
+      {R"("preset": "imitate")", "keeps no checkpoint"},
   };
   for (const auto& [field, message] : bad) {
     std::string text = good;
@@ -221,8 +234,9 @@ TEST(SleTraining, AModelOfGoalHeadingsRecordsThemAndLoads) {
   EXPECT_LT(policy(*env, obs), sim::kActionCount);
   EXPECT_EQ(training::model_goal_headings(TSD_MODELS_DIR "/sle6").fraction, 0.0);
   // A model.json whose headings are out of range or mistyped is refused as invalid data.
-  for (const char* bad : {R"("goal_heading": 1.5)", R"("goal_heading": "half")",
-                          R"("eps_heading_rad": 0)"}) {
+  for (const char* bad :
+       {R"("goal_heading": 1.5)", R"("goal_heading": "half")", R"("eps_heading_rad": 0)",
+        R"("eps_heading_rad": 0.15, "observe_axis_always": "yes")"}) {
     std::string edited = meta;
     const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
     const auto at = edited.find(key);

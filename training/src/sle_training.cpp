@@ -158,6 +158,20 @@ SleTrainingOutcome write_trained(
     const learning::TrainConfig& config, double sle_m, const std::string& extra_json,
     const std::function<void(const learning::TrainProgress&)>& on_episode);
 
+/// Error(kUsage) for an observation the request cannot train: the axis always shown without
+/// goal headings, or imitation without it (the scripted pusher reads the pallet's axis for
+/// every goal: hidden, it is not learned, docs/results.md "Imitation through doors").
+void check_observation(const SleTrainingRequest& request) {
+  if (request.axis_always && !(request.goal_heading > 0)) {
+    throw Error(ErrorKind::kUsage, "--axis-always", "goes with --goal-heading, in training");
+  }
+  if (resolved_config(request).dagger && !request.axis_always) {
+    throw Error(ErrorKind::kUsage, "--preset imitate",
+                "needs --goal-heading F --axis-always: the pusher it imitates reads the "
+                "pallet's axis for every goal");
+  }
+}
+
 /// Trains in `make_env`'s environments, keeps the best unit, evaluates it on fresh seeds and
 /// writes the model.
 SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingRequest& request,
@@ -180,11 +194,16 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
                   "training by imitation (dagger) runs in one go from a random network");
     }
     std::filesystem::create_directories(dir);
-    remove_stale_temporaries(dir.string(), {"weights.safetensors", "model.json", "training.csv"});
+    remove_stale_temporaries(dir.string(), {kCheckpointFile, kCheckpointInfo, "weights.safetensors",
+                                            "model.json", "training.csv"});
     const auto t0 = std::chrono::steady_clock::now();
     out.result = learning::imitate(envs, config, request.seed, request.threads, on_episode);
     out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return write_trained(out, make_env, request, config, sle_m, extra_json, on_episode);
+    out = write_trained(out, make_env, request, config, sle_m, extra_json, on_episode);
+    // An interrupted Algorithm 1 run's checkpoint here must not resume over this model.
+    std::filesystem::remove(dir / kCheckpointFile);
+    std::filesystem::remove(dir / kCheckpointInfo);
+    return out;
   }
   learning::Trainer trainer(envs, config, request.seed, request.threads);
   const std::string ckpt = (dir / kCheckpointFile).string();
@@ -274,17 +293,12 @@ SleTrainingOutcome write_trained(
   info.commit = git_commit();
   info.act_epsilon = act_epsilon;
   if (env->config().mdp.observe_heading) {
-    info.observation =
+    info.observation = fmt::format(
         "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
         "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
-        "heading - pallet axis)] for a goal with a heading, all 5 of them 0 without";
-    if (env->config().mdp.observe_axis_always) {
-      info.observation =
-          "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
-          "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
-          "heading - pallet axis)] for a goal with a heading, [cos/sin 2(pallet axis - robot "
-          "heading), 0, 0, 0] without";
-    }
+        "heading - pallet axis)] for a goal with a heading, {} without",
+        env->config().mdp.observe_axis_always ? "[cos/sin 2(pallet axis - robot heading), 0, 0, 0]"
+                                              : "all 5 of them 0");
   }
   info.extra_json = fmt::format(
       R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}{}}},"evaluation":{}}})",
@@ -306,6 +320,7 @@ SleTrainingOutcome write_trained(
 SleTrainingOutcome train_in_sle(
     const SleTrainingRequest& request,
     const std::function<void(const learning::TrainProgress&)>& on_episode) {
+  check_observation(request);
   const double side = request.sle_m;
   sim::EnvConfig env;
   env.sim = request.world;
@@ -384,7 +399,11 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
     if (j.contains("goal_heading")) {
       req.goal_heading = j.at("goal_heading").get<double>();
       req.goal_heading_spread_rad = j.at("goal_heading_spread_rad").get<double>();
-      req.axis_always = j.value("observe_axis_always", false);
+      req.axis_always =
+          j.contains("observe_axis_always") && j.at("observe_axis_always").get<bool>();
+    } else if (j.contains("observe_axis_always")) {
+      throw Error(ErrorKind::kInvalidData, source,
+                  "corrupt: observe_axis_always without goal_heading");
     }
     if (j.contains("start_gap_m")) req.start_gap_m = j.at("start_gap_m").get<double>();
     if (j.contains("courses")) courses_from_json(j.at("courses"), req, source);
@@ -411,7 +430,10 @@ CheckpointRecord parse_checkpoint_record(const std::string& text, const std::str
   try {
     if (req.courses.count > 0) req.courses.validate();
     sim::validate_goal_headings(req.goal_heading, req.goal_heading_spread_rad);
-    (void)resolved_config(req);
+    // (Imitation keeps no checkpoint.)
+    if (resolved_config(req).dagger) {
+      throw Error(ErrorKind::kUsage, "preset", "a run by imitation keeps no checkpoint");
+    }
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kUsage) throw;
     throw Error(
@@ -452,14 +474,21 @@ namespace {
 GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::string& model_dir) {
   const nlohmann::json extra = nlohmann::json::parse(model.info.extra_json);
   GoalHeadings out;
-  if (!extra.contains("goal_heading")) return out;
   const std::string source = (std::filesystem::path(model_dir) / "model.json").string();
+  if (!extra.contains("goal_heading")) {
+    if (extra.contains("observe_axis_always")) {
+      throw Error(ErrorKind::kInvalidData, source,
+                  "invalid model: observe_axis_always without goal_heading");
+    }
+    return out;
+  }
   try {
     out.fraction = extra.at("goal_heading").get<double>();
     out.spread_rad = extra.value("goal_heading_spread_rad", out.spread_rad);
     out.eps_rad = extra.value("eps_heading_rad", out.eps_rad);
     out.weight = extra.value("w_heading", out.weight);
-    out.axis_always = extra.value("observe_axis_always", false);
+    out.axis_always =
+        extra.contains("observe_axis_always") && extra.at("observe_axis_always").get<bool>();
     sim::validate_goal_headings(out.fraction, out.spread_rad);
     sim::MdpConfig mdp;  // its own checks of the tolerance and the weight
     mdp.observe_heading = true;

@@ -24,7 +24,8 @@ namespace tsd::learning {
 /// action with chance dagger_noise; the expert's action is the label either way.
 /// Loss: cross-entropy of the softmax of the network's outputs, so its greedy action (argmax,
 /// as a Q-network's) is the action it rates likeliest. TrainResult::demo_transitions counts the
-/// labels, TrainResult::expert_success is the expert's own success in round 1. Deterministic for a
+/// labels, TrainResult::expert_success is round 1's success (the expert driving, but for the
+/// noise's random steps). Deterministic for a
 /// given seed, the same for any thread count. Throws Error(kUsage) for an invalid config or an
 /// environment without a demonstrator.
 TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,

@@ -23,8 +23,10 @@ TrainConfig fast_preset();
 /// shipped greedy.
 TrainConfig rl_preset();
 
-/// Ours, imitation alone: DAgger (learning/imitation.hpp) of the demonstrator (the scripted
-/// pusher) on the states the network reaches, no reward used; measured and shipped greedy.
+/// Ours, imitation alone: behaviour cloning of the demonstrator (the scripted pusher) on a
+/// growing set of its episodes, no reward used (learning/imitation.hpp: DAgger with the expert
+/// driving every round; `dagger_beta` below 1 hands steps over to the network); measured and
+/// shipped greedy.
 TrainConfig imitate_preset();
 
 /// "paper", "fast", "rl" or "imitate"; throws Error(kUsage) for anything else.

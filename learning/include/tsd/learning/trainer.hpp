@@ -67,8 +67,10 @@ struct TrainConfig {
   /// 0: greedy.
   float eval_epsilon = 0.0f;
   /// Ours (the imitate preset): train by DAgger (learning/imitation.hpp) instead of Algorithm 1,
-  /// imitating the demonstrator; the DQN-only fields (γ, targets, ε, demonstrations, hindsight)
-  /// are then unused. false: Algorithm 1.
+  /// imitating the demonstrator; of the fields above it reads only the network, Adam,
+  /// unit_episodes, iterations_per_episode, test_episodes, success_threshold, batch,
+  /// replay_capacity, max_units, min_units, confirm_episodes and eval_epsilon (the rest, all
+  /// Algorithm 1's, are recorded but unused). false: Algorithm 1.
   bool dagger = false;
   /// With dagger: the chance that the expert drives a step in round k is dagger_beta^(k−1).
   float dagger_beta = 0.5f;
@@ -103,8 +105,8 @@ struct TrainResult {
   int best_unit = 0;
   long demo_transitions = 0;
   long takeovers = 0;  ///< times the demonstrator took over a stuck agent
-  /// DAgger (imitate): the share of round 1's episodes, the expert driving alone, that succeeded
-  /// (−1: not measured, Algorithm 1).
+  /// DAgger (imitate): the share of round 1's episodes that succeeded, the expert driving every
+  /// step (but for dagger_noise's random ones) (−1: not measured, Algorithm 1).
   double expert_success = -1.0;
 };
 
