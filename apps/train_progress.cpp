@@ -10,10 +10,10 @@ namespace tsd::apps {
 
 std::string unit_line(const learning::UnitRecord& u) {
   return fmt::format(
-      "unit {}: {} episodes, success {:.2f}{}, ε {:.2f}, loss {:.4f}\n", u.unit, u.episodes,
+      "unit {}: {} episodes, success {:.2f}{}, {} {:.2f}, loss {:.4f}\n", u.unit, u.episodes,
       u.success_rate,
       u.confirm_rate < 0 ? std::string() : fmt::format(" (confirmation {:.3f})", u.confirm_rate),
-      u.epsilon, u.mean_loss);
+      u.imitation ? "β" : "ε", u.epsilon, u.mean_loss);
 }
 
 namespace {
@@ -37,12 +37,13 @@ std::string phase_text(const learning::TrainProgress& p) {
       const long in_unit = p.episode - static_cast<long>(p.unit - 1) * p.unit_episodes;
       const double per_episode = p.elapsed_s / static_cast<double>(std::max(p.episode, 1L));
       return fmt::format(
-          "unit {}/≤{}: episode {}/{} | last unit's success {} | ε {:.2f} | loss {:.4f} | {:.0f} "
+          "unit {}/≤{}: episode {}/{} | last unit's success {} | {} {:.2f} | loss {:.4f} | {:.0f} "
           "steps/s | {:.0f} s, unit ends in ~{:.0f} s",
           p.unit, p.max_units, in_unit, p.unit_episodes,
-          p.last_success < 0 ? std::string("-") : fmt::format("{:.2f}", p.last_success), p.epsilon,
-          p.recent_loss, static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9),
-          p.elapsed_s, per_episode * static_cast<double>(p.unit_episodes - in_unit));
+          p.last_success < 0 ? std::string("-") : fmt::format("{:.2f}", p.last_success),
+          p.imitation ? "β" : "ε", p.epsilon, p.recent_loss,
+          static_cast<double>(p.env_steps) / std::max(p.elapsed_s, 1e-9), p.elapsed_s,
+          per_episode * static_cast<double>(p.unit_episodes - in_unit));
     }
   }
   return "";

@@ -142,6 +142,7 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     p.episode = episodes;
     p.max_episodes = static_cast<long>(config.unit_episodes) * config.max_units;
     p.epsilon = static_cast<float>(beta);
+    p.imitation = true;
     p.last_success = result.units.empty() ? -1.0 : result.units.back().success_rate;
     p.env_steps = env_steps;
     p.elapsed_s = elapsed();
@@ -182,6 +183,7 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     rec.env_steps = env_steps;
     rec.updates = adam.steps();
     rec.epsilon = static_cast<float>(beta);
+    rec.imitation = true;
     rec.mean_loss = updates > 0 ? loss_sum / static_cast<double>(updates) : 0.0;
     rec.success_rate =
         detail::greedy_success(envs, threads, net, config.eval_epsilon, config.test_episodes,

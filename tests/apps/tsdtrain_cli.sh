@@ -134,8 +134,9 @@ w, s = (json.load(open(f)) for f in sys.argv[1:])
 sys.exit(0 if w["start_gap_m"] == 0.2 and "start_gap_m" not in s else 1)' "$T/warm/model.json" "$T/straight/model.json"
 # Imitation (DAgger of the scripted pusher): one small round with headed goals and the axis
 # always shown; model.json says how it was made, and --eval runs it with that observation.
-timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/imit" --preset imitate --goal-heading 0.5 --heading-spread 0 --axis-always --max-units 1 --set unit_episodes=5 --set iterations_per_episode=4 --set test_episodes=5 --set confirm_episodes=5 --quiet 2>"$T/imit.err"
+timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 4 --out "$T/imit" --preset imitate --goal-heading 0.5 --heading-spread 0 --axis-always --max-units 1 --set unit_episodes=5 --set iterations_per_episode=4 --set test_episodes=5 --set confirm_episodes=5 2>"$T/imit.err"
 check "--preset imitate: a model" test -f "$T/imit/model.json"
+check "--preset imitate: each round logged with its β (the chance the expert drove)" grep -q '^unit 1: 5 episodes, success .*, β 1.00, loss ' "$T/imit.err"
 check "model.json records the preset, the labels, the expert's success and the axis always shown" "$PY" -c '
 import json, sys
 j = json.load(open(sys.argv[1])); t = j["training"]

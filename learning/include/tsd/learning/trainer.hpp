@@ -92,8 +92,10 @@ struct UnitRecord {
   double success_rate = 0.0;
   double confirm_rate = -1.0;  ///< over confirm_episodes more, when measured (−1: not)
   double pooled_rate = 0.0;    ///< both measurements together: what selection and stopping use
+  /// ε of the unit's episodes; with dagger (imitation), β: the chance the expert drove a step
   float epsilon = 0.0f;
   double mean_loss = 0.0;  ///< over this unit's updates
+  bool imitation = false;  ///< made by imitate(): `epsilon` is β
 };
 
 /// What training did.
@@ -129,12 +131,13 @@ struct TrainProgress {
   /// episodes) of how many; 0 of N at its start.
   long phase_done = 0;
   long phase_total = 0;
-  int unit = 0;           ///< the unit being trained or measured (1-based; 0 before the first)
-  int max_units = 0;      ///< the most it will run
-  int unit_episodes = 0;  ///< episodes per unit
-  long episode = 0;       ///< episodes trained so far
-  long max_episodes = 0;  ///< unit_episodes × max_units: the most it will run
-  float epsilon = 0.0f;
+  int unit = 0;              ///< the unit being trained or measured (1-based; 0 before the first)
+  int max_units = 0;         ///< the most it will run
+  int unit_episodes = 0;     ///< episodes per unit
+  long episode = 0;          ///< episodes trained so far
+  long max_episodes = 0;     ///< unit_episodes × max_units: the most it will run
+  float epsilon = 0.0f;      ///< ε, or with imitation β (UnitRecord::epsilon)
+  bool imitation = false;    ///< reported by imitate()
   double last_success = -1;  ///< the last unit's measured success rate (−1 before the first)
   double recent_loss = 0.0;  ///< mean loss over this unit so far
   long env_steps = 0;
