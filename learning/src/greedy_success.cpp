@@ -32,4 +32,27 @@ double detail::greedy_success(std::vector<TrainingEnv>& envs, int threads, const
   return static_cast<double>(successes) / episodes;
 }
 
+void detail::measure_unit(UnitRecord rec, std::uint64_t seed, const TrainConfig& config,
+                          const std::function<double(int, std::uint64_t)>& success,
+                          const std::function<void()>& before_confirm,
+                          const std::function<const MlpParams&()>& params, TrainResult& result) {
+  const std::uint64_t eval_base = seed * 1'000'003ULL + 0x7E57000000ULL;
+  const auto unit = static_cast<std::uint64_t>(rec.unit);
+  rec.success_rate = success(config.test_episodes, eval_base + unit * 1000);
+  rec.pooled_rate = rec.success_rate;
+  if (rec.success_rate >= config.success_threshold && config.confirm_episodes > 0) {
+    if (before_confirm) before_confirm();
+    rec.confirm_rate = success(config.confirm_episodes, eval_base + 0x00C0'0000ULL + unit * 1000);
+    rec.pooled_rate =
+        (rec.success_rate * config.test_episodes + rec.confirm_rate * config.confirm_episodes) /
+        (config.test_episodes + config.confirm_episodes);
+  }
+  result.units.push_back(rec);
+  if (rec.pooled_rate > result.best_success) {
+    result.best_success = rec.pooled_rate;
+    result.best_unit = rec.unit;
+    result.best_params = params();
+  }
+}
+
 }  // namespace tsd::learning

@@ -131,7 +131,6 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
   TrainResult result;
   long episodes = 0;
   long env_steps = 0;
-  const std::uint64_t eval_base = seed * 1'000'003ULL + 0x7E57000000ULL;
   // Where training is, for on_progress (β in the ε field).
   const auto progress = [&](int unit, double beta) {
     TrainProgress p;
@@ -185,24 +184,12 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     rec.epsilon = static_cast<float>(beta);
     rec.imitation = true;
     rec.mean_loss = updates > 0 ? loss_sum / static_cast<double>(updates) : 0.0;
-    rec.success_rate =
-        detail::greedy_success(envs, threads, net, config.eval_epsilon, config.test_episodes,
-                               eval_base + static_cast<std::uint64_t>(unit) * 1000);
-    rec.pooled_rate = rec.success_rate;
-    if (rec.success_rate >= config.success_threshold && config.confirm_episodes > 0) {
-      rec.confirm_rate = detail::greedy_success(
-          envs, threads, net, config.eval_epsilon, config.confirm_episodes,
-          eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
-      rec.pooled_rate =
-          (rec.success_rate * config.test_episodes + rec.confirm_rate * config.confirm_episodes) /
-          (config.test_episodes + config.confirm_episodes);
-    }
-    result.units.push_back(rec);
-    if (rec.pooled_rate > result.best_success) {
-      result.best_success = rec.pooled_rate;
-      result.best_unit = unit;
-      result.best_params = net.params();
-    }
+    detail::measure_unit(
+        rec, seed, config,
+        [&](int n, std::uint64_t seed_base) {
+          return detail::greedy_success(envs, threads, net, config.eval_epsilon, n, seed_base);
+        },
+        {}, [&net]() -> const MlpParams& { return net.params(); }, result);
     if (on_progress) {
       TrainProgress p = progress(unit, beta);
       p.recent_loss = rec.mean_loss;

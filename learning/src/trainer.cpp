@@ -399,8 +399,6 @@ void Trainer::train_iterations(LossSum& loss) {
 }
 
 const UnitRecord& Trainer::measure_unit(int unit, double mean_loss) {
-  // Evaluation episodes use their own seeds, never seen in training.
-  const std::uint64_t eval_base = seed_ * 1'000'003ULL + 0x7E57000000ULL;
   UnitRecord rec;
   rec.unit = unit;
   rec.episodes = episode_;
@@ -408,25 +406,14 @@ const UnitRecord& Trainer::measure_unit(int unit, double mean_loss) {
   rec.updates = dqn_.updates();
   rec.epsilon = epsilon(episode_);
   rec.mean_loss = mean_loss;
-  rec.success_rate =
-      evaluate(config_.test_episodes, eval_base + static_cast<std::uint64_t>(unit) * 1000);
-  rec.pooled_rate = rec.success_rate;
-  if (rec.success_rate >= config_.success_threshold && config_.confirm_episodes > 0) {
-    report_phase(TrainPhase::kMeasuring, config_.test_episodes,
-                 config_.test_episodes + config_.confirm_episodes, unit);
-    rec.confirm_rate =
-        evaluate(config_.confirm_episodes,
-                 eval_base + 0x00C0'0000ULL + static_cast<std::uint64_t>(unit) * 1000);
-    rec.pooled_rate =
-        (rec.success_rate * config_.test_episodes + rec.confirm_rate * config_.confirm_episodes) /
-        (config_.test_episodes + config_.confirm_episodes);
-  }
-  result_.units.push_back(rec);
-  if (rec.pooled_rate > result_.best_success) {
-    result_.best_success = rec.pooled_rate;
-    result_.best_unit = unit;
-    result_.best_params = measured().params();
-  }
+  detail::measure_unit(
+      rec, seed_, config_,
+      [this](int episodes, std::uint64_t seed_base) { return evaluate(episodes, seed_base); },
+      [&] {
+        report_phase(TrainPhase::kMeasuring, config_.test_episodes,
+                     config_.test_episodes + config_.confirm_episodes, unit);
+      },
+      [this]() -> const MlpParams& { return measured().params(); }, result_);
   return result_.units.back();
 }
 

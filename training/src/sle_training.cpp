@@ -158,6 +158,20 @@ SleTrainingOutcome write_trained(
     const learning::TrainConfig& config, double sle_m, const std::string& extra_json,
     const std::function<void(const learning::TrainProgress&)>& on_episode);
 
+/// Makes the model directory, without the temporaries of a run killed while writing its
+/// checkpoint or the model.
+void prepare_model_dir(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  remove_stale_temporaries(dir.string(), {kCheckpointFile, kCheckpointInfo, "weights.safetensors",
+                                          "model.json", "training.csv"});
+}
+
+/// Removes the directory's checkpoint (once its model is written).
+void remove_checkpoint(const std::filesystem::path& dir) {
+  std::filesystem::remove(dir / kCheckpointFile);
+  std::filesystem::remove(dir / kCheckpointInfo);
+}
+
 /// Error(kUsage) for an observation the request cannot train: the axis always shown without
 /// goal headings, or imitation without it (the scripted pusher reads the pallet's axis for
 /// every goal: hidden, it is not learned, docs/results.md "Imitation through doors").
@@ -186,6 +200,7 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
         return learning::TrainingEnv{make_env(), {}};
       });
   const std::filesystem::path dir(request.out_dir);
+  const std::string ckpt = (dir / kCheckpointFile).string();
   SleTrainingOutcome out;
   if (config.dagger) {
     // DAgger keeps no checkpoint and starts from nothing.
@@ -193,20 +208,16 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
       throw Error(ErrorKind::kUsage, request.resume ? "--resume" : "--init",
                   "training by imitation (dagger) runs in one go from a random network");
     }
-    std::filesystem::create_directories(dir);
-    remove_stale_temporaries(dir.string(), {kCheckpointFile, kCheckpointInfo, "weights.safetensors",
-                                            "model.json", "training.csv"});
+    prepare_model_dir(dir);
     const auto t0 = std::chrono::steady_clock::now();
     out.result = learning::imitate(envs, config, request.seed, request.threads, on_episode);
     out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out = write_trained(out, make_env, request, config, sle_m, extra_json, on_episode);
     // An interrupted Algorithm 1 run's checkpoint here must not resume over this model.
-    std::filesystem::remove(dir / kCheckpointFile);
-    std::filesystem::remove(dir / kCheckpointInfo);
+    remove_checkpoint(dir);
     return out;
   }
   learning::Trainer trainer(envs, config, request.seed, request.threads);
-  const std::string ckpt = (dir / kCheckpointFile).string();
   // A warm start, and where it came from (a resumed run has the network in its checkpoint,
   // and the record in the checkpoint's json).
   nlohmann::json run_json = request_json;
@@ -231,10 +242,7 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   const std::string init_json =
       init_record.empty() ? std::string() : "\"init\":" + init_record + ",";
   if (request.resume) trainer.restore(read_file(ckpt));
-  std::filesystem::create_directories(dir);
-  // Of a run killed while writing its checkpoint or the model.
-  remove_stale_temporaries(dir.string(), {kCheckpointFile, kCheckpointInfo, "weights.safetensors",
-                                          "model.json", "training.csv"});
+  prepare_model_dir(dir);
   // After every unit: the checkpoint, and what run it belongs to.
   auto save_checkpoint = [&](const learning::Trainer& t) {
     write_files_atomic(
@@ -243,8 +251,7 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
   out.result = trainer.run(on_episode, save_checkpoint);
   out.train_s = trainer.elapsed_s();
   out = write_trained(out, make_env, request, config, sle_m, extra_json + init_json, on_episode);
-  std::filesystem::remove(ckpt);
-  std::filesystem::remove(dir / kCheckpointInfo);
+  remove_checkpoint(dir);
   return out;
 }
 
