@@ -11,7 +11,9 @@ add_library(tsd_sim
   src/rollout_report.cpp
   src/tally.cpp
   src/bare_scene.cpp
-  src/world_file.cpp)
+  src/world_file.cpp
+  src/turn_ahead.cpp
+  src/wall_rays.cpp)
 add_library(tsd::sim ALIAS tsd_sim)
 target_include_directories(tsd_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -50,7 +50,7 @@ set_tests_properties(browser.html_pages PROPERTIES TIMEOUT ${TSD_TIMEOUT_300} SK
                      LABELS browser)
 
 add_executable(sim_tests sim/test_physics.cpp sim/test_env.cpp sim/test_goal_heading.cpp
-                         sim/test_world_file.cpp)
+                         sim/test_world_file.cpp sim/test_route_view.cpp)
 target_link_libraries(sim_tests PRIVATE tsd::sim fmt::fmt GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TSD_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds")
 gtest_discover_tests(sim_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_300})

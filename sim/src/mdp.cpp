@@ -26,6 +26,16 @@ void MdpConfig::validate() const {
       throw Error(ErrorKind::kUsage, "w_heading", fmt::format("must be ≥ 0, got {}", w_heading));
     }
   }
+  if (observe_route) {
+    if (!observe_heading) {
+      throw Error(ErrorKind::kUsage, "observe_route", "goes with observe_heading");
+    }
+    if (wall_rays < 1 || wall_rays > 64) {
+      throw Error(ErrorKind::kUsage, "wall_rays",
+                  fmt::format("must be in [1, 64], got {}", wall_rays));
+    }
+    require_positive("wall_range_m", wall_range_m);
+  }
   if (wall_test != WallTest::kFootprint && !(sle_side_m > 0)) {
     throw Error(ErrorKind::kUsage, "wall_test",
                 "the paper's wall tests need the SLE side (sle_side_m)");
@@ -83,7 +93,8 @@ std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal) {
 }
 
 std::size_t frame_size(const MdpConfig& mdp) {
-  return mdp.observe_heading ? 11 : 6;
+  if (!mdp.observe_heading) return 6;
+  return mdp.observe_route ? 11 + 12 + static_cast<std::size_t>(mdp.wall_rays) : 11;
 }
 
 std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading,
@@ -98,6 +109,35 @@ std::array<float, 5> heading_features(Pose robot, double pallet_theta, double go
   const double psi = 2 * (goal_heading - pallet_theta);
   return {static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 1.0F,
           static_cast<float>(std::cos(psi)), static_cast<float>(std::sin(psi))};
+}
+
+namespace {
+
+/// [1, d, cos/sin bearing, cos/sin 2(heading − axis)] of a point in the robot's frame.
+void point_features(Pose robot, double pallet_theta, Vec2 at, double heading_rad, float* out) {
+  const Vec2 v = to_local(at - robot.p, robot.theta);
+  const double d = norm(v);
+  const double a = d > 1e-9 ? std::atan2(v.y, v.x) : 0.0;
+  out[0] = 1.0F;
+  out[1] = static_cast<float>(d);
+  out[2] = static_cast<float>(std::cos(a));
+  out[3] = static_cast<float>(std::sin(a));
+  if (std::isfinite(heading_rad)) {
+    const double psi = 2 * (heading_rad - pallet_theta);
+    out[4] = static_cast<float>(std::cos(psi));
+    out[5] = static_cast<float>(std::sin(psi));
+  }
+}
+
+}  // namespace
+
+std::array<float, 12> route_features(Pose robot, double pallet_theta,
+                                     const std::optional<Pose>& after,
+                                     const std::optional<TurnAhead>& turn) {
+  std::array<float, 12> out{};
+  if (after) point_features(robot, pallet_theta, after->p, after->theta, out.data());
+  if (turn) point_features(robot, pallet_theta, turn->at.p, turn->to_rad, out.data() + 6);
+  return out;
 }
 
 }  // namespace tsd::sim

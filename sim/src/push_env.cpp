@@ -7,6 +7,7 @@
 
 #include "footprint.hpp"
 #include "tsd/core/error.hpp"
+#include "tsd/sim/wall_rays.hpp"
 
 namespace tsd::sim {
 namespace {
@@ -70,6 +71,10 @@ PushEnv::PushEnv(const EnvConfig& config, std::vector<Ring> walls, Vec2 goal, bo
                 fmt::format("legs must run from more than ε_success to at least their least "
                             "length, got {} to {} m",
                             config_.chain_leg_min_m, config_.chain_leg_max_m));
+  }
+  if (config_.course_chain < 0) {
+    throw Error(ErrorKind::kUsage, "course_chain",
+                fmt::format("must be ≥ 0, got {}", config_.course_chain));
   }
   if (!(config_.course_fraction >= 0 && config_.course_fraction <= 1)) {
     throw Error(ErrorKind::kUsage, "course_fraction",
@@ -211,6 +216,13 @@ EpisodeStart PushEnv::start_on_course(std::mt19937_64& rng) {
     world_ = std::make_unique<PushWorld>(config_.sim, walls_, Pose{bounds_.min, 0},
                                          Pose{bounds_.max, 0});
     if (auto start = sample_start(rng, kCourseTries, false, c.route[j], pallet_gap)) return *start;
+    // A route planned for the pallet's rectangle runs where it cannot keep that gap (a corridor
+    // about as wide as it): there, as on a map, it keeps place_gap_m with the robot behind it.
+    if (c.headings.empty()) continue;
+    if (auto start =
+            sample_start(rng, kCourseTries, false, c.route[j], config_.place_gap_m, true)) {
+      return *start;
+    }
   }
   throw Error(ErrorKind::kUsage, "courses",
               fmt::format("no room to place the robot and the pallet on {} legs drawn from the "
@@ -227,7 +239,9 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   heading_rng_.seed(seed ^ 0x4EAD'1E6ULL);
   if (courses_ && uniform(coin, 0.0, 1.0) < config_.course_fraction) {
     const EpisodeStart start = start_on_course(rng);
-    if (config_.goal_heading_fraction > 0) {
+    if (!course_->headings.empty()) {
+      show_course_ahead();
+    } else if (config_.goal_heading_fraction > 0) {
       goal_heading_ = draw_heading(start.pallet.p, goal_);
     }
     return begin(start);
@@ -261,7 +275,19 @@ void PushEnv::use_arena() {
   goal_ = first_goal_;  // the course moved it, and its walls
   walls_ = arena_walls_;
   bounds_ = arena_bounds_;
+  if (!course_->headings.empty()) {  // and the route ahead it told
+    goal_heading_ = NAN;
+    goal_after_.reset();
+    turn_ahead_.reset();
+  }
   course_.reset();
+}
+
+void PushEnv::show_course_ahead() {
+  const RouteAhead ahead = route_ahead(course_->route, course_->headings, course_goal_);
+  goal_heading_ = ahead.heading;
+  goal_after_ = ahead.after;
+  turn_ahead_ = ahead.turn;
 }
 
 Vec2 PushEnv::next_goal(Vec2 from) {
@@ -307,11 +333,23 @@ PushEnv::Frame PushEnv::frame_of(Pose robot, Pose pallet, Vec2 goal, double goal
         heading_features(robot, pallet.theta, goal_heading, config_.mdp.observe_axis_always);
     std::copy(h.begin(), h.end(), out.begin() + f.size());
   }
+  if (config_.mdp.observe_route) {
+    const auto r = route_features(robot, pallet.theta, goal_after_, turn_ahead_);
+    auto at = std::copy(r.begin(), r.end(), out.begin() + 11);
+    for (double d : wall_ranges(walls_, pallet.p, robot.theta, config_.mdp.wall_rays,
+                                config_.mdp.wall_range_m)) {
+      *at++ = static_cast<float>(d);
+    }
+  }
   return out;
 }
 
 double PushEnv::observed_heading() const {
   return config_.mdp.observe_heading ? goal_heading_ : NAN;
+}
+
+double PushEnv::heading_to_reach() const {
+  return config_.mdp.observe_route && goal_after_ ? NAN : observed_heading();
 }
 
 void PushEnv::refresh_frames() {
@@ -337,10 +375,10 @@ std::vector<float> PushEnv::reset_to(const EpisodeStart& start) {
 std::vector<float> PushEnv::begin(const EpisodeStart& start) {
   world_ = std::make_unique<PushWorld>(config_.sim, walls_, start.robot, start.pallet);
   steps_ = 0;
-  goals_left_ =
-      course_ != nullptr
-          ? std::min(config_.goal_chain, static_cast<int>(course_->route.size() - course_goal_))
-          : config_.goal_chain;
+  const int course_chain = config_.course_chain > 0 ? config_.course_chain : config_.goal_chain;
+  goals_left_ = course_ != nullptr
+                    ? std::min(course_chain, static_cast<int>(course_->route.size() - course_goal_))
+                    : config_.goal_chain;
   leg_from_ = start.pallet.p;
   chain_rng_.seed(0xC4A1'4C4A'1ULL);
   object_near_ = false;
@@ -408,7 +446,7 @@ StepOutcome PushEnv::step(std::size_t action) {
       m.wall_test == WallTest::kFootprint ? world_->robot_wall_gap(kWallSearch) : 0.0, r1.p);
   object_near_ = object_near;
   robot_near_ = robot_near;
-  const double h = observed_heading();
+  const double h = heading_to_reach();
   const StepReward r = step_reward(r0.p, o0.p, r1.p, o1.p, goal_, object_near, robot_near, m,
                                    axis_error(o0.theta, h), axis_error(o1.theta, h));
   out.reward = r.reward;
@@ -437,7 +475,11 @@ StepOutcome PushEnv::step(std::size_t action) {
       return out;
     }
     const Vec2 next = course_->route[++course_goal_];
-    if (config_.goal_heading_fraction > 0) goal_heading_ = draw_heading(goal_, next);
+    if (!course_->headings.empty()) {
+      show_course_ahead();
+    } else if (config_.goal_heading_fraction > 0) {
+      goal_heading_ = draw_heading(goal_, next);
+    }
     out.observation = set_goal(next);
     return out;
   }

@@ -65,38 +65,23 @@ namespace {
 
 /// m, a recovery step that moves the robot less than this did not get it out.
 constexpr double kStuckStep = 0.01;
-/// rad: a route with headings turns where two sub-goals' headings differ by more (modulo π).
-constexpr double kTurnAheadRad = 0.3;
-
-/// Tells the policies that read it (the scripted pusher) the heading wanted at sub-goal k, the
-/// sub-goal after it, and the route's next turn (the first sub-goal whose heading differs from the
-/// one before it by more than kTurnAheadRad, along sub-goals with headings); with no headings,
-/// none of them.
+/// Tells the policies that read it (the scripted pusher, a model that observes the route) the
+/// heading wanted at sub-goal k, the sub-goal after it, and the route's next turn
+/// (sim::route_ahead); with no headings, none of them.
 void show_route_ahead(sim::PushEnv& env, const std::vector<Vec2>& subgoals,
                       const std::vector<double>& headings, std::size_t k) {
-  const bool headed = !headings.empty();
-  env.set_goal_heading(headed ? headings[k] : NAN);
-  env.set_goal_after(headed && k + 1 < subgoals.size()
-                         ? std::optional<Pose>{{subgoals[k + 1], headings[k + 1]}}
-                         : std::nullopt);
-  std::optional<sim::TurnAhead> turn;
-  // (Only along sub-goals with headings: a turn beyond one shown none is not this one's.)
-  for (std::size_t j = k + 1; headed && j < subgoals.size() && !turn; ++j) {
-    if (!std::isfinite(headings[j]) || !std::isfinite(headings[j - 1])) break;
-    if (std::abs(wrap_angle(2 * (headings[j] - headings[j - 1])) / 2) > kTurnAheadRad) {
-      turn = sim::TurnAhead{{subgoals[j - 1], headings[j - 1]}, headings[j], subgoals[j]};
-    }
-  }
-  env.set_turn_ahead(turn);
+  const sim::RouteAhead ahead = sim::route_ahead(subgoals, headings, k);
+  env.set_goal_heading(ahead.heading);
+  env.set_goal_after(ahead.after);
+  env.set_turn_ahead(ahead.turn);
 }
 
 /// For a model of goal headings, a sub-goal with a heading is reached only with the pallet's axis
-/// as its MDP counts it reached (MdpConfig::eps_heading_rad); for any other policy, or without
-/// a heading, this holds.
+/// as its MDP counts it reached (PushEnv::heading_to_reach, MdpConfig::eps_heading_rad); for
+/// any other policy, or without a heading, this holds.
 bool lined_up(const sim::PushEnv& env) {
-  const sim::MdpConfig& m = env.config().mdp;
-  return !m.observe_heading ||
-         !(sim::axis_error(env.world().pallet().theta, env.goal_heading()) >= m.eps_heading_rad);
+  return !(sim::axis_error(env.world().pallet().theta, env.heading_to_reach()) >=
+           env.config().mdp.eps_heading_rad);
 }
 
 /// Where the pallet is in the current leg, and whether it is stalled.

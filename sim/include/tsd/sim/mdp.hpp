@@ -3,9 +3,11 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "tsd/core/pose.hpp"
+#include "tsd/sim/turn_ahead.hpp"
 
 namespace tsd::sim {
 
@@ -47,6 +49,14 @@ struct MdpConfig {
   bool observe_axis_always = false;
   double eps_heading_rad = 0.15;  ///< rad, modulo π
   double w_heading = 0.3;         ///< per rad of the axis' error
+  /// Ours, with observe_heading (a separate model: docs/paper-mapping.md, "The route ahead and
+  /// the walls"): each frame also holds route_features (the sub-goal after the goal and the
+  /// route's next turn, as the scripted pusher is told them) and wall_rays range readings from
+  /// the pallet's centre (wall_ranges, the first straight ahead of the robot), what the pusher
+  /// reads of the walls. False: none of them.
+  bool observe_route = false;
+  int wall_rays = 8;          ///< readings per frame, with observe_route
+  double wall_range_m = 3.0;  ///< m, a reading's cap
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -88,7 +98,8 @@ double axis_error(double pallet_theta, double heading);
 /// bearings in the robot's frame (0 = straight ahead, positive to the left).
 std::array<float, 6> frame_observation(Pose robot, Vec2 object, Vec2 goal);
 
-/// Values per frame: 6 of eq. (2), and heading_features' 5 with observe_heading.
+/// Values per frame: 6 of eq. (2), heading_features' 5 with observe_heading, and
+/// route_features' 12 and wall_rays readings with observe_route.
 std::size_t frame_size(const MdpConfig& mdp);
 
 /// Ours, appended to eq. (2) with observe_heading: [cos 2φ, sin 2φ, 1, cos 2ψ, sin 2ψ] for a goal
@@ -97,5 +108,13 @@ std::size_t frame_size(const MdpConfig& mdp);
 /// `axis_always` [cos 2φ, sin 2φ, 0, 0, 0].
 std::array<float, 5> heading_features(Pose robot, double pallet_theta, double goal_heading,
                                       bool axis_always = false);
+
+/// Ours, with observe_route: [1, d(r,n), cos/sin bearing(r,n), cos/sin 2(heading of n − pallet
+/// axis)] for the sub-goal after the goal, n (the last two 0 when it has no heading), then the
+/// same for the route's next turn (its sub-goal, and the heading after it); all six 0 for one
+/// there is not. Distances in m, bearings in the robot's frame.
+std::array<float, 12> route_features(Pose robot, double pallet_theta,
+                                     const std::optional<Pose>& after,
+                                     const std::optional<TurnAhead>& turn);
 
 }  // namespace tsd::sim

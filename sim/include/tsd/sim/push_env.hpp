@@ -53,6 +53,9 @@ struct EnvConfig {
   /// With courses (PushEnv::set_courses; ours): the share of episodes run on a course rather
   /// than in the arena.
   double course_fraction = 0.5;
+  /// Goals per episode on a course (ours): the route's next sub-goals up to this many, the
+  /// episode succeeding at the last; 0: goal_chain.
+  int course_chain = 0;
   /// m, least gap between the pallet's footprint and every wall at a course's start (a
   /// sub-goal keeps the pallet's centre only the planner's clearance from the walls).
   double course_pallet_wall_gap_m = 0.2;
@@ -64,6 +67,10 @@ struct EnvConfig {
 struct Course {
   std::vector<Ring> walls;  ///< the outer ring, then any holes, m
   std::vector<Vec2> route;  ///< the start, then every sub-goal, m (at least two points)
+  /// rad, the pallet's heading at each route point (NaN where none; the start's is not used),
+  /// as a route planned for its rectangle gives them; empty for none. With them, an episode's
+  /// goals carry their headings and the route ahead is told (route_ahead), as transport does.
+  std::vector<double> headings;
 };
 
 /// Throws Error(kUsage) naming the field unless the share of goals with a heading is in [0, 1]
@@ -133,9 +140,17 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// Returns the observation with it.
   std::vector<float> set_goal_heading(double heading_rad);
   double goal_heading() const { return goal_heading_; }
+  /// rad: the heading the pallet's axis must reach at the goal for it to count reached (the
+  /// success term of eq. 5, and transport's sub-goal), NaN for none: the goal's heading for a
+  /// model that observes headings, except that one that also observes the route is judged at a
+  /// sub-goal with one after it by its position alone, as the scripted pusher is (at a turn too
+  /// narrow to make at the goal it is handed over on the way).
+  double heading_to_reach() const;
   /// Ours, with goal headings: the sub-goal after this one and its heading (rad, NaN for none),
   /// for a policy that prepares a turn it cannot make at the goal; none at the last. Kept until
-  /// set again.
+  /// set again (or an episode on a course tells its own). A model that observes the route
+  /// (MdpConfig::observe_route) sees it and set_turn_ahead's from the next set_goal, reset or
+  /// step.
   void set_goal_after(std::optional<Pose> next) { goal_after_ = next; }
   std::optional<Pose> goal_after() const { return goal_after_; }
   /// Ours, with goal headings: the route's next turn from here on; none on a straight way.
@@ -168,12 +183,15 @@ class PushEnv : public Environment, public GoalEnvironment {
   bool near_wall(double gap, Vec2 centre) const;
   /// The chain's next goal after goal_ (the last leg ran from `from`).
   Vec2 next_goal(Vec2 from);
+  /// On a course with headings: the heading of the goal in force, the route after it and its
+  /// next turn, from the course's route (route_ahead).
+  void show_course_ahead();
   /// A heading for a training goal at `goal` on a leg from `from` (goal_heading_fraction of
   /// them), or NaN; from heading_rng_.
   double draw_heading(Vec2 from, Vec2 goal);
   /// One frame of the observation: eq. (2), and heading_features after it with observe_heading
   /// (its first frame_size values).
-  using Frame = std::array<float, 11>;
+  using Frame = std::array<float, 11 + 12 + 64>;
   Frame frame_of(Pose robot, Pose pallet, Vec2 goal, double goal_heading) const;
   /// The goal's heading as the MDP sees it: NaN unless it observes headings.
   double observed_heading() const;
