@@ -95,6 +95,21 @@ int main(int argc, char** argv) {
     req.start_gap_m = a.start_gap;
     req.courses.count = a.courses;
     req.course_fraction = a.course_fraction;
+    req.observe_route = a.observe_route;
+    req.course_chain = a.course_chain;
+    req.in_transport = a.in_transport;
+    req.courses.right_angles = a.course_right_angles;
+    req.courses.rooms_fraction = a.course_rooms;
+    if (a.course_turn >= 0) req.courses.max_turn_deg = a.course_turn;
+    if (a.course_method == "footprint") {
+      req.courses.footprint = true;
+      req.courses.lmax_m = 4.0;  // tsdtransport's --lmax
+    }
+    if (!a.course_width.empty()) {
+      const Vec2 w = tsd::apps::parse_point(a.course_width, "--course-width");
+      req.courses.min_width_m = w.x;
+      req.courses.max_width_m = w.y;
+    }
     req.init_model = a.init_model;
     req.command = command;
     req.threads = a.threads;

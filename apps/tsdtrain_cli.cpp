@@ -35,6 +35,10 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
   app.add_flag("--axis-always", a.axis_always,
                "ours, with --goal-heading: the model observes the pallet's axis for a goal "
                "without a heading too (as the imitate preset's expert reads it)");
+  app.add_flag("--observe-route", a.observe_route,
+               "ours, with --preset imitate: the model also observes the sub-goal after the "
+               "goal, the route's next turn and 8 range readings to the walls from the "
+               "pallet's centre (what the scripted pusher is told in transport)");
   a.start_gap_opt =
       app.add_option("--start-gap", a.start_gap,
                      "least gap between the pallet and the walls at an episode's start, m "
@@ -42,6 +46,33 @@ void add_train_flags(CLI::App& app, TrainArgs& a) {
           ->default_val(a.start_gap)
           ->check(CLI::Range(0.05, 10.0));
   a.fraction_opt = tsd::apps::add_course_flags(app, a.courses, a.course_fraction);
+  app.add_option("--course-method", a.course_method,
+                 "ours, with --courses: the courses' routes by the paper's method (2 m legs), or "
+                 "planned for the pallet's rectangle with headings (footprint: tsdtransport "
+                 "--method footprint's 4 m legs)")
+      ->check(CLI::IsMember({"paper", "footprint"}))
+      ->capture_default_str();
+  app.add_option("--course-width", a.course_width,
+                 "ours, with --courses: MIN,MAX, the corridors' width drawn between, m "
+                 "(default 2.5,4)");
+  app.add_option("--course-turn", a.course_turn,
+                 "ours, with --courses: the most a corridor's leg turns from the one before, "
+                 "either way, degrees (default 110)")
+      ->check(CLI::Range(0.0, 180.0));
+  app.add_flag("--course-right-angles", a.course_right_angles,
+               "ours, with --courses: every turn of a corridor a right angle, as in a building");
+  app.add_option("--course-rooms", a.course_rooms,
+                 "ours, with --courses: the share of courses that are rows of 2-3 rooms of 4-8 m "
+                 "joined by doors of 1.0-1.3 m instead of corridors")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--in-transport", a.in_transport,
+               "ours, with --preset imitate --courses N: the expert's episodes are whole "
+               "tsdtransport runs through the courses along routes planned for the pallet's "
+               "rectangle, recoveries included (not SLE or course episodes)");
+  app.add_option("--course-chain", a.course_chain,
+                 "ours, with --courses: sub-goals of a course's route per episode (default: "
+                 "--goal-chain's)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--init", a.init_model,
                  "ours: start from this model directory's network instead of at random (its "
                  "layers must be the preset's)");
@@ -77,14 +108,17 @@ void check_train_flags(const TrainArgs& a) {
   if (!a.resume.empty() &&
       (a.sle > 0 || !a.out_dir.empty() || !a.map_path.empty() || a.end_to_end ||
        !a.eval_dir.empty() || !a.world_path.empty() || !a.overrides.empty() || a.goal_chain != 1 ||
-       a.goal_heading != 0 || a.axis_always || a.spread_opt->count() > 0 || a.courses != 0 ||
-       a.fraction_opt->count() > 0 || a.start_gap_opt->count() > 0 || !a.init_model.empty() ||
-       a.preset_opt->count() > 0 || a.max_units > 0)) {
+       a.goal_heading != 0 || a.axis_always || a.observe_route || a.spread_opt->count() > 0 ||
+       a.courses != 0 || a.course_method != "paper" || !a.course_width.empty() ||
+       a.course_chain > 0 || a.course_turn >= 0 || a.in_transport || a.course_right_angles ||
+       a.course_rooms > 0 || a.fraction_opt->count() > 0 || a.start_gap_opt->count() > 0 ||
+       !a.init_model.empty() || a.preset_opt->count() > 0 || a.max_units > 0)) {
     throw Error(ErrorKind::kUsage, "--resume",
                 "continues the run recorded in DIR/checkpoint.json: give no --sle, --out, "
                 "--map, --world, --preset, --max-units, --set, --goal-chain, --goal-heading, "
-                "--axis-always, --heading-spread, --start-gap, --courses, --init or --eval "
-                "with it");
+                "--axis-always, --observe-route, --heading-spread, --start-gap, --courses, "
+                "--course-method, --course-width, --course-turn, --course-right-angles, "
+                "--course-rooms, --course-chain, --in-transport, --init or --eval with it");
   }
   if (a.resume.empty() && a.end_to_end != !a.map_path.empty()) {
     throw Error(ErrorKind::kUsage, "--end-to-end", "goes with --map MAP, and --map with it");
@@ -118,6 +152,29 @@ void check_train_flags(const TrainArgs& a) {
   }
   if (a.fraction_opt->count() > 0 && a.courses == 0) {
     throw Error(ErrorKind::kUsage, "--course-fraction", "goes with --courses N");
+  }
+  if ((a.course_method != "paper" || !a.course_width.empty() || a.course_chain > 0 ||
+       a.course_turn >= 0 || a.course_right_angles || a.course_rooms > 0) &&
+      (a.courses == 0 || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage,
+                a.course_method != "paper" ? "--course-method"
+                : !a.course_width.empty()  ? "--course-width"
+                : a.course_chain > 0       ? "--course-chain"
+                : a.course_turn >= 0       ? "--course-turn"
+                : a.course_right_angles    ? "--course-right-angles"
+                                           : "--course-rooms",
+                "goes with --courses N, in training");
+  }
+  if (a.in_transport && (a.preset != "imitate" || a.courses == 0 ||
+                         a.course_method != "footprint" || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage, "--in-transport",
+                "goes with --preset imitate --courses N --course-method footprint, in training "
+                "(its runs are along the routes planned for the pallet through the courses)");
+  }
+  if (a.observe_route && (a.preset != "imitate" || !a.eval_dir.empty())) {
+    throw Error(ErrorKind::kUsage, "--observe-route",
+                "goes with --preset imitate --goal-heading F --axis-always, in training (the "
+                "route ahead is what the pusher it imitates is told)");
   }
   if (a.end_to_end && (a.sle > 0 || !a.eval_dir.empty())) {
     throw Error(ErrorKind::kUsage, "--end-to-end",

@@ -155,7 +155,7 @@ Map make_pillared_room(double w_m, double h_m, double pillar_m, double spacing_m
   return map;
 }
 
-Map make_random_corridor(std::uint64_t seed, int legs, double width_m) {
+Map make_random_corridor(std::uint64_t seed, int legs, double width_m, double max_turn_deg) {
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
@@ -163,10 +163,83 @@ Map make_random_corridor(std::uint64_t seed, int legs, double width_m) {
   std::vector<Vec2> pts{{0, 0}};
   double heading = uniform(-std::numbers::pi, std::numbers::pi);
   for (int i = 0; i < legs; ++i) {
-    if (i > 0) heading += uniform(-110.0, 110.0) * std::numbers::pi / 180.0;
+    if (i > 0) heading += uniform(-max_turn_deg, max_turn_deg) * std::numbers::pi / 180.0;
     pts.push_back(pts.back() + uniform(3.0, 7.0) * Vec2{std::cos(heading), std::sin(heading)});
   }
   return make_corridor(pts, width_m);
+}
+
+Map make_random_right_angled_corridor(std::uint64_t seed, int legs, double width_m) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  std::vector<Vec2> pts{{0, 0}};
+  double heading = uniform(-std::numbers::pi, std::numbers::pi);
+  int last = 0;  // the last turn (+1 left, −1 right) and how many ran that way
+  int run = 0;
+  for (int i = 0; i < legs; ++i) {
+    if (i > 0) {
+      int turn = (rng() & 1U) != 0 ? 1 : -1;
+      if (turn == last && run >= 2) turn = -turn;  // a third the same way would close a loop
+      run = turn == last ? run + 1 : 1;
+      last = turn;
+      heading += turn * std::numbers::pi / 2;
+    }
+    pts.push_back(pts.back() + uniform(3.0, 7.0) * Vec2{std::cos(heading), std::sin(heading)});
+  }
+  return make_corridor(pts, width_m);
+}
+
+Map make_random_rooms(std::uint64_t seed, int rooms) {
+  if (rooms < 2) {
+    throw Error(ErrorKind::kUsage, "rooms", "a row of rooms needs at least 2");
+  }
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  constexpr double kWall = 0.2;
+  constexpr double kCorner = 0.5;
+  const auto n = static_cast<std::size_t>(rooms);
+  std::vector<double> x0(n), x1(n), h(n), lo(n - 1), hi(n - 1);
+  double x = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = x;
+    x1[i] = x + uniform(4.0, 8.0);
+    h[i] = uniform(4.0, 8.0);
+    x = x1[i] + kWall;
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double door = uniform(1.0, 1.3);
+    const double top = std::min(h[i], h[i + 1]) - kCorner - door;
+    lo[i] = uniform(kCorner, top);
+    hi[i] = lo[i] + door;
+  }
+  // Counter-clockwise: along the floor (each wall's lower jamb a notch), up the last room's
+  // far wall, back along the ceilings (each upper jamb), down the first room's wall.
+  Ring ring{{x0[0], 0}};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    ring.push_back({x1[i], 0});
+    ring.push_back({x1[i], lo[i]});
+    ring.push_back({x0[i + 1], lo[i]});
+    ring.push_back({x0[i + 1], 0});
+  }
+  ring.push_back({x1[n - 1], 0});
+  ring.push_back({x1[n - 1], h[n - 1]});
+  for (std::size_t i = n - 1; i > 0; --i) {
+    ring.push_back({x0[i], h[i]});
+    ring.push_back({x0[i], hi[i - 1]});
+    ring.push_back({x1[i - 1], hi[i - 1]});
+    ring.push_back({x1[i - 1], h[i - 1]});
+  }
+  ring.push_back({x0[0], h[0]});
+  Map map;
+  map.parts.push_back({ring, {}});
+  const double m = 1.5;
+  map.start = Vec2{uniform(x0[0] + m, x1[0] - m), uniform(m, h[0] - m)};
+  map.goal = Vec2{uniform(x0[n - 1] + m, x1[n - 1] - m), uniform(m, h[n - 1] - m)};
+  return map;
 }
 
 }  // namespace tsd::geometry

@@ -17,13 +17,6 @@ namespace tsd::learning {
 
 namespace {
 
-/// One round's episode: every state it passed and the expert's label there.
-struct LabelledEpisode {
-  std::vector<float> obs;  ///< the observations, one after another
-  std::vector<int> labels;
-  bool success = false;
-};
-
 double uniform(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
@@ -95,10 +88,6 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
                     int threads, const std::function<void(const TrainProgress&)>& on_progress) {
   config.validate();
   if (threads < 1) throw Error(ErrorKind::kUsage, "threads", "must be ≥ 1");
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed = [&t0] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
   std::vector<TrainingEnv> envs;
   for (int w = 0; w < threads; ++w) {
     envs.push_back(make_env());
@@ -106,16 +95,37 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
       throw Error(ErrorKind::kUsage, "dagger", "imitation needs an expert (a demonstrator)");
     }
   }
-  const std::size_t obs_size = envs.front().env->observation_size();
+  const double noise = config.dagger_noise;
+  return imitate_episodes(
+      [&envs, noise](int worker, std::uint64_t s, const Mlp& net, double beta) {
+        return run_labelled(envs[static_cast<std::size_t>(worker)], net, beta, noise, s);
+      },
+      [&envs, threads, &config](const Mlp& net, int n, std::uint64_t seed_base) {
+        return detail::greedy_success(envs, threads, net, config.eval_epsilon, n, seed_base);
+      },
+      envs.front().env->observation_size(), envs.front().env->action_count(), config, seed, threads,
+      on_progress);
+}
+
+TrainResult imitate_episodes(const LabelledEpisodeRunner& run, const GreedyMeasure& measure,
+                             std::size_t obs_size, std::size_t actions, const TrainConfig& config,
+                             std::uint64_t seed, int threads,
+                             const std::function<void(const TrainProgress&)>& on_progress) {
+  config.validate();
+  if (threads < 1) throw Error(ErrorKind::kUsage, "threads", "must be ≥ 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   if (static_cast<std::size_t>(config.dqn.network.inputs) != obs_size ||
-      static_cast<std::size_t>(config.dqn.network.outputs) != envs.front().env->action_count()) {
+      static_cast<std::size_t>(config.dqn.network.outputs) != actions) {
     throw Error(ErrorKind::kUsage, "network",
                 "its " + std::to_string(config.dqn.network.inputs) + " inputs and " +
                     std::to_string(config.dqn.network.outputs) + " outputs must be the " +
                     "environment's observation (" + std::to_string(obs_size) + ") and actions (" +
-                    std::to_string(envs.front().env->action_count()) + ")");
+                    std::to_string(actions) + ")");
   }
-  if (envs.front().env->action_count() > 256) {
+  if (actions > 256) {
     throw Error(ErrorKind::kUsage, "dagger", "labels are kept for at most 256 actions");
   }
   Mlp net(config.dqn.network, seed);
@@ -154,8 +164,17 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     for (auto& s : seeds) s = rng();
     std::vector<LabelledEpisode> round(seeds.size());
     parallel_for(seeds.size(), threads, [&](int worker, std::size_t i) {
-      round[i] = run_labelled(envs[static_cast<std::size_t>(worker)], net, beta,
-                              config.dagger_noise, seeds[i]);
+      round[i] = run(worker, seeds[i], net, beta);
+      for (const int label : round[i].labels) {
+        if (label < 0 || static_cast<std::size_t>(label) >= actions) {
+          throw Error(ErrorKind::kUsage, "dagger",
+                      "the expert's action " + std::to_string(label) + " is not one of the " +
+                          std::to_string(actions) + " actions");
+        }
+      }
+      if (round[i].obs.size() != round[i].labels.size() * obs_size) {
+        throw Error(ErrorKind::kUsage, "dagger", "an episode's observations and labels differ");
+      }
     });
     int driven_ok = 0;
     for (const LabelledEpisode& ep : round) {
@@ -186,10 +205,8 @@ TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config,
     rec.mean_loss = updates > 0 ? loss_sum / static_cast<double>(updates) : 0.0;
     detail::measure_unit(
         rec, seed, config,
-        [&](int n, std::uint64_t seed_base) {
-          return detail::greedy_success(envs, threads, net, config.eval_epsilon, n, seed_base);
-        },
-        {}, [&net]() -> const MlpParams& { return net.params(); }, result);
+        [&](int n, std::uint64_t seed_base) { return measure(net, n, seed_base); }, {},
+        [&net]() -> const MlpParams& { return net.params(); }, result);
     if (on_progress) {
       TrainProgress p = progress(unit, beta);
       p.recent_loss = rec.mean_loss;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <random>
 
 #include "tsd/core/error.hpp"
@@ -25,6 +26,14 @@ void CourseSpec::validate() const {
         ErrorKind::kUsage, "course route",
         fmt::format("needs L_max > 0 and turn room ≥ 0, got {} and {} m", lmax_m, turn_room_m));
   }
+  if (!(rooms_fraction >= 0 && rooms_fraction <= 1)) {
+    throw Error(ErrorKind::kUsage, "course rooms",
+                fmt::format("the share must be in [0, 1], got {}", rooms_fraction));
+  }
+  if (!(max_turn_deg >= 0 && max_turn_deg <= 180)) {
+    throw Error(ErrorKind::kUsage, "course turns",
+                fmt::format("must be in [0, 180]°, got {}", max_turn_deg));
+  }
   if (!(min_width_m > 0) || !(max_width_m >= min_width_m) || !std::isfinite(max_width_m)) {
     throw Error(ErrorKind::kUsage, "course width",
                 fmt::format("needs 0 < min ≤ max, got {} to {} m", min_width_m, max_width_m));
@@ -35,7 +44,7 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
   spec.validate();
   std::vector<sim::Course> out;
   planning::PlannerConfig plan;
-  plan.method = planning::Method::kPaper;
+  plan.method = spec.footprint ? planning::Method::kFootprint : planning::Method::kPaper;
   plan.lmax_m = spec.lmax_m;
   plan.turn_room_m = spec.turn_room_m;
   for (std::uint64_t draw = 0; static_cast<int>(out.size()) < spec.count; ++draw) {
@@ -49,9 +58,16 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
     const int legs =
         spec.min_legs +
         static_cast<int>(rng() % static_cast<std::uint64_t>(spec.max_legs - spec.min_legs + 1));
-    const geometry::Map map = geometry::make_random_corridor(rng(), legs, width);
+    // (The coin only when asked for, so that the corridors of a spec without rooms stay those
+    // drawn before rooms were.)
+    const bool rooms = spec.rooms_fraction > 0 &&
+                       static_cast<double>(rng() >> 11) * 0x1.0p-53 < spec.rooms_fraction;
+    const geometry::Map map =
+        rooms               ? geometry::make_random_rooms(rng(), 2 + static_cast<int>(rng() % 2))
+        : spec.right_angles ? geometry::make_random_right_angled_corridor(rng(), legs, width)
+                            : geometry::make_random_corridor(rng(), legs, width, spec.max_turn_deg);
     planning::PlanResult r = planning::plan_route(map, plan);
-    if (!r.ok()) {
+    if (!r.ok() && !spec.footprint) {
       planning::PlannerConfig fallback = plan;
       fallback.method = planning::Method::kAuto;
       r = planning::plan_route(map, fallback);
@@ -61,6 +77,11 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
     c.walls.push_back(r.route.workspace.outer);
     c.walls.insert(c.walls.end(), r.route.workspace.holes.begin(), r.route.workspace.holes.end());
     c.route = r.route.polyline();
+    if (!r.route.subgoal_headings.empty()) {
+      c.headings.push_back(NAN);  // the start's
+      c.headings.insert(c.headings.end(), r.route.subgoal_headings.begin(),
+                        r.route.subgoal_headings.end());
+    }
     out.push_back(std::move(c));
   }
   return out;

@@ -21,6 +21,7 @@
 #include "tsd/modelio/model_dir.hpp"
 #include "tsd/sim/scripted_pusher.hpp"
 #include "tsd/sim/world_file.hpp"
+#include "tsd/training/transport_imitation.hpp"
 
 namespace tsd::training {
 
@@ -42,9 +43,21 @@ learning::TrainingEnvMaker with_scripted_pusher(PushEnvMaker make_env) {
     std::unique_ptr<sim::PushEnv> env = make_env();
     const sim::PushEnv* e = env.get();  // owned beside the demonstrator that reads it
     auto pusher = std::make_shared<sim::ScriptedPusher>(e->config().sim);
-    // Told the goal's heading where the episode has one (NaN, none, for the paper's MDP).
-    auto act = [pusher, e] {
-      return pusher->act(e->world().robot(), e->world().pallet(), e->goal(), e->goal_heading());
+    // Told the goal's heading where the episode has one (NaN, none, for the paper's MDP); for a
+    // model that observes the route and the walls, the pusher is told them too, as in transport
+    // (sim::scripted_policy), the walls of each episode's course.
+    const bool route = e->config().mdp.observe_route;
+    auto walls = std::make_shared<std::vector<Ring>>();
+    auto act = [pusher, e, route, walls] {
+      if (!route) {
+        return pusher->act(e->world().robot(), e->world().pallet(), e->goal(), e->goal_heading());
+      }
+      if (*walls != e->walls()) {
+        *walls = e->walls();
+        pusher->set_walls(*walls);
+      }
+      return pusher->act(e->world().robot(), e->world().pallet(), e->goal(), e->goal_heading(),
+                         e->goal_after(), e->turn_ahead());
     };
     learning::Demonstrator expert{[pusher] { pusher->reset(); }, act,
                                   [pusher](bool stalled) {
@@ -63,9 +76,18 @@ namespace {
 /// The courses of a request, as model.json and the checkpoint record them.
 nlohmann::json courses_json(const SleTrainingRequest& r) {
   const CourseSpec& c = r.courses;
-  return {{"count", c.count},       {"fraction", r.course_fraction}, {"min_legs", c.min_legs},
-          {"max_legs", c.max_legs}, {"min_width_m", c.min_width_m},  {"max_width_m", c.max_width_m},
-          {"lmax_m", c.lmax_m},     {"turn_room_m", c.turn_room_m}};
+  nlohmann::json j = {
+      {"count", c.count},       {"fraction", r.course_fraction}, {"min_legs", c.min_legs},
+      {"max_legs", c.max_legs}, {"min_width_m", c.min_width_m},  {"max_width_m", c.max_width_m},
+      {"lmax_m", c.lmax_m},     {"turn_room_m", c.turn_room_m}};
+  // Only when set, so the models made before it keep their records.
+  if (c.footprint) j["method"] = "footprint";
+  if (r.in_transport) j["in_transport"] = true;
+  if (c.max_turn_deg != CourseSpec{}.max_turn_deg) j["max_turn_deg"] = c.max_turn_deg;
+  if (c.right_angles) j["right_angles"] = true;
+  if (c.rooms_fraction > 0) j["rooms_fraction"] = c.rooms_fraction;
+  if (r.course_chain > 0) j["chain"] = r.course_chain;
+  return j;
 }
 
 void courses_from_json(const nlohmann::json& j, SleTrainingRequest& r, const std::string& source) {
@@ -80,6 +102,23 @@ void courses_from_json(const nlohmann::json& j, SleTrainingRequest& r, const std
   r.courses.max_width_m = j.at("max_width_m").get<double>();
   r.courses.lmax_m = j.at("lmax_m").get<double>();
   r.courses.turn_room_m = j.at("turn_room_m").get<double>();
+  if (j.contains("method")) {
+    const std::string m = j.at("method").get<std::string>();
+    if (m != "footprint") {
+      throw Error(ErrorKind::kInvalidData, source, "corrupt: courses.method '" + m + "'");
+    }
+    r.courses.footprint = true;
+  }
+  if (j.contains("max_turn_deg")) r.courses.max_turn_deg = j.at("max_turn_deg").get<double>();
+  if (j.contains("right_angles")) r.courses.right_angles = j.at("right_angles").get<bool>();
+  if (j.contains("rooms_fraction")) {
+    r.courses.rooms_fraction = j.at("rooms_fraction").get<double>();
+  }
+  if (j.contains("in_transport")) r.in_transport = j.at("in_transport").get<bool>();
+  if (j.contains("chain")) {
+    r.course_chain =
+        static_cast<int>(json_int<long>(j.at("chain"), "courses.chain", 1, kMaxGoalChain, source));
+  }
 }
 
 nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* task) {
@@ -96,6 +135,7 @@ nlohmann::json request_to_json(const SleTrainingRequest& r, const EndToEndTask* 
     j["goal_heading"] = r.goal_heading;
     j["goal_heading_spread_rad"] = r.goal_heading_spread_rad;
     if (r.axis_always) j["observe_axis_always"] = true;
+    if (r.observe_route) j["observe_route"] = true;
   }
   // Only when changed, so the models made before it keep their records.
   if (r.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) j["start_gap_m"] = r.start_gap_m;
@@ -118,6 +158,7 @@ learning::TrainConfig resolved_config(const SleTrainingRequest& request) {
   if (request.goal_heading > 0) {
     sim::MdpConfig mdp;
     mdp.observe_heading = true;
+    mdp.observe_route = request.observe_route;
     config.dqn.network.inputs = static_cast<int>(sim::frame_size(mdp)) * mdp.frames;
   }
   for (const std::string& o : request.overrides) learning::set_field(config, o);
@@ -179,6 +220,11 @@ void check_observation(const SleTrainingRequest& request) {
   if (request.axis_always && !(request.goal_heading > 0)) {
     throw Error(ErrorKind::kUsage, "--axis-always", "goes with --goal-heading, in training");
   }
+  if (request.observe_route && !(resolved_config(request).dagger && request.axis_always)) {
+    throw Error(ErrorKind::kUsage, "--observe-route",
+                "goes with --preset imitate --goal-heading F --axis-always (the route ahead is "
+                "what the pusher it imitates is told)");
+  }
   if (resolved_config(request).dagger && !request.axis_always) {
     throw Error(ErrorKind::kUsage, "--preset imitate",
                 "needs --goal-heading F --axis-always: the pusher it imitates reads the "
@@ -188,10 +234,13 @@ void check_observation(const SleTrainingRequest& request) {
 
 /// Trains in `make_env`'s environments, keeps the best unit, evaluates it on fresh seeds and
 /// writes the model.
-SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingRequest& request,
-                            double sle_m, const std::string& extra_json,
-                            const nlohmann::json& request_json,
-                            const std::function<void(const learning::TrainProgress&)>& on_episode) {
+/// `imitation`, when given, gathers an imitation's episodes elsewhere than in `make_env`'s
+/// (whole transport runs), which then only makes the final evaluation's environment.
+SleTrainingOutcome train_in(
+    const PushEnvMaker& make_env, const SleTrainingRequest& request, double sle_m,
+    const std::string& extra_json, const nlohmann::json& request_json,
+    const std::function<void(const learning::TrainProgress&)>& on_episode,
+    const std::function<learning::TrainResult(const learning::TrainConfig&)>& imitation = {}) {
   const learning::TrainConfig config = resolved_config(request);
   // A preset with no demonstrations and no take-over trains with no scripted pusher at all.
   const bool taught = config.demo_episodes > 0 || config.stuck_window > 0 || config.dagger;
@@ -210,7 +259,9 @@ SleTrainingOutcome train_in(const PushEnvMaker& make_env, const SleTrainingReque
     }
     prepare_model_dir(dir);
     const auto t0 = std::chrono::steady_clock::now();
-    out.result = learning::imitate(envs, config, request.seed, request.threads, on_episode);
+    out.result = imitation
+                     ? imitation(config)
+                     : learning::imitate(envs, config, request.seed, request.threads, on_episode);
     out.train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out = write_trained(out, make_env, request, config, sle_m, extra_json, on_episode);
     // An interrupted Algorithm 1 run's checkpoint here must not resume over this model.
@@ -300,12 +351,20 @@ SleTrainingOutcome write_trained(
   info.commit = git_commit();
   info.act_epsilon = act_epsilon;
   if (env->config().mdp.observe_heading) {
+    const sim::MdpConfig& m = env->config().mdp;
     info.observation = fmt::format(
         "ours: 3 stacked frames of eq. (2) [d(r,o), d(r,g), cos/sin bearing(r,o), cos/sin "
         "bearing(r,g)] followed by [cos/sin 2(pallet axis - robot heading), 1, cos/sin 2(goal "
-        "heading - pallet axis)] for a goal with a heading, {} without",
-        env->config().mdp.observe_axis_always ? "[cos/sin 2(pallet axis - robot heading), 0, 0, 0]"
-                                              : "all 5 of them 0");
+        "heading - pallet axis)] for a goal with a heading, {} without{}",
+        m.observe_axis_always ? "[cos/sin 2(pallet axis - robot heading), 0, 0, 0]"
+                              : "all 5 of them 0",
+        m.observe_route
+            ? fmt::format("; then [1, d(r,n), cos/sin bearing(r,n), cos/sin 2(heading of n - "
+                          "pallet axis)] for the sub-goal after the goal and for the route's "
+                          "next turn (6 zeros for none), and {} wall ranges from the pallet's "
+                          "centre capped at {} m, the first straight ahead of the robot",
+                          m.wall_rays, m.wall_range_m)
+            : std::string());
   }
   info.extra_json = fmt::format(
       R"({{"preset":"{}","config":{},"world":{},{}"training":{{"episodes":{},"units":{},"wall_s":{:.1f},"reached_threshold":{},"best_unit":{},"best_success":{:.4f},"demo_transitions":{},"takeovers":{}{}}},"evaluation":{}}})",
@@ -333,11 +392,13 @@ SleTrainingOutcome train_in_sle(
   env.sim = request.world;
   env.goal_chain = request.goal_chain;
   env.course_fraction = request.course_fraction;
+  env.course_chain = request.course_chain;
   env.pallet_wall_gap_m = request.start_gap_m;
   env.goal_heading_fraction = request.goal_heading;
   env.goal_heading_spread_rad = request.goal_heading_spread_rad;
   env.mdp.observe_heading = request.goal_heading > 0;
   env.mdp.observe_axis_always = request.goal_heading > 0 && request.axis_always;
+  env.mdp.observe_route = request.goal_heading > 0 && request.observe_route;
   std::string extra = fmt::format(R"("goal_chain":{},)", request.goal_chain);
   if (request.goal_heading > 0) {
     extra += fmt::format(
@@ -345,6 +406,10 @@ SleTrainingOutcome train_in_sle(
         request.goal_heading, request.goal_heading_spread_rad, env.mdp.eps_heading_rad,
         env.mdp.w_heading);
     if (env.mdp.observe_axis_always) extra += R"("observe_axis_always":true,)";
+    if (env.mdp.observe_route) {
+      extra += fmt::format(R"("observe_route":true,"wall_rays":{},"wall_range_m":{},)",
+                           env.mdp.wall_rays, env.mdp.wall_range_m);
+    }
   }
   if (request.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) {
     extra += fmt::format(R"("start_gap_m":{},)", request.start_gap_m);
@@ -356,13 +421,24 @@ SleTrainingOutcome train_in_sle(
     courses = std::make_shared<const std::vector<sim::Course>>(make_courses(spec));
     extra += "\"courses\":" + courses_json(request).dump() + ",";
   }
+  std::function<learning::TrainResult(const learning::TrainConfig&)> imitation;
+  if (request.in_transport) {
+    if (!courses || !resolved_config(request).dagger) {
+      throw Error(ErrorKind::kUsage, "--in-transport",
+                  "goes with --preset imitate and --courses N (its runs are through the courses)");
+    }
+    imitation = [&request, env, courses, &on_episode](const learning::TrainConfig& config) {
+      return imitate_in_transport(*courses, env, request.courses.lmax_m, config, request.seed,
+                                  request.threads, on_episode);
+    };
+  }
   return train_in(
       [side, env, courses] {
         auto e = sim::PushEnv::sle(side, env);
         e->set_courses(courses);
         return e;
       },
-      request, side, extra, request_to_json(request, nullptr), on_episode);
+      request, side, extra, request_to_json(request, nullptr), on_episode, imitation);
 }
 
 SleTrainingOutcome train_end_to_end(
@@ -483,9 +559,11 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
   GoalHeadings out;
   const std::string source = (std::filesystem::path(model_dir) / "model.json").string();
   if (!extra.contains("goal_heading")) {
-    if (extra.contains("observe_axis_always")) {
-      throw Error(ErrorKind::kInvalidData, source,
-                  "invalid model: observe_axis_always without goal_heading");
+    for (const char* key : {"observe_axis_always", "observe_route"}) {
+      if (extra.contains(key)) {
+        throw Error(ErrorKind::kInvalidData, source,
+                    fmt::format("invalid model: {} without goal_heading", key));
+      }
     }
     return out;
   }
@@ -496,11 +574,19 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
     out.weight = extra.value("w_heading", out.weight);
     out.axis_always =
         extra.contains("observe_axis_always") && extra.at("observe_axis_always").get<bool>();
+    out.route = extra.contains("observe_route") && extra.at("observe_route").get<bool>();
+    if (out.route) {
+      out.wall_rays = extra.at("wall_rays").get<int>();
+      out.wall_range_m = extra.at("wall_range_m").get<double>();
+    }
     sim::validate_goal_headings(out.fraction, out.spread_rad);
-    sim::MdpConfig mdp;  // its own checks of the tolerance and the weight
+    sim::MdpConfig mdp;  // its own checks of the tolerance, the weight and the readings
     mdp.observe_heading = true;
     mdp.eps_heading_rad = out.eps_rad;
     mdp.w_heading = out.weight;
+    mdp.observe_route = out.route;
+    mdp.wall_rays = out.wall_rays;
+    mdp.wall_range_m = out.wall_range_m;
     mdp.validate();
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, source, std::string("mistyped goal heading: ") + e.what());
@@ -516,7 +602,10 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
 /// answers its eight actions (eq. 4).
 void check_fits_the_mdp(const modelio::LoadedModel& model, const std::string& model_dir) {
   sim::MdpConfig mdp;
-  mdp.observe_heading = goal_headings_of(model, model_dir).fraction > 0;
+  const GoalHeadings headings = goal_headings_of(model, model_dir);
+  mdp.observe_heading = headings.fraction > 0;
+  mdp.observe_route = headings.route;
+  mdp.wall_rays = headings.wall_rays;
   const std::size_t frame = sim::frame_size(mdp);
   const auto inputs = static_cast<std::size_t>(model.net.shape().inputs);
   const auto outputs = static_cast<std::size_t>(model.net.shape().outputs);
@@ -547,6 +636,9 @@ double model_sle(const std::string& model_dir) {
 void GoalHeadings::apply(sim::EnvConfig& env, double fraction_drawn) const {
   env.mdp.observe_heading = fraction > 0;
   env.mdp.observe_axis_always = fraction > 0 && axis_always;
+  env.mdp.observe_route = fraction > 0 && route;
+  env.mdp.wall_rays = wall_rays;
+  env.mdp.wall_range_m = wall_range_m;
   if (fraction <= 0) return;
   env.mdp.eps_heading_rad = eps_rad;
   env.mdp.w_heading = weight;

@@ -35,8 +35,19 @@ Map make_zigzag(int legs, double leg_m, double bend_deg, double width_m);
 /// `spacing_m`; start and goal in opposite corners.
 Map make_pillared_room(double w_m, double h_m, double pillar_m, double spacing_m);
 
-/// A random corridor: a seeded random walk of `legs` legs (3–7 m, turns up to ±110°),
+/// A random corridor: a seeded random walk of `legs` legs (3–7 m, turns up to ±`max_turn_deg`),
 /// `width_m` wide; start and goal at its ends. May have holes where the walk crosses itself.
-Map make_random_corridor(std::uint64_t seed, int legs, double width_m);
+Map make_random_corridor(std::uint64_t seed, int legs, double width_m, double max_turn_deg = 110);
+
+/// A random corridor whose every turn is a right angle, left or right (never three in a row the
+/// same way, which would close a loop): `legs` legs of 3–7 m, `width_m` wide; start and goal at
+/// its ends.
+Map make_random_right_angled_corridor(std::uint64_t seed, int legs, double width_m);
+
+/// `rooms` (≥ 2) random rooms in a row, 4–8 m by 4–8 m each, their floors level, joined by
+/// doors 1.0–1.3 m wide in walls 0.2 m thick, each door at random along its wall (at least
+/// 0.5 m from the corners); start and goal at random in the first and last room, at least 1.5 m
+/// from their walls.
+Map make_random_rooms(std::uint64_t seed, int rooms);
 
 }  // namespace tsd::geometry

@@ -6,8 +6,10 @@
 // classifier of those labels over everything gathered, and the next round's episodes are driven
 // more and more by the network, so that it learns to recover from its own mistakes.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "tsd/learning/trainer.hpp"
 
@@ -31,5 +33,28 @@ namespace tsd::learning {
 TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
                     int threads = 1,
                     const std::function<void(const TrainProgress&)>& on_progress = {});
+
+/// One episode's states, each labelled with the expert's action there.
+struct LabelledEpisode {
+  std::vector<float> obs;  ///< the observations, one after another
+  std::vector<int> labels;
+  bool success = false;
+};
+/// Runs the episode of `seed` on worker `worker` (one at a time on each), every step driven by
+/// the expert with chance `beta` and otherwise by `net`'s greedy action, and returns it labelled.
+using LabelledEpisodeRunner =
+    std::function<LabelledEpisode(int worker, std::uint64_t seed, const Mlp& net, double beta)>;
+/// The success rate of `net` acting greedily (but as TrainConfig::eval_epsilon says) over
+/// `episodes` episodes seeded from `seed_base`; the same for any thread count.
+using GreedyMeasure = std::function<double(const Mlp& net, int episodes, std::uint64_t seed_base)>;
+
+/// imitate's rounds on episodes from anywhere (ours: whole transport runs, recoveries included,
+/// training/transport_imitation.hpp): `run` gives each round's labelled episodes (noise is the
+/// runner's to add), `measure` measures each round's network; networks of `obs_size` inputs
+/// and `actions` outputs. The rest as imitate.
+TrainResult imitate_episodes(const LabelledEpisodeRunner& run, const GreedyMeasure& measure,
+                             std::size_t obs_size, std::size_t actions, const TrainConfig& config,
+                             std::uint64_t seed, int threads = 1,
+                             const std::function<void(const TrainProgress&)>& on_progress = {});
 
 }  // namespace tsd::learning

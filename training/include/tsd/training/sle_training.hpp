@@ -36,6 +36,9 @@ struct SleTrainingRequest {
   /// Ours (`tsdtrain --axis-always`, with goal_heading above 0): the pallet's axis observed for
   /// goals without a heading too (sim::MdpConfig::observe_axis_always).
   bool axis_always = false;
+  /// Ours (`tsdtrain --observe-route`, with --preset imitate): the model also observes the route
+  /// ahead and range readings to the walls (sim::MdpConfig::observe_route).
+  bool observe_route = false;
   /// m, least gap between the pallet's footprint and the walls at an episode's start
   /// (`tsdtrain --start-gap`, sim::EnvConfig::pallet_wall_gap_m; 0.05 lets the pallet start
   /// against a wall, docs/paper-mapping.md).
@@ -45,6 +48,13 @@ struct SleTrainingRequest {
   /// The spec's seed is the run's seed.
   CourseSpec courses;
   double course_fraction = 0.5;
+  /// Goals per course episode (`tsdtrain --course-chain`, sim::EnvConfig::course_chain; 0: as
+  /// goal_chain).
+  int course_chain = 0;
+  /// Ours (`tsdtrain --in-transport`, with --preset imitate and --courses): the imitation's
+  /// episodes are whole transport runs through the courses (imitate_in_transport), not SLE or
+  /// course episodes; the final evaluation stays in the SLE.
+  bool in_transport = false;
   /// Ours (`tsdtrain --init DIR`): start from this model's network instead of at random (a
   /// curriculum: the SLE's skill carried on into the courses). Empty: at random (the paper).
   std::string init_model;
@@ -150,6 +160,10 @@ struct GoalHeadings {
   double eps_rad = sim::MdpConfig{}.eps_heading_rad;             ///< rad
   double weight = sim::MdpConfig{}.w_heading;                    ///< per rad
   bool axis_always = false;  ///< model.json "observe_axis_always": sim::MdpConfig's
+  /// model.json "observe_route" (with "wall_rays", "wall_range_m"): sim::MdpConfig's
+  bool route = false;
+  int wall_rays = sim::MdpConfig{}.wall_rays;
+  double wall_range_m = sim::MdpConfig{}.wall_range_m;  ///< m
   /// Gives `env` these headings: observed (when the share is above 0), reached within eps_rad,
   /// and drawn for `fraction` of the goals (transport gives 0: its route's headings).
   void apply(sim::EnvConfig& env, double fraction_drawn) const;
