@@ -70,7 +70,7 @@ add_executable(modelio_tests modelio/test_model_dir.cpp)
 target_link_libraries(modelio_tests PRIVATE tsd::modelio GTest::gtest_main)
 gtest_discover_tests(modelio_tests PROPERTIES TIMEOUT ${TSD_TIMEOUT_120})
 
-add_executable(training_tests training/test_sle_training.cpp training/test_shipped_models.cpp)
+add_executable(training_tests training/test_sle_training.cpp training/test_shipped_models.cpp training/test_route_training.cpp)
 target_link_libraries(training_tests PRIVATE tsd::training tsd::modelio nlohmann_json::nlohmann_json
                                              GTest::gtest_main)
 target_compile_definitions(training_tests PRIVATE TSD_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")

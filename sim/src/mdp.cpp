@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "tsd/core/error.hpp"
 
 namespace tsd::sim {
@@ -35,6 +37,7 @@ void MdpConfig::validate() const {
                   fmt::format("must be in [1, 64], got {}", wall_rays));
     }
     require_positive("wall_range_m", wall_range_m);
+    require_positive("route_range_m", route_range_m);
   }
   if (wall_test != WallTest::kFootprint && !(sle_side_m > 0)) {
     throw Error(ErrorKind::kUsage, "wall_test",
@@ -114,12 +117,13 @@ std::array<float, 5> heading_features(Pose robot, double pallet_theta, double go
 namespace {
 
 /// [1, d, cos/sin bearing, cos/sin 2(heading − axis)] of a point in the robot's frame.
-void point_features(Pose robot, double pallet_theta, Vec2 at, double heading_rad, float* out) {
+void point_features(Pose robot, double pallet_theta, Vec2 at, double heading_rad, double range_m,
+                    float* out) {
   const Vec2 v = to_local(at - robot.p, robot.theta);
   const double d = norm(v);
   const double a = d > 1e-9 ? std::atan2(v.y, v.x) : 0.0;
   out[0] = 1.0F;
-  out[1] = static_cast<float>(d);
+  out[1] = static_cast<float>(std::min(d, range_m));
   out[2] = static_cast<float>(std::cos(a));
   out[3] = static_cast<float>(std::sin(a));
   if (std::isfinite(heading_rad)) {
@@ -133,10 +137,10 @@ void point_features(Pose robot, double pallet_theta, Vec2 at, double heading_rad
 
 std::array<float, 12> route_features(Pose robot, double pallet_theta,
                                      const std::optional<Pose>& after,
-                                     const std::optional<TurnAhead>& turn) {
+                                     const std::optional<TurnAhead>& turn, double range_m) {
   std::array<float, 12> out{};
-  if (after) point_features(robot, pallet_theta, after->p, after->theta, out.data());
-  if (turn) point_features(robot, pallet_theta, turn->at.p, turn->to_rad, out.data() + 6);
+  if (after) point_features(robot, pallet_theta, after->p, after->theta, range_m, out.data());
+  if (turn) point_features(robot, pallet_theta, turn->at.p, turn->to_rad, range_m, out.data() + 6);
   return out;
 }
 

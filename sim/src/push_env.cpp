@@ -334,7 +334,8 @@ PushEnv::Frame PushEnv::frame_of(Pose robot, Pose pallet, Vec2 goal, double goal
     std::copy(h.begin(), h.end(), out.begin() + f.size());
   }
   if (config_.mdp.observe_route) {
-    const auto r = route_features(robot, pallet.theta, goal_after_, turn_ahead_);
+    const auto r = route_features(robot, pallet.theta, goal_after_, turn_ahead_,
+                                  config_.mdp.route_range_m);
     auto at = std::copy(r.begin(), r.end(), out.begin() + 11);
     for (double d : wall_ranges(walls_, pallet.p, robot.theta, config_.mdp.wall_rays,
                                 config_.mdp.wall_range_m)) {

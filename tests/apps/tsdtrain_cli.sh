@@ -157,6 +157,30 @@ check "--axis-always without --goal-heading: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 4 --out "$T/imit4" --preset imitate --goal-heading 0.5 --axis-always --set dagger_beta=2
 check "dagger_beta 2: exit 64" is_rc 64
 check "dagger_beta 2: one line naming it" one_line "dagger_beta"
+# The route and the walls observed; courses for the pallet's rectangle; runs through them.
+run "$TSDTRAIN" --sle 4 --out "$T/route1" --preset rl --goal-heading 0.5 --axis-always --observe-route
+check "--observe-route without --preset imitate: exit 64" is_rc 64
+check "--observe-route without --preset imitate: one line" one_line "goes with --preset imitate"
+run "$TSDTRAIN" --sle 4 --out "$T/route2" --preset imitate --goal-heading 0.5 --axis-always --course-rooms 0.5
+check "--course-rooms without --courses: exit 64" is_rc 64
+check "--course-rooms without --courses: one line naming it" one_line "--course-rooms"
+run "$TSDTRAIN" --sle 4 --out "$T/route3" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --in-transport
+check "--in-transport without --course-method footprint: exit 64" is_rc 64
+check "--in-transport without --course-method footprint: one line" one_line "--course-method footprint"
+run "$TSDTRAIN" --sle 4 --out "$T/route4" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --course-width 1.5
+check "--course-width not MIN,MAX: exit 64" is_rc 64
+timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 6 --out "$T/route" --preset imitate --goal-heading 0.5 --heading-spread 0 --axis-always --observe-route --courses 3 --course-method footprint --course-width 1.3,1.5 --course-right-angles --course-rooms 0.5 --in-transport --max-units 1 --set unit_episodes=3 --set iterations_per_episode=4 --set test_episodes=3 --set confirm_episodes=3 --set batch=32 --quiet 2>"$T/route.err"
+check "--in-transport: a model" test -f "$T/route/model.json"
+check "--in-transport: its record says how it was trained and what it observes" "$PY" - "$T/route/model.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+c = j["courses"]
+ok = (j["observe_route"] is True and j["wall_rays"] == 8 and j["layout"]["inputs"] == 93
+      and c["method"] == "footprint" and c["in_transport"] is True and c["right_angles"] is True
+      and c["rooms_fraction"] == 0.5 and c["min_width_m"] == 1.3 and c["lmax_m"] == 4.0
+      and j["training"]["demo_transitions"] > 0 and "wall ranges" in j["observation"])
+sys.exit(0 if ok else 1)
+PY
 run "$TSDTRAIN" --help
 check "--help: exit 0" is_rc 0
 run "$TSDTRAIN" --version

@@ -85,6 +85,9 @@ TEST(RouteFeatures, HoldTheNextPointAndTheTurnInTheRobotsFrame) {
   EXPECT_NEAR(t[7], 3.0, 1e-6);
   EXPECT_NEAR(t[8], 1.0, 1e-6);    // straight ahead
   EXPECT_NEAR(t[10], -1.0, 1e-6);  // cos 2(π/2 − 0)
+  // Distances capped: a turn farther on looks the same.
+  EXPECT_NEAR(route_features(robot, 0.0, Pose{{-2, 0}, M_PI / 4}, std::nullopt, 1.5)[1], 1.5,
+              1e-6);
   // A point after without a heading: its position only.
   const auto p = route_features(robot, 0.0, Pose{{0, 1}, NAN}, std::nullopt);
   EXPECT_EQ(p[0], 1.0F);

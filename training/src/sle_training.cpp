@@ -361,9 +361,10 @@ SleTrainingOutcome write_trained(
         m.observe_route
             ? fmt::format("; then [1, d(r,n), cos/sin bearing(r,n), cos/sin 2(heading of n - "
                           "pallet axis)] for the sub-goal after the goal and for the route's "
-                          "next turn (6 zeros for none), and {} wall ranges from the pallet's "
-                          "centre capped at {} m, the first straight ahead of the robot",
-                          m.wall_rays, m.wall_range_m)
+                          "next turn (6 zeros for none; distances capped at {} m), and {} wall "
+                          "ranges from the pallet's centre capped at {} m, the first straight "
+                          "ahead of the robot",
+                          m.route_range_m, m.wall_rays, m.wall_range_m)
             : std::string());
   }
   info.extra_json = fmt::format(
@@ -407,8 +408,9 @@ SleTrainingOutcome train_in_sle(
         env.mdp.w_heading);
     if (env.mdp.observe_axis_always) extra += R"("observe_axis_always":true,)";
     if (env.mdp.observe_route) {
-      extra += fmt::format(R"("observe_route":true,"wall_rays":{},"wall_range_m":{},)",
-                           env.mdp.wall_rays, env.mdp.wall_range_m);
+      extra += fmt::format(
+          R"("observe_route":true,"wall_rays":{},"wall_range_m":{},"route_range_m":{},)",
+          env.mdp.wall_rays, env.mdp.wall_range_m, env.mdp.route_range_m);
     }
   }
   if (request.start_gap_m != sim::EnvConfig{}.pallet_wall_gap_m) {
@@ -578,6 +580,7 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
     if (out.route) {
       out.wall_rays = extra.at("wall_rays").get<int>();
       out.wall_range_m = extra.at("wall_range_m").get<double>();
+      out.route_range_m = extra.at("route_range_m").get<double>();
     }
     sim::validate_goal_headings(out.fraction, out.spread_rad);
     sim::MdpConfig mdp;  // its own checks of the tolerance, the weight and the readings
@@ -587,6 +590,7 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
     mdp.observe_route = out.route;
     mdp.wall_rays = out.wall_rays;
     mdp.wall_range_m = out.wall_range_m;
+    mdp.route_range_m = out.route_range_m;
     mdp.validate();
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, source, std::string("mistyped goal heading: ") + e.what());
@@ -598,8 +602,8 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
 }
 
 /// Throws Error(kInvalidData, naming the model) unless its network reads the simulator's
-/// observation (eq. 3: 6 values per stacked frame, 11 for a model of goal headings) and
-/// answers its eight actions (eq. 4).
+/// observation (eq. 3: 6 values per stacked frame, 11 for a model of goal headings, 31 with the
+/// route) and answers its eight actions (eq. 4).
 void check_fits_the_mdp(const modelio::LoadedModel& model, const std::string& model_dir) {
   sim::MdpConfig mdp;
   const GoalHeadings headings = goal_headings_of(model, model_dir);
@@ -639,6 +643,7 @@ void GoalHeadings::apply(sim::EnvConfig& env, double fraction_drawn) const {
   env.mdp.observe_route = fraction > 0 && route;
   env.mdp.wall_rays = wall_rays;
   env.mdp.wall_range_m = wall_range_m;
+  env.mdp.route_range_m = route_range_m;
   if (fraction <= 0) return;
   env.mdp.eps_heading_rad = eps_rad;
   env.mdp.w_heading = weight;

@@ -57,6 +57,9 @@ struct MdpConfig {
   bool observe_route = false;
   int wall_rays = 8;          ///< readings per frame, with observe_route
   double wall_range_m = 3.0;  ///< m, a reading's cap
+  /// m, the cap of route_features' distances: a turn farther on looks the same (training's legs
+  /// are at most 4 m, its corridors' 7 m; a network meets no farther one there)
+  double route_range_m = 4.0;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
@@ -112,9 +115,10 @@ std::array<float, 5> heading_features(Pose robot, double pallet_theta, double go
 /// Ours, with observe_route: [1, d(r,n), cos/sin bearing(r,n), cos/sin 2(heading of n − pallet
 /// axis)] for the sub-goal after the goal, n (the last two 0 when it has no heading), then the
 /// same for the route's next turn (its sub-goal, and the heading after it); all six 0 for one
-/// there is not. Distances in m, bearings in the robot's frame.
+/// there is not. Distances in m, capped at `range_m`; bearings in the robot's frame.
 std::array<float, 12> route_features(Pose robot, double pallet_theta,
                                      const std::optional<Pose>& after,
-                                     const std::optional<TurnAhead>& turn);
+                                     const std::optional<TurnAhead>& turn,
+                                     double range_m = INFINITY);
 
 }  // namespace tsd::sim

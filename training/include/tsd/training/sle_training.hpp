@@ -160,10 +160,12 @@ struct GoalHeadings {
   double eps_rad = sim::MdpConfig{}.eps_heading_rad;             ///< rad
   double weight = sim::MdpConfig{}.w_heading;                    ///< per rad
   bool axis_always = false;  ///< model.json "observe_axis_always": sim::MdpConfig's
-  /// model.json "observe_route" (with "wall_rays", "wall_range_m"): sim::MdpConfig's
+  /// model.json "observe_route" (with "wall_rays", "wall_range_m", "route_range_m"):
+  /// sim::MdpConfig's
   bool route = false;
   int wall_rays = sim::MdpConfig{}.wall_rays;
-  double wall_range_m = sim::MdpConfig{}.wall_range_m;  ///< m
+  double wall_range_m = sim::MdpConfig{}.wall_range_m;    ///< m
+  double route_range_m = sim::MdpConfig{}.route_range_m;  ///< m
   /// Gives `env` these headings: observed (when the share is above 0), reached within eps_rad,
   /// and drawn for `fraction` of the goals (transport gives 0: its route's headings).
   void apply(sim::EnvConfig& env, double fraction_drawn) const;
