@@ -179,10 +179,11 @@ TrainResult imitate_episodes(const LabelledEpisodeRunner& run, const GreedyMeasu
     int driven_ok = 0;
     for (const LabelledEpisode& ep : round) {
       driven_ok += ep.success ? 1 : 0;
+      env_steps += static_cast<long>(ep.labels.size());
+      if (!ep.success && !config.dagger_keep_failures) continue;
       for (std::size_t k = 0; k < ep.labels.size(); ++k) {
         memory.push(ep.obs.data() + k * obs_size, ep.labels[k]);
       }
-      env_steps += static_cast<long>(ep.labels.size());
       result.demo_transitions += static_cast<long>(ep.labels.size());
     }
     episodes += config.unit_episodes;
@@ -190,7 +191,10 @@ TrainResult imitate_episodes(const LabelledEpisodeRunner& run, const GreedyMeasu
     if (on_progress) on_progress(progress(unit, beta));
     // The classifier on everything gathered so far.
     double loss_sum = 0.0;
-    const long updates = static_cast<long>(config.iterations_per_episode) * config.unit_episodes;
+    // (None while no episode has been kept.)
+    const long updates = memory.size() == 0 ? 0
+                                            : static_cast<long>(config.iterations_per_episode) *
+                                                  config.unit_episodes;
     for (long u = 0; u < updates; ++u) {
       loss_sum += classify_step(net, adam, grads, memory, config.batch, rng, x, y);
     }

@@ -203,3 +203,28 @@ TEST(Imitation, BetaMustBeAChance) {
     EXPECT_EQ(e.subject(), "dagger_beta");
   }
 }
+
+TEST(Imitation, WithoutFailuresOnlyTheLabelsOfSuccessesAreKept) {
+  // Random walks (dagger_noise 1) that reach the goal in some episodes only: kept all, every
+  // label counts; kept only of successes, fewer do, and the rest still teach the expert.
+  TrainConfig c = small();
+  c.dagger_beta = 1.0f;
+  c.dagger_noise = 1.0f;
+  c.max_units = 1;
+  const TrainResult all = imitate(valleys(), c, 1);
+  c.dagger_keep_failures = false;
+  const TrainResult kept = imitate(valleys(), c, 1);
+  EXPECT_LT(all.expert_success, 1.0);
+  EXPECT_GT(kept.demo_transitions, 0);
+  EXPECT_LT(kept.demo_transitions, all.demo_transitions);
+  EXPECT_EQ(kept.units[0].env_steps, all.units[0].env_steps);  // every step still counted
+  // An expert that never succeeds leaves nothing to learn from, and no update is made.
+  c.dagger_noise = 0.0f;
+  const TrainingEnvMaker lost = [] {
+    Demonstrator d{{}, [] { return std::size_t{2}; }, {}};  // stays: never at the goal
+    return TrainingEnv{std::make_unique<Valley>(), d};
+  };
+  const TrainResult none = imitate(lost, c, 3);
+  EXPECT_EQ(none.demo_transitions, 0);
+  EXPECT_EQ(none.units[0].updates, 0);
+}

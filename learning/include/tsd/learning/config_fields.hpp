@@ -51,6 +51,7 @@ void for_each_field(Config& c, F&& f) {
   f("dagger", c.dagger);
   f("dagger_beta", c.dagger_beta);
   f("dagger_noise", c.dagger_noise);
+  f("dagger_keep_failures", c.dagger_keep_failures);
 }
 
 /// Sets the field `name` of `config` from `value` (as a number, true/false, or for

@@ -78,6 +78,9 @@ struct TrainConfig {
   /// action (its label is still the expert's): noise that shows the network the expert's
   /// corrections (DART, Laskey et al. 2017). 0: none.
   float dagger_noise = 0.0f;
+  /// With dagger: keep the labels of episodes that failed too (false: only those of successes,
+  /// "filtered" behaviour cloning, for an expert that fails often where it is trained).
+  bool dagger_keep_failures = true;
 
   /// Throws Error(kUsage) naming the field, its value and the rule.
   void validate() const;
