@@ -171,6 +171,16 @@ void check_train_flags(const TrainArgs& a) {
                 "goes with --preset imitate --courses N --course-method footprint, in training "
                 "(its runs are along the routes planned for the pallet through the courses)");
   }
+  if (a.in_transport && (a.fraction_opt->count() > 0 || a.course_chain > 0 || a.goal_chain != 1 ||
+                         a.start_gap_opt->count() > 0)) {
+    throw Error(ErrorKind::kUsage, "--in-transport",
+                "runs whole routes as tsdtransport does: no --course-fraction, --course-chain, "
+                "--goal-chain or --start-gap with it");
+  }
+  if (a.course_right_angles && a.course_turn >= 0) {
+    throw Error(ErrorKind::kUsage, "--course-turn",
+                "every turn is a right angle with --course-right-angles: not both");
+  }
   if (a.observe_route && (a.preset != "imitate" || !a.eval_dir.empty())) {
     throw Error(ErrorKind::kUsage, "--observe-route",
                 "goes with --preset imitate --goal-heading F --axis-always, in training (the "

@@ -33,13 +33,12 @@ struct TrainArgs {
   bool axis_always = false;
   bool observe_route = false;
   std::string course_method = "paper";
-  std::string course_width;
+  std::string course_width;  ///< "MIN,MAX", m (empty: the default)
   int course_chain = 0;
   bool in_transport = false;
   bool course_right_angles = false;
   double course_rooms = 0.0;
-  double course_turn = -1;  ///< °, the most a course's leg turns (negative: the default)  ///<
-                            ///< "MIN,MAX", m (empty: the default)
+  double course_turn = -1;  ///< °, the most a course's leg turns (negative: the default)
   double start_gap = sim::EnvConfig{}.pallet_wall_gap_m;
   int courses = 0;
   double course_fraction = sim::EnvConfig{}.course_fraction;

@@ -181,7 +181,7 @@ Map make_random_right_angled_corridor(std::uint64_t seed, int legs, double width
   for (int i = 0; i < legs; ++i) {
     if (i > 0) {
       int turn = (rng() & 1U) != 0 ? 1 : -1;
-      if (turn == last && run >= 2) turn = -turn;  // a third the same way would close a loop
+      if (turn == last && run >= 2) turn = -turn;  // never three the same way running
       run = turn == last ? run + 1 : 1;
       last = turn;
       heading += turn * std::numbers::pi / 2;

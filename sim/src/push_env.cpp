@@ -147,6 +147,11 @@ void PushEnv::set_courses(std::shared_ptr<const std::vector<Course>> courses) {
                                 "rings and {} points",
                                 c.walls.size(), c.route.size()));
       }
+      if (!c.headings.empty() && c.headings.size() != c.route.size()) {
+        throw Error(ErrorKind::kUsage, fmt::format("course {}", i),
+                    fmt::format("needs no headings or one per route point, got {} for {}",
+                                c.headings.size(), c.route.size()));
+      }
     }
   } else {
     courses.reset();
@@ -237,6 +242,8 @@ std::vector<float> PushEnv::reset(std::uint64_t seed) {
   std::mt19937_64 coin(seed ^ 0xC0'1D'C0'1DULL);
   // Goals' headings have a generator of their own: the episodes are the same with or without.
   heading_rng_.seed(seed ^ 0x4EAD'1E6ULL);
+  // A course's route ahead is not the next episode's.
+  forget_course_ahead();
   if (courses_ && uniform(coin, 0.0, 1.0) < config_.course_fraction) {
     const EpisodeStart start = start_on_course(rng);
     if (!course_->headings.empty()) {
@@ -275,17 +282,22 @@ void PushEnv::use_arena() {
   goal_ = first_goal_;  // the course moved it, and its walls
   walls_ = arena_walls_;
   bounds_ = arena_bounds_;
-  if (!course_->headings.empty()) {  // and the route ahead it told
-    goal_heading_ = NAN;
-    goal_after_.reset();
-    turn_ahead_.reset();
-  }
   course_.reset();
+}
+
+void PushEnv::forget_course_ahead() {
+  if (!route_told_) return;
+  goal_heading_ = NAN;
+  goal_after_.reset();
+  turn_ahead_.reset();
+  route_told_ = false;
 }
 
 void PushEnv::show_course_ahead() {
   const RouteAhead ahead = route_ahead(course_->route, course_->headings, course_goal_);
-  goal_heading_ = ahead.heading;
+  // (Only a model of headings is shown them: a demonstrator is told what the model sees.)
+  goal_heading_ = config_.mdp.observe_heading ? ahead.heading : NAN;
+  route_told_ = true;
   goal_after_ = ahead.after;
   turn_ahead_ = ahead.turn;
 }
@@ -334,8 +346,8 @@ PushEnv::Frame PushEnv::frame_of(Pose robot, Pose pallet, Vec2 goal, double goal
     std::copy(h.begin(), h.end(), out.begin() + f.size());
   }
   if (config_.mdp.observe_route) {
-    const auto r = route_features(robot, pallet.theta, goal_after_, turn_ahead_,
-                                  config_.mdp.route_range_m);
+    const auto r =
+        route_features(robot, pallet.theta, goal_after_, turn_ahead_, config_.mdp.route_range_m);
     auto at = std::copy(r.begin(), r.end(), out.begin() + 11);
     for (double d : wall_ranges(walls_, pallet.p, robot.theta, config_.mdp.wall_rays,
                                 config_.mdp.wall_range_m)) {

@@ -167,6 +167,11 @@ check "--course-rooms without --courses: one line naming it" one_line "--course-
 run "$TSDTRAIN" --sle 4 --out "$T/route3" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --in-transport
 check "--in-transport without --course-method footprint: exit 64" is_rc 64
 check "--in-transport without --course-method footprint: one line" one_line "--course-method footprint"
+run "$TSDTRAIN" --sle 4 --out "$T/route5" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --course-method footprint --in-transport --goal-chain 3
+check "--in-transport with --goal-chain: exit 64" is_rc 64
+check "--in-transport with --goal-chain: one line" one_line "runs whole routes"
+run "$TSDTRAIN" --sle 4 --out "$T/route6" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --course-right-angles --course-turn 45
+check "--course-turn with --course-right-angles: exit 64" is_rc 64
 run "$TSDTRAIN" --sle 4 --out "$T/route4" --preset imitate --goal-heading 0.5 --axis-always --courses 2 --course-width 1.5
 check "--course-width not MIN,MAX: exit 64" is_rc 64
 timeout $((600 * ${TSD_TIMEOUT_SCALE:-1})) "$TSDTRAIN" --sle 6 --out "$T/route" --preset imitate --goal-heading 0.5 --heading-spread 0 --axis-always --observe-route --courses 3 --course-method footprint --course-width 1.3,1.5 --course-right-angles --course-rooms 0.5 --in-transport --max-units 1 --set unit_episodes=3 --set iterations_per_episode=4 --set test_episodes=3 --set confirm_episodes=3 --set batch=32 --quiet 2>"$T/route.err"

@@ -86,8 +86,7 @@ TEST(RouteFeatures, HoldTheNextPointAndTheTurnInTheRobotsFrame) {
   EXPECT_NEAR(t[8], 1.0, 1e-6);    // straight ahead
   EXPECT_NEAR(t[10], -1.0, 1e-6);  // cos 2(π/2 − 0)
   // Distances capped: a turn farther on looks the same.
-  EXPECT_NEAR(route_features(robot, 0.0, Pose{{-2, 0}, M_PI / 4}, std::nullopt, 1.5)[1], 1.5,
-              1e-6);
+  EXPECT_NEAR(route_features(robot, 0.0, Pose{{-2, 0}, M_PI / 4}, std::nullopt, 1.5)[1], 1.5, 1e-6);
   // A point after without a heading: its position only.
   const auto p = route_features(robot, 0.0, Pose{{0, 1}, NAN}, std::nullopt);
   EXPECT_EQ(p[0], 1.0F);
@@ -160,4 +159,32 @@ TEST(RouteView, ACourseWithHeadingsTellsItsRouteAndJudgesWaypointsByPosition) {
     was_on_course = mixed->on_course();
   }
   EXPECT_TRUE(checked);
+  // A course without headings after one with them: told nothing, the heading forgotten too.
+  auto two = std::make_shared<std::vector<Course>>(*courses);
+  Course bare = course;
+  bare.headings.clear();
+  bare.walls = {{{-1, -2}, {12, -2}, {12, 2}, {-1, 2}}};  // (told apart by its walls)
+  two->push_back(bare);
+  EnvConfig e = c;
+  e.course_fraction = 1.0;
+  auto either = PushEnv::sle(6.0, e);
+  either->set_courses(two);
+  bool after_headed = false;
+  bool seen = false;
+  for (std::uint64_t seed = 1; seed < 200 && !seen; ++seed) {
+    either->reset(seed);
+    const bool on_bare = either->walls() == bare.walls;
+    if (on_bare && after_headed) {
+      EXPECT_TRUE(std::isnan(either->goal_heading()));
+      EXPECT_FALSE(either->goal_after().has_value());
+      EXPECT_FALSE(either->turn_ahead().has_value());
+      seen = true;
+    }
+    after_headed = !on_bare;
+  }
+  EXPECT_TRUE(seen);
+  // Headings must be one per route point.
+  auto wrong = std::make_shared<std::vector<Course>>(*courses);
+  wrong->front().headings.pop_back();
+  EXPECT_THROW(mixed->set_courses(wrong), Error);
 }

@@ -9,6 +9,7 @@
 #include "tsd/geometry/generators.hpp"
 #include "tsd/planning/planner.hpp"
 #include "tsd/sim/rollout.hpp"
+#include "tsd/transport/run_route.hpp"
 
 namespace tsd::training {
 
@@ -78,9 +79,11 @@ std::vector<sim::Course> make_courses(const CourseSpec& spec) {
     c.walls.insert(c.walls.end(), r.route.workspace.holes.begin(), r.route.workspace.holes.end());
     c.route = r.route.polyline();
     if (!r.route.subgoal_headings.empty()) {
+      // The headings tsdtransport shows (the leg's direction before a headed stretch too).
+      const std::vector<double> shown =
+          transport::lengthwise(r.route.subgoals, r.route.subgoal_headings, r.route.start);
       c.headings.push_back(NAN);  // the start's
-      c.headings.insert(c.headings.end(), r.route.subgoal_headings.begin(),
-                        r.route.subgoal_headings.end());
+      c.headings.insert(c.headings.end(), shown.begin(), shown.end());
     }
     out.push_back(std::move(c));
   }

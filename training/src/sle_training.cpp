@@ -578,7 +578,14 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
         extra.contains("observe_axis_always") && extra.at("observe_axis_always").get<bool>();
     out.route = extra.contains("observe_route") && extra.at("observe_route").get<bool>();
     if (out.route) {
-      out.wall_rays = extra.at("wall_rays").get<int>();
+      for (const char* key : {"wall_rays", "wall_range_m", "route_range_m"}) {
+        if (!extra.contains(key) || !extra.at(key).is_number()) {
+          throw Error(ErrorKind::kInvalidData, source,
+                      fmt::format("invalid model: observe_route needs a number {}", key));
+        }
+      }
+      out.wall_rays =
+          static_cast<int>(json_int<long>(extra.at("wall_rays"), "wall_rays", 1, 64, source));
       out.wall_range_m = extra.at("wall_range_m").get<double>();
       out.route_range_m = extra.at("route_range_m").get<double>();
     }
@@ -595,6 +602,7 @@ GoalHeadings goal_headings_of(const modelio::LoadedModel& model, const std::stri
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::kInvalidData, source, std::string("mistyped goal heading: ") + e.what());
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kInvalidData) throw;  // already naming model.json
     throw Error(ErrorKind::kInvalidData, source,
                 fmt::format("invalid model: {} {}", e.subject(), e.what()));
   }

@@ -23,7 +23,8 @@ double uniform(std::mt19937_64& rng) {
 /// The runs' tasks: a route planned for the pallet's rectangle through each course, from its
 /// first sub-goal to its goal (a course with no sub-goal between, or no such route, left out).
 std::vector<transport::TransportTask> course_tasks(const std::vector<sim::Course>& courses,
-                                                   const sim::EnvConfig& env, double lmax_m) {
+                                                   const sim::EnvConfig& env, double lmax_m,
+                                                   std::mutex& replan_lock) {
   planning::PlannerConfig plan;
   plan.method = planning::Method::kFootprint;
   plan.lmax_m = lmax_m;
@@ -39,9 +40,18 @@ std::vector<transport::TransportTask> course_tasks(const std::vector<sim::Course
     const transport::RunRoute run = transport::plan_run_route(map, plan, {}, false);
     if (!run.plan.ok()) continue;
     transport::TransportTask task = transport::task_along(map, run, env.sim, false);
-    task.env = env;
-    task.env.goal_heading_fraction = 0.0;  // the route's headings, none drawn
-    task.env.mdp.max_steps = INT_MAX;      // legs have their own limits
+    // As tsdtransport runs a model: its world and observation, the rest the defaults (one goal
+    // at a time, the route's headings, none drawn).
+    task.env = sim::EnvConfig{};
+    task.env.sim = env.sim;
+    task.env.mdp = env.mdp;
+    task.env.mdp.max_steps = INT_MAX;  // legs have their own limits
+    // Footprint plans run one at a time (OMPL's seed is the process's), as tsdtransport's
+    // re-planner runs under a lock.
+    task.replan = [&replan_lock, plan = task.replan](Vec2 p) {
+      const std::lock_guard<std::mutex> hold(replan_lock);
+      return plan(p);
+    };
     // Left out too where the robot and the pallet cannot be placed (a first sub-goal right by
     // the start, or no room for the robot behind the pallet).
     try {
@@ -83,7 +93,9 @@ learning::TrainResult imitate_in_transport(
     const std::vector<sim::Course>& courses, const sim::EnvConfig& env, double lmax_m,
     const learning::TrainConfig& config, std::uint64_t seed, int threads,
     const std::function<void(const learning::TrainProgress&)>& on_progress) {
-  const std::vector<transport::TransportTask> tasks = course_tasks(courses, env, lmax_m);
+  std::mutex replan_lock;
+  const std::vector<transport::TransportTask> tasks =
+      course_tasks(courses, env, lmax_m, replan_lock);
   const std::size_t obs_size = sim::frame_size(env.mdp) * static_cast<std::size_t>(env.mdp.frames);
   const sim::PolicyFactory expert = sim::scripted_policy(true);
   // An episode: a run with every state the policy acts in labelled by the expert (a fresh
@@ -92,16 +104,22 @@ learning::TrainResult imitate_in_transport(
   auto labelled = [&](int, std::uint64_t s, const learning::Mlp& net, double beta) {
     auto ep = std::make_shared<learning::LabelledEpisode>();
     auto mix = std::make_shared<std::mt19937_64>(s ^ 0xDA66E2DA66E2ULL);
-    const sim::PolicyFactory recorded = [&, ep, mix, beta](std::size_t index,
-                                                           std::uint64_t policy_seed) {
+    const double noise = config.dagger_noise;
+    const sim::PolicyFactory recorded = [&, ep, mix, beta, noise](std::size_t index,
+                                                                  std::uint64_t policy_seed) {
       sim::Policy by_expert = expert(index, policy_seed);
-      return sim::Policy(
-          [by_expert, ep, mix, beta, &net](const sim::PushEnv& e, const std::vector<float>& obs) {
-            const std::size_t label = by_expert(e, obs);
-            ep->obs.insert(ep->obs.end(), obs.begin(), obs.end());
-            ep->labels.push_back(static_cast<int>(label));
-            return uniform(*mix) < beta ? label : static_cast<std::size_t>(net.greedy_action(obs));
-          });
+      return sim::Policy([by_expert, ep, mix, beta, noise, &net](const sim::PushEnv& e,
+                                                                 const std::vector<float>& obs) {
+        const std::size_t label = by_expert(e, obs);
+        ep->obs.insert(ep->obs.end(), obs.begin(), obs.end());
+        ep->labels.push_back(static_cast<int>(label));
+        const std::size_t a =
+            uniform(*mix) < beta ? label : static_cast<std::size_t>(net.greedy_action(obs));
+        // (Every draw every step, as imitate's episodes draw them.)
+        const bool noisy = uniform(*mix) < noise;
+        const auto random = static_cast<std::size_t>((*mix)() % sim::kActionCount);
+        return noisy ? random : a;
+      });
     };
     ep->success = run(tasks, s, recorded);
     return std::move(*ep);

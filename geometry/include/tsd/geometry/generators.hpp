@@ -40,8 +40,8 @@ Map make_pillared_room(double w_m, double h_m, double pillar_m, double spacing_m
 Map make_random_corridor(std::uint64_t seed, int legs, double width_m, double max_turn_deg = 110);
 
 /// A random corridor whose every turn is a right angle, left or right (never three in a row the
-/// same way, which would close a loop): `legs` legs of 3–7 m, `width_m` wide; start and goal at
-/// its ends.
+/// same way), `legs` legs of 3–7 m, `width_m` wide; start and goal at its ends. May cross itself
+/// (a hole) where the walk comes back across an earlier leg.
 Map make_random_right_angled_corridor(std::uint64_t seed, int legs, double width_m);
 
 /// `rooms` (≥ 2) random rooms in a row, 4–8 m by 4–8 m each, their floors level, joined by

@@ -104,7 +104,8 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// Ours: from the next reset, a share (EnvConfig::course_fraction) of the episodes run on
   /// one of `courses` instead: a course and a leg of its route drawn at random, the pallet at
   /// the leg's start with a random heading and the robot within 1.5 m of it, the goals the
-  /// route's next sub-goals (up to goal_chain of them, the episode succeeding at the last).
+  /// route's next sub-goals (up to course_chain of them, or goal_chain's; the episode
+  /// succeeding at the last).
   /// Throws Error(kUsage) for a course with fewer than two route points or no walls, or for
   /// the paper's wall tests (they are the SLE's). No courses: the episodes are unchanged.
   void set_courses(std::shared_ptr<const std::vector<Course>> courses);
@@ -186,11 +187,13 @@ class PushEnv : public Environment, public GoalEnvironment {
   /// On a course with headings: the heading of the goal in force, the route after it and its
   /// next turn, from the course's route (route_ahead).
   void show_course_ahead();
+  /// Forgets what show_course_ahead told (at each episode's start).
+  void forget_course_ahead();
   /// A heading for a training goal at `goal` on a leg from `from` (goal_heading_fraction of
   /// them), or NaN; from heading_rng_.
   double draw_heading(Vec2 from, Vec2 goal);
-  /// One frame of the observation: eq. (2), and heading_features after it with observe_heading
-  /// (its first frame_size values).
+  /// One frame of the observation: eq. (2), heading_features after it with observe_heading,
+  /// then route_features and the wall readings with observe_route (its first frame_size values).
   using Frame = std::array<float, 11 + 12 + 64>;
   Frame frame_of(Pose robot, Pose pallet, Vec2 goal, double goal_heading) const;
   /// The goal's heading as the MDP sees it: NaN unless it observes headings.
@@ -216,6 +219,7 @@ class PushEnv : public Environment, public GoalEnvironment {
   double goal_heading_ = NAN;            ///< rad, none when NaN
   std::optional<Pose> goal_after_;       ///< the sub-goal after goal_, with its heading
   std::optional<TurnAhead> turn_ahead_;  ///< the route's next turn
+  bool route_told_ = false;              ///< the three above told by a course
   Vec2 first_goal_;                      ///< the goal every episode starts with
   int goals_left_ = 1;                   ///< of the chain, this one included
   Vec2 leg_from_;                        ///< where the pallet was when this leg began

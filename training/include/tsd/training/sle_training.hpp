@@ -53,7 +53,7 @@ struct SleTrainingRequest {
   int course_chain = 0;
   /// Ours (`tsdtrain --in-transport`, with --preset imitate and --courses): the imitation's
   /// episodes are whole transport runs through the courses (imitate_in_transport), not SLE or
-  /// course episodes; the final evaluation stays in the SLE.
+  /// course episodes; the final evaluation is a course run's (SLE and course episodes).
   bool in_transport = false;
   /// Ours (`tsdtrain --init DIR`): start from this model's network instead of at random (a
   /// curriculum: the SLE's skill carried on into the courses). Empty: at random (the paper).
