@@ -1,5 +1,7 @@
 #include "tsd/training/transport_imitation.hpp"
 
+#include <fmt/format.h>
+
 #include <climits>
 #include <memory>
 #include <mutex>
@@ -68,23 +70,32 @@ std::vector<transport::TransportTask> course_tasks(const std::vector<sim::Course
   return out;
 }
 
-/// The run of `seed`: a course drawn by it, and the trial seed of its run.
-std::pair<const transport::TransportTask*, std::uint64_t> run_of(
-    const std::vector<transport::TransportTask>& tasks, std::uint64_t seed) {
-  std::mt19937_64 rng(sim::episode_seed(seed, 0xC0'75E));
-  const transport::TransportTask* task = &tasks[static_cast<std::size_t>(rng() % tasks.size())];
-  return {task, rng()};
-}
+/// Courses tried for a run before giving up (one where a start cannot be placed is passed over).
+constexpr int kRunDraws = 100;
 
-/// One run of `policy` from `seed`: whether it took the pallet to the goal.
+/// One run of `policy` from `seed`, on a course drawn by it (the next drawn where the robot and
+/// the pallet cannot be placed at that run's start): whether it took the pallet to the goal.
 bool run(const std::vector<transport::TransportTask>& tasks, std::uint64_t seed,
          const sim::PolicyFactory& policy) {
-  const auto [task, trial_seed] = run_of(tasks, seed);
-  const std::unique_ptr<sim::PushEnv> env =
-      sim::PushEnv::on_map(task->workspace, task->start, task->subgoals.front(), task->env);
-  return transport::run_trial(*env, *task, policy, transport::TransportConfig{}, trial_seed, 0,
-                              false)
-      .success;
+  std::mt19937_64 rng(sim::episode_seed(seed, 0xC0'75E));
+  for (int draw = 0; draw < kRunDraws; ++draw) {
+    const transport::TransportTask& task = tasks[static_cast<std::size_t>(rng() % tasks.size())];
+    const std::uint64_t trial_seed = rng();
+    const std::unique_ptr<sim::PushEnv> env =
+        sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), task.env);
+    try {
+      env->reset(trial_seed);  // (run_trial resets it again, to the same start)
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kUsage) throw;
+      continue;  // no room for this start
+    }
+    return transport::run_trial(*env, task, policy, transport::TransportConfig{}, trial_seed, 0,
+                                false)
+        .success;
+  }
+  throw Error(
+      ErrorKind::kUsage, "--in-transport",
+      fmt::format("no room to place the robot and the pallet on {} courses drawn", kRunDraws));
 }
 
 }  // namespace
