@@ -37,12 +37,8 @@ LabelledEpisode run_labelled(TrainingEnv& te, const Mlp& net, double beta, doubl
                   "the expert's action " + std::to_string(label) + " is not one of the " +
                       std::to_string(te.env->action_count()) + " actions");
     }
-    const bool by_expert = uniform(mix) < beta;
-    std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
-    // Both draws every step, so the choice does not shift the stream.
-    const bool noisy = uniform(mix) < noise;
-    const auto random = static_cast<std::size_t>(mix() % te.env->action_count());
-    if (noisy) a = random;
+    const std::size_t a =
+        imitation_action(label, net, obs, beta, noise, te.env->action_count(), mix);
     ep.obs.insert(ep.obs.end(), obs.begin(), obs.end());
     ep.labels.push_back(static_cast<int>(label));
     StepOutcome out = te.env->step(a);
@@ -83,6 +79,15 @@ double classify_step(Mlp& net, Adam& adam, MlpParams& grads, const detail::Label
 }
 
 }  // namespace
+
+std::size_t imitation_action(std::size_t label, const Mlp& net, const std::vector<float>& obs,
+                             double beta, double noise, std::size_t actions, std::mt19937_64& mix) {
+  const bool by_expert = uniform(mix) < beta;
+  const std::size_t a = by_expert ? label : static_cast<std::size_t>(net.greedy_action(obs));
+  const bool noisy = uniform(mix) < noise;
+  const auto random = static_cast<std::size_t>(mix() % actions);
+  return noisy ? random : a;
+}
 
 TrainResult imitate(const TrainingEnvMaker& make_env, const TrainConfig& config, std::uint64_t seed,
                     int threads, const std::function<void(const TrainProgress&)>& on_progress) {

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <climits>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -17,10 +16,6 @@
 namespace tsd::training {
 
 namespace {
-
-double uniform(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
 
 /// The runs' tasks: a route planned for the pallet's rectangle through each course, from its
 /// first sub-goal to its goal (a course with no sub-goal between, or no such route, left out).
@@ -47,7 +42,6 @@ std::vector<transport::TransportTask> course_tasks(const std::vector<sim::Course
     task.env = sim::EnvConfig{};
     task.env.sim = env.sim;
     task.env.mdp = env.mdp;
-    task.env.mdp.max_steps = INT_MAX;  // legs have their own limits
     // Footprint plans run one at a time (OMPL's seed is the process's), as tsdtransport's
     // re-planner runs under a lock.
     task.replan = [&replan_lock, plan = task.replan](Vec2 p) {
@@ -57,7 +51,7 @@ std::vector<transport::TransportTask> course_tasks(const std::vector<sim::Course
     // Left out too where the robot and the pallet cannot be placed (a first sub-goal right by
     // the start, or no room for the robot behind the pallet).
     try {
-      sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), task.env)->reset(1);
+      transport::trial_env(task)->reset(1);
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kUsage) throw;
       continue;
@@ -81,8 +75,7 @@ bool run(const std::vector<transport::TransportTask>& tasks, std::uint64_t seed,
   for (int draw = 0; draw < kRunDraws; ++draw) {
     const transport::TransportTask& task = tasks[static_cast<std::size_t>(rng() % tasks.size())];
     const std::uint64_t trial_seed = rng();
-    const std::unique_ptr<sim::PushEnv> env =
-        sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), task.env);
+    const std::unique_ptr<sim::PushEnv> env = transport::trial_env(task);
     try {
       env->reset(trial_seed);  // (run_trial resets it again, to the same start)
     } catch (const Error& e) {
@@ -124,12 +117,7 @@ learning::TrainResult imitate_in_transport(
         const std::size_t label = by_expert(e, obs);
         ep->obs.insert(ep->obs.end(), obs.begin(), obs.end());
         ep->labels.push_back(static_cast<int>(label));
-        const std::size_t a =
-            uniform(*mix) < beta ? label : static_cast<std::size_t>(net.greedy_action(obs));
-        // (Every draw every step, as imitate's episodes draw them.)
-        const bool noisy = uniform(*mix) < noise;
-        const auto random = static_cast<std::size_t>((*mix)() % sim::kActionCount);
-        return noisy ? random : a;
+        return learning::imitation_action(label, net, obs, beta, noise, sim::kActionCount, *mix);
       });
     };
     ep->success = run(tasks, s, recorded);

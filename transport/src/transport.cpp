@@ -296,16 +296,11 @@ void summarise(TransportSummary& s) {
   s.records = std::move(records);
 }
 
-namespace {
-
-/// An environment for trials of `task`.
 std::unique_ptr<sim::PushEnv> trial_env(const TransportTask& task) {
   sim::EnvConfig env_config = task.env;
   env_config.mdp.max_steps = INT_MAX;  // legs have their own limits
   return sim::PushEnv::on_map(task.workspace, task.start, task.subgoals.front(), env_config);
 }
-
-}  // namespace
 
 std::vector<TrialRecord> rerun_trials(const TransportTask& task, const sim::PolicyFactory& policy,
                                       const TransportConfig& config, std::uint64_t seed,

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include "tsd/learning/trainer.hpp"
@@ -40,6 +41,12 @@ struct LabelledEpisode {
   std::vector<int> labels;
   bool success = false;
 };
+/// The action an imitation step takes: the expert's `label` with chance `beta`, else `net`'s
+/// greedy action for `obs`; then, with chance `noise`, a uniformly random one of `actions`
+/// instead. Three draws from `mix` every step, whichever is taken, so the stream never shifts.
+std::size_t imitation_action(std::size_t label, const Mlp& net, const std::vector<float>& obs,
+                             double beta, double noise, std::size_t actions, std::mt19937_64& mix);
+
 /// Runs the episode of `seed` on worker `worker` (one at a time on each), every step driven by
 /// the expert with chance `beta` and otherwise by `net`'s greedy action, and returns it labelled.
 using LabelledEpisodeRunner =

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -136,6 +137,9 @@ inline constexpr int kMotionlessSteps = 100;
 
 /// The seed of trial `index` of a run seeded `seed`: independent of threads and shards.
 std::uint64_t trial_seed(std::uint64_t seed, std::size_t index);
+
+/// An environment for trials of `task` (its legs have their own step limits).
+std::unique_ptr<sim::PushEnv> trial_env(const TransportTask& task);
 
 /// One trial of Algorithm 5 in `env` (built from `task`, reused between trials): the pallet at
 /// the start with a random heading and the robot at a random free pose within 1.5 m of it (as
